@@ -1,0 +1,168 @@
+// `bench`: GPU time per frame of a page of text (DESIGN.md "Performance"), timer queries
+// bracketing only the text's state binding and draws, every frame finished and checked.
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+
+#include "bench_scene.h"
+#include "cli_args.h"
+#include "commands.h"
+#include "offscreen_render.h"
+#include "report.h"
+#include "session.h"
+
+namespace gs::cli {
+
+namespace {
+
+struct Timing {
+    std::vector<double> frameMs;
+    std::string timer;
+};
+
+// Times `frames` draws after `warmup`, `repeats` times, within `budgetS` seconds in all.
+Result<Timing> timeDraws(MethodRenderer& r, OffscreenTarget& target, const DeviceInfo& dev, int warmup, int frames,
+                         int repeats, double budgetS) {
+    Timing t;
+    t.timer = dev.software ? "cpu-finish" : "gl-timer-query";
+    target.bind();
+    DrawParams p;
+    p.viewportPx = glm::vec2(target.width(), target.height());
+    glm::mat4 base = imageTransform(target.width(), target.height());
+    GLuint q = 0;
+    glGenQueries(1, &q);
+    Query query(q);
+    auto start = std::chrono::steady_clock::now();
+    glEnable(GL_BLEND);
+    glBlendFunc(GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
+    for (int rep = 0; rep < repeats; ++rep) {
+        for (int f = 0; f < warmup + frames; ++f) {
+            glClearColor(1, 1, 1, 1);
+            glClear(GL_COLOR_BUFFER_BIT | GL_STENCIL_BUFFER_BIT);
+            // The transform is re-sent every frame (a new matrix object each time, as an engine would).
+            p.transform = base;
+            auto c0 = std::chrono::steady_clock::now();
+            if (!dev.software) glBeginQuery(GL_TIME_ELAPSED, q);
+            r.draw(p);
+            if (!dev.software) glEndQuery(GL_TIME_ELAPSED);
+            glFinish();
+            auto c1 = std::chrono::steady_clock::now();
+            if (glGetGraphicsResetStatus() != GL_NO_ERROR)
+                return makeError("The GPU context was reset during the benchmark of " + r.id() + "; no figure is valid.");
+            double ms;
+            if (dev.software) {
+                ms = std::chrono::duration<double, std::milli>(c1 - c0).count();
+            } else {
+                GLint ready = 0;
+                glGetQueryObjectiv(q, GL_QUERY_RESULT_AVAILABLE, &ready);
+                if (!ready) return makeError(r.id() + ": timer query result not available after glFinish.");
+                GLuint64 ns = 0;
+                glGetQueryObjectui64v(q, GL_QUERY_RESULT, &ns);
+                ms = static_cast<double>(ns) / 1e6;
+                if (!(ms > 0.0) || ms > 10000.0)
+                    return makeError(r.id() + ": implausible timer query result (" + std::to_string(ms) + " ms).");
+            }
+            if (f >= warmup) t.frameMs.push_back(ms);
+            double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+            if (elapsed > budgetS && !t.frameMs.empty()) break;
+        }
+        double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+        if (elapsed > budgetS) break;
+    }
+    glDisable(GL_BLEND);
+    std::string err = glErrorText();
+    if (!err.empty()) return makeError(r.id() + ": " + err + " during the benchmark.");
+    return t;
+}
+
+double median(std::vector<double> v) {
+    std::sort(v.begin(), v.end());
+    std::size_t n = v.size();
+    return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+}
+
+}  // namespace
+
+int runBench(const std::vector<std::string>& argv, const std::string& commandLine) {
+    auto args = parseArgs(argv, {"--font", "--face", "--methods", "--sizes", "--frames", "--warmup", "--repeats", "--set",
+                                 "--json", "--width", "--height", "--budget"});
+    if (!args.ok()) return fail(kExitUsage, args.error());
+    const Args& a = args.value();
+    if (!a.has("--font")) return fail(kExitUsage, "bench: --font is required.");
+    if (!a.has("--json")) return fail(kExitUsage, "bench: --json OUT.json is required.");
+    auto methods = parseMethods(a.get("--methods", "all"));
+    if (!methods.ok()) return fail(kExitUsage, methods.error());
+    auto sizes = parseDoubleList("--sizes", a.get("--sizes", "12,24,48,96,192"), 4, 1024);
+    if (!sizes.ok()) return fail(kExitUsage, sizes.error());
+    auto frames = parseInt("--frames", a.get("--frames", "200"), 1, 1000000);
+    auto warmup = parseInt("--warmup", a.get("--warmup", "20"), 0, 1000000);
+    auto repeats = parseInt("--repeats", a.get("--repeats", "3"), 1, 1000);
+    auto width = parseInt("--width", a.get("--width", "2000"), 16, 16384);
+    auto height = parseInt("--height", a.get("--height", "1000"), 16, 16384);
+    auto budget = parseDouble("--budget", a.get("--budget", "3"), 0.01, 600);
+    for (auto* r : {&frames, &warmup, &repeats, &width, &height})
+        if (!r->ok()) return fail(kExitUsage, r->error());
+    if (!budget.ok()) return fail(kExitUsage, budget.error());
+    auto variants = expandVariants(methods.value(), a.sets);
+    if (!variants.ok()) return fail(kExitUsage, variants.error());
+    // The atlas baseline is always measured, so every row has its ratio from the same run.
+    std::vector<Variant> runs = variants.value();
+    bool haveBaseline = false;
+    for (const auto& v : runs) haveBaseline = haveBaseline || (v.method == "atlas" && v.settings.atlas.px == 0 && v.swept.empty());
+    if (!haveBaseline) runs.insert(runs.begin(), Variant{"atlas", Settings{}, {}});
+
+    auto session = Session::open(a.get("--font"), 0, runs.front().settings.font);
+    if (!session.ok()) return fail(kExitRuntime, session.error());
+    Session& s = *session.value();
+    const DeviceInfo& dev = s.context->device();
+    if (dev.software) warn("software renderer (" + dev.renderer + "): timing with the CPU clock around glFinish, not GPU time.");
+    auto report = reportEnvelope("bench", commandLine, s.font->fileName(), 0, dev);
+    report["target"] = {{"width", width.value()}, {"height", height.value()}, {"format", "RGBA8"}};
+    OffscreenTarget target;
+    auto ok = target.resize(width.value(), height.value());
+    if (!ok.ok()) return fail(kExitRuntime, ok.error());
+    std::map<double, double> atlasMedian;
+    for (double size : sizes.value()) {
+        auto scene = benchScene(s.font, size, width.value(), height.value());
+        if (!scene.ok()) return fail(kExitRuntime, scene.error());
+        for (const auto& v : runs) {
+            auto renderer = createRenderer(v.method, v.settings);
+            if (!renderer.ok()) return fail(kExitRuntime, renderer.error());
+            auto built = renderer.value()->setScene(scene.value());
+            if (!built.ok()) return fail(kExitRuntime, built.error());
+            auto t = timeDraws(*renderer.value(), target, dev, warmup.value(), frames.value(), repeats.value(), budget.value());
+            if (!t.ok()) return fail(kExitRuntime, t.error());
+            const auto& ms = t.value().frameMs;
+            double med = median(ms), mean = 0, mn = 1e300;
+            for (double x : ms) mean += x, mn = std::min(mn, x);
+            mean /= static_cast<double>(ms.size());
+            bool baseline = v.method == "atlas" && v.settings.atlas.px == 0 && v.swept.empty();
+            if (baseline && !atlasMedian.count(size)) atlasMedian[size] = med;
+            MethodStats st = renderer.value()->stats();
+            nlohmann::json r;
+            r["method"] = v.method;
+            r["label"] = methodLabel(v.method, v.settings);
+            r["params"] = paramsJson(v.method, v.settings);
+            r["size_px"] = size;
+            r["glyph_count"] = st.glyphCount;
+            r["draw_calls"] = st.drawCalls;
+            r["build_ms"] = st.buildMs;
+            r["gpu_bytes"] = st.gpuBytes;
+            r["gpu_ms_mean"] = mean;
+            r["gpu_ms_median"] = med;
+            r["gpu_ms_min"] = mn;
+            r["frames"] = static_cast<int>(ms.size());
+            r["timer"] = t.value().timer;
+            r["relative_to_atlas"] = med / atlasMedian[size];
+            report["results"].push_back(r);
+            std::fprintf(stderr, "%-22s %6.0f px  %5d glyphs  median %8.4f ms  (%.2f× atlas)\n",
+                         r["label"].get<std::string>().c_str(), size, st.glyphCount, med, med / atlasMedian[size]);
+        }
+    }
+    auto w = writeJson(report, a.get("--json"));
+    if (!w.ok()) return fail(kExitRuntime, w.error());
+    return kExitOk;
+}
+
+}  // namespace gs::cli

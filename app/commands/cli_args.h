@@ -1,0 +1,60 @@
+// Command-line parsing for the subcommands: `--name value` options, repeatable `--set`,
+// and the DESIGN.md error contract (one line on stderr, exit 2 for usage errors).
+#pragma once
+#include <map>
+#include <optional>
+#include <set>
+#include <string>
+#include <vector>
+
+#include "result.h"
+#include "settings.h"
+
+namespace gs::cli {
+
+constexpr int kExitOk = 0;
+constexpr int kExitRuntime = 1;
+constexpr int kExitUsage = 2;
+
+/// Parsed options of one subcommand.
+struct Args {
+    std::map<std::string, std::string> values;  // last value of each option
+    std::vector<std::string> sets;              // every --set, in order
+    std::vector<std::string> positional;
+    std::set<std::string> flags;
+    bool has(const std::string& k) const { return values.count(k) > 0; }
+    std::string get(const std::string& k, const std::string& def = "") const {
+        auto it = values.find(k);
+        return it == values.end() ? def : it->second;
+    }
+};
+
+/// `valued` lists options that take a value, `flags` those that do not; anything else is an error.
+Result<Args> parseArgs(const std::vector<std::string>& argv, const std::set<std::string>& valued,
+                       const std::set<std::string>& flags = {});
+
+Result<double> parseDouble(const std::string& option, const std::string& text, double lo, double hi);
+Result<int> parseInt(const std::string& option, const std::string& text, int lo, int hi);
+Result<std::vector<double>> parseDoubleList(const std::string& option, const std::string& text, double lo, double hi);
+/// "X,Y" pairs and triples.
+Result<std::vector<double>> parseTuple(const std::string& option, const std::string& text, std::size_t n);
+/// "RGB" as hex rrggbb (or #rrggbb) or r,g,b in 0–255; result in 0–1.
+Result<std::vector<double>> parseColour(const std::string& option, const std::string& text);
+
+/// "all" or a comma list of method ids, each checked.
+Result<std::vector<std::string>> parseMethods(const std::string& text);
+
+/// One settings variant of a method after expanding `--set key=v1,v2` sweeps.
+struct Variant {
+    std::string method;
+    Settings settings;
+    std::vector<std::pair<std::string, std::string>> swept;  // key → value of this combination
+};
+/// Applies the --set list to every method: a key no requested method uses is an error;
+/// swept keys multiply variants of the methods that use them.
+Result<std::vector<Variant>> expandVariants(const std::vector<std::string>& methods, const std::vector<std::string>& sets);
+
+std::string joinArgv(int argc, char** argv);
+std::vector<std::string> splitList(const std::string& text, char sep = ',');
+
+}  // namespace gs::cli

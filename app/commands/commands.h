@@ -1,0 +1,18 @@
+// The subcommands shared by `glyphscope` and the lean `glyphscope-bench` (JSON output only).
+// Each takes the arguments after its name and returns the process exit code.
+#pragma once
+#include <string>
+#include <vector>
+
+namespace gs::cli {
+
+int runQuality(const std::vector<std::string>& args, const std::string& commandLine);
+int runBench(const std::vector<std::string>& args, const std::string& commandLine);
+int runStability(const std::vector<std::string>& args, const std::string& commandLine);
+int runMethods(const std::vector<std::string>& args);
+
+/// Prints "glyphscope: <message>" on one line of stderr and returns `code`.
+int fail(int code, const std::string& message);
+void warn(const std::string& message);
+
+}  // namespace gs::cli

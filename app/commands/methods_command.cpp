@@ -1,0 +1,56 @@
+// `methods`: the method list and the parameter registry, as text or JSON.
+#include <cstdio>
+#include <iostream>
+#include <nlohmann/json.hpp>
+
+#include "cli_args.h"
+#include "commands.h"
+
+namespace gs::cli {
+
+int fail(int code, const std::string& message) {
+    std::fprintf(stderr, "glyphscope: %s\n", message.c_str());
+    return code;
+}
+
+void warn(const std::string& message) { std::fprintf(stderr, "glyphscope: warning: %s\n", message.c_str()); }
+
+int runMethods(const std::vector<std::string>& argv) {
+    auto args = parseArgs(argv, {}, {"--json"});
+    if (!args.ok()) return fail(kExitUsage, args.error());
+    Settings defaults;
+    if (args.value().flags.count("--json")) {
+        nlohmann::json j;
+        j["methods"] = nlohmann::json::array();
+        for (const auto& m : methodList())
+            j["methods"].push_back({{"id", m.id},
+                                    {"label", methodLabel(m.id, defaults)},
+                                    {"thesis", m.thesis},
+                                    {"description", m.description},
+                                    {"params", paramsOf(m.id)}});
+        j["params"] = nlohmann::json::array();
+        for (const auto& p : paramRegistry())
+            j["params"].push_back({{"key", p.key},
+                                   {"default", p.defaultValue},
+                                   {"units", p.units},
+                                   {"range", p.range},
+                                   {"meaning", p.meaning},
+                                   {"methods", p.methods}});
+        std::cout << j.dump(2) << "\n";
+        return kExitOk;
+    }
+    std::printf("Methods:\n");
+    for (const auto& m : methodList())
+        std::printf("  %-16s %-20s thesis %-7s %s\n", m.id.c_str(), methodLabel(m.id, defaults).c_str(), m.thesis.c_str(),
+                    m.description.c_str());
+    std::printf("\nParameters (--set key=value; key=v1,v2 sweeps):\n");
+    for (const auto& p : paramRegistry()) {
+        std::string users;
+        for (const auto& u : p.methods) users += (users.empty() ? "" : ",") + u;
+        std::printf("  %-28s default %-9s %-12s %-22s %s%s\n", p.key.c_str(), p.defaultValue.c_str(), p.units.c_str(),
+                    p.range.c_str(), p.meaning.c_str(), users.empty() ? "" : (" [" + users + "]").c_str());
+    }
+    return kExitOk;
+}
+
+}  // namespace gs::cli

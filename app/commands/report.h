@@ -1,0 +1,20 @@
+// The JSON envelope every measuring command writes (DESIGN.md: kind, tool_version, command,
+// date, font, face, device, results) and the per-result parameter object.
+#pragma once
+#include <nlohmann/json.hpp>
+#include <string>
+
+#include "gl_context.h"
+#include "settings.h"
+
+namespace gs::cli {
+
+nlohmann::json reportEnvelope(const std::string& kind, const std::string& commandLine, const std::string& fontFile,
+                              int face, const DeviceInfo& device);
+/// Every key the method uses → its value, numbers as numbers.
+nlohmann::json paramsJson(const std::string& method, const Settings& s);
+/// Writes `j` to `path`; the error names the file.
+Result<void> writeJson(const nlohmann::json& j, const std::string& path);
+std::string isoDate();
+
+}  // namespace gs::cli

@@ -1,0 +1,20 @@
+// PNG files through OpenImageIO (only the full `glyphscope` links it; glyphscope-bench writes JSON).
+#pragma once
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "result.h"
+
+namespace gs {
+
+/// Writes 8-bit pixels, `channels` 1 (grey), 3 (RGB) or 4 (RGBA), top row first.
+Result<void> writePng(const std::string& path, int width, int height, int channels, const std::vector<uint8_t>& pixels);
+
+struct LoadedImage {
+    int width = 0, height = 0, channels = 0;
+    std::vector<uint8_t> pixels;
+};
+Result<LoadedImage> readImage(const std::string& path);
+
+}  // namespace gs

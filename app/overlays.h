@@ -1,0 +1,43 @@
+// `render --overlay`: the debug views drawn over (or instead of) a method's image —
+// regions, bands and cost come from the renderer's debug output; error and points are
+// computed here against the exact reference and the outline. Also the labelled sheet of `compare`.
+#pragma once
+#include <string>
+#include <vector>
+
+#include "coverage_image.h"
+#include "gl_objects.h"
+#include "method_renderer.h"
+#include "offscreen_render.h"
+#include "text_scene.h"
+
+namespace gs::cli {
+
+enum class Overlay { Regions, Error, Bands, Cost, Points };
+
+Result<std::vector<Overlay>> parseOverlays(const std::string& list);
+std::string overlayName(Overlay o);
+bool overlaySupported(Overlay o, const MethodRenderer& r);
+
+struct OverlayContext {
+    const Font& font;
+    const TextScene& text;
+    RenderRequest request;
+    MethodRenderer& renderer;
+    OffscreenTarget& target;
+    double maxScale;  // local magnification bound of the transform (reference flattening)
+};
+
+struct OutputImage {
+    int channels = 1;
+    std::vector<uint8_t> pixels;
+    std::vector<std::string> notes;  // lines for stderr (e.g. the error overlay's RMSE)
+};
+
+/// The method's image with the overlays applied; grey unless colour or an overlay asks for RGB.
+Result<OutputImage> renderWithOverlays(OverlayContext& c, const std::vector<Overlay>& overlays, bool colour);
+
+/// Stacks images vertically, each under a one-line label drawn with our reference rasterizer.
+Result<GreyImage> composeLabelledRows(const std::vector<std::pair<std::string, GreyImage>>& rows);
+
+}  // namespace gs::cli

@@ -1,0 +1,238 @@
+#include "curve_math.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace gs {
+
+int solveQuadratic(double a, double b, double c, std::array<double, 2>& roots) {
+    double scale = std::max({std::abs(a), std::abs(b), std::abs(c)});
+    if (scale == 0.0) return 0;
+    if (std::abs(a) <= 1e-14 * scale) {
+        if (std::abs(b) <= 1e-300) return 0;
+        roots[0] = -c / b;
+        return 1;
+    }
+    double disc = b * b - 4.0 * a * c;
+    if (disc < 0.0) {
+        // A near-double root lost to rounding: keep it when the discriminant is tiny.
+        if (disc > -1e-12 * b * b) disc = 0.0;
+        else return 0;
+    }
+    double s = std::sqrt(disc);
+    // The numerically stable pair: avoid subtracting nearly equal numbers.
+    double q = -0.5 * (b + std::copysign(s, b));
+    if (q == 0.0) {
+        roots[0] = 0.0;
+        roots[1] = 0.0;
+        return 2;
+    }
+    roots[0] = q / a;
+    roots[1] = c / q;
+    if (roots[0] > roots[1]) std::swap(roots[0], roots[1]);
+    return 2;
+}
+
+int solveCubic(double a, double b, double c, double d, std::array<double, 3>& roots) {
+    double scale = std::max({std::abs(a), std::abs(b), std::abs(c), std::abs(d)});
+    if (scale == 0.0) return 0;
+    if (std::abs(a) <= 1e-12 * scale) {
+        std::array<double, 2> r{};
+        int n = solveQuadratic(b, c, d, r);
+        for (int i = 0; i < n; ++i) roots[i] = r[i];
+        return n;
+    }
+    // Depressed cubic t = x − B/3: x³ + p x + q = 0 (Cardano / trigonometric form).
+    double B = b / a, C = c / a, D = d / a;
+    double B2 = B * B;
+    double p = (3.0 * C - B2) / 9.0;   // p/3
+    double q = (2.0 * B2 * B - 9.0 * B * C + 27.0 * D) / 54.0;  // q/2
+    double p3 = p * p * p;
+    double disc = q * q + p3;
+    double shift = B / 3.0;
+    int n;
+    if (disc < 0.0) {
+        // Three real roots.
+        double r = std::sqrt(-p);
+        double cosArg = std::clamp(q / (r * r * r), -1.0, 1.0);
+        double theta = std::acos(cosArg);
+        roots[0] = -2.0 * r * std::cos(theta / 3.0) - shift;
+        roots[1] = -2.0 * r * std::cos((theta + 2.0 * M_PI) / 3.0) - shift;
+        roots[2] = -2.0 * r * std::cos((theta - 2.0 * M_PI) / 3.0) - shift;
+        n = 3;
+    } else {
+        double s = std::sqrt(disc);
+        double u = std::cbrt(-q + s);
+        double v = std::cbrt(-q - s);
+        roots[0] = u + v - shift;
+        n = 1;
+        if (std::abs(u - v) <= 1e-9 * std::max(1.0, std::abs(u) + std::abs(v))) {
+            // Double root at −(u+v)/2.
+            roots[1] = -0.5 * (u + v) - shift;
+            n = 2;
+        }
+    }
+    // One Newton step each polishes the closed-form roots.
+    for (int i = 0; i < n; ++i) {
+        double t = roots[i];
+        for (int k = 0; k < 2; ++k) {
+            double f = ((a * t + b) * t + c) * t + d;
+            double df = (3.0 * a * t + 2.0 * b) * t + c;
+            if (std::abs(df) < 1e-300) break;
+            double nt = t - f / df;
+            if (!std::isfinite(nt)) break;
+            t = nt;
+        }
+        roots[i] = t;
+    }
+    std::sort(roots.begin(), roots.begin() + n);
+    return n;
+}
+
+CurveDistance distanceToCurve(const QuadCurve& c, Vec2 p) {
+    // C(t) − p = a t² + b t + c0 with a = p0 − 2p1 + p2, b = 2(p1 − p0), c0 = p0 − p.
+    Vec2 a = c.p0 - 2.0 * c.p1 + c.p2;
+    Vec2 b = 2.0 * (c.p1 - c.p0);
+    Vec2 c0 = c.p0 - p;
+    // d/dt |C − p|² / 2 = 2a²t³ + 3ab t² + (b² + 2ac) t + bc, halved (thesis 3.1).
+    std::array<double, 3> roots{};
+    int n = solveCubic(2.0 * glm::dot(a, a), 3.0 * glm::dot(a, b), glm::dot(b, b) + 2.0 * glm::dot(a, c0),
+                       glm::dot(b, c0), roots);
+    CurveDistance best{glm::length(c0), 0.0};
+    double dEnd = glm::length(c.p2 - p);
+    if (dEnd < best.distance) best = {dEnd, 1.0};
+    for (int i = 0; i < n; ++i) {
+        double t = roots[i];
+        if (t > 0.0 && t < 1.0) {
+            double d = glm::length(c.eval(t) - p);
+            if (d < best.distance) best = {d, t};
+        }
+    }
+    return best;
+}
+
+QuadCurve subCurve(const QuadCurve& c, double t0, double t1) {
+    Vec2 a = c.eval(t0);
+    Vec2 b = c.eval(t1);
+    // The control point is where the end tangents meet: a + (t1 − t0)/2 · C'(t0).
+    Vec2 m = a + 0.5 * (t1 - t0) * c.derivative(t0);
+    return {a, m, b};
+}
+
+int splitYMonotone(const QuadCurve& c, std::array<QuadCurve, 2>& pieces) {
+    double a = c.p0.y - 2.0 * c.p1.y + c.p2.y;
+    if (std::abs(a) > 1e-300) {
+        double t = (c.p0.y - c.p1.y) / a;
+        if (t > 1e-12 && t < 1.0 - 1e-12) {
+            pieces[0] = subCurve(c, 0.0, t);
+            pieces[1] = subCurve(c, t, 1.0);
+            // The split point is an exact y extremum: keep both pieces flat there.
+            double yExt = c.eval(t).y;
+            pieces[0].p1.y = pieces[0].p2.y = yExt;
+            pieces[1].p0.y = pieces[1].p1.y = yExt;
+            pieces[1].p0 = pieces[0].p2;
+            return 2;
+        }
+    }
+    pieces[0] = c;
+    return 1;
+}
+
+namespace {
+
+// Crossing of the ray with one y-monotone quadratic, half-open: [ymin, ymax).
+int monotoneCrossing(const QuadCurve& c, Vec2 p) {
+    double y0 = c.p0.y, y2 = c.p2.y;
+    if (y0 == y2) return 0;
+    bool up = y2 > y0;
+    double ylo = up ? y0 : y2, yhi = up ? y2 : y0;
+    if (p.y < ylo || p.y >= yhi) return 0;
+    // Solve y(t) = p.y on [0, 1]: (y0 − 2y1 + y2)t² + 2(y1 − y0)t + (y0 − p.y) = 0.
+    double a = y0 - 2.0 * c.p1.y + y2;
+    double b = 2.0 * (c.p1.y - y0);
+    double cc = y0 - p.y;
+    double t;
+    std::array<double, 2> r{};
+    int n = solveQuadratic(a, b, cc, r);
+    t = 0.5;
+    double bestErr = 1e300;
+    for (int i = 0; i < n; ++i) {
+        double ti = std::clamp(r[i], 0.0, 1.0);
+        double err = std::abs(r[i] - ti);
+        if (err < bestErr) {
+            bestErr = err;
+            t = ti;
+        }
+    }
+    if (n == 0) t = (p.y - y0) / (y2 - y0);
+    double x = c.eval(t).x;
+    if (x <= p.x) return 0;
+    return up ? 1 : -1;
+}
+
+}  // namespace
+
+int crossingWinding(const QuadCurve& c, Vec2 p) {
+    Box b = curveBounds(c);
+    if (p.y < b.lo.y || p.y > b.hi.y || p.x >= b.hi.x) return 0;
+    std::array<QuadCurve, 2> pieces;
+    int n = splitYMonotone(c, pieces);
+    int w = 0;
+    for (int i = 0; i < n; ++i) w += monotoneCrossing(pieces[i], p);
+    return w;
+}
+
+Vec2 CubicCurve::eval(double t) const {
+    double s = 1.0 - t;
+    return s * s * s * p0 + 3.0 * s * s * t * p1 + 3.0 * s * t * t * p2 + t * t * t * p3;
+}
+
+namespace {
+
+CubicCurve splitCubic(const CubicCurve& c, double t0, double t1) {
+    // de Casteljau-free form: end points and scaled end derivatives.
+    auto d = [&](double t) {
+        double s = 1.0 - t;
+        return 3.0 * (s * s * (c.p1 - c.p0) + 2.0 * s * t * (c.p2 - c.p1) + t * t * (c.p3 - c.p2));
+    };
+    double h = (t1 - t0) / 3.0;
+    Vec2 a = c.eval(t0), b = c.eval(t1);
+    return {a, a + h * d(t0), b - h * d(t1), b};
+}
+
+void cubicToQuadRec(const CubicCurve& c, double tolerance, int depth, std::vector<QuadCurve>& out) {
+    // One quadratic through the ends with control point at the mean of the tangent
+    // extrapolations; its deviation from the cubic is bounded by √3/36 · |p3 − 3p2 + 3p1 − p0|.
+    Vec2 q1 = (3.0 * (c.p1 + c.p2) - c.p0 - c.p3) * 0.25;
+    double err = std::sqrt(3.0) / 36.0 * glm::length(c.p3 - 3.0 * c.p2 + 3.0 * c.p1 - c.p0);
+    if (err <= tolerance || depth >= 16) {
+        out.push_back({c.p0, q1, c.p3});
+        return;
+    }
+    cubicToQuadRec(splitCubic(c, 0.0, 0.5), tolerance, depth + 1, out);
+    cubicToQuadRec(splitCubic(c, 0.5, 1.0), tolerance, depth + 1, out);
+}
+
+}  // namespace
+
+void cubicToQuadratics(const CubicCurve& c, double tolerance, std::vector<QuadCurve>& out) {
+    std::size_t first = out.size();
+    cubicToQuadRec(c, tolerance, 0, out);
+    // Make the pieces share end points exactly.
+    out[first].p0 = c.p0;
+    out.back().p2 = c.p3;
+    for (std::size_t i = first + 1; i < out.size(); ++i) out[i].p0 = out[i - 1].p2;
+}
+
+void flattenCurve(const QuadCurve& c, double tolerance, std::vector<Vec2>& out) {
+    // With n uniform steps each piece deviates from its chord by at most |a|/(4n²).
+    Vec2 a = c.p0 - 2.0 * c.p1 + c.p2;
+    double dev = glm::length(a);
+    int n = 1;
+    if (dev > 0.0) n = std::max(1, static_cast<int>(std::ceil(std::sqrt(dev / (4.0 * tolerance)))));
+    n = std::min(n, 100000);
+    for (int i = 1; i < n; ++i) out.push_back(c.eval(static_cast<double>(i) / n));
+    out.push_back(c.p2);
+}
+
+}  // namespace gs

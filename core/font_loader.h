@@ -1,0 +1,77 @@
+// Font loading through FreeType: TrueType (quadratic) and CFF/OpenType (cubic) outlines into
+// the outline model, plus metrics, kerning and FreeType's own bitmaps (the `atlas.source` baseline).
+// It does not lay out text (text_layout) and does not rasterize outlines itself.
+#pragma once
+#include <cstdint>
+#include <map>
+#include <memory>
+#include <mutex>
+#include <string>
+#include <vector>
+
+#include "outline.h"
+#include "result.h"
+
+namespace gs {
+
+struct Glyph {
+    uint32_t index = 0;
+    std::string name;      // the font's glyph name, or "gid N"
+    Outline outline;       // em units, y up, outer contours counter-clockwise
+    double advanceEm = 0;  // horizontal advance
+};
+
+/// An 8-bit coverage bitmap from FreeType, placed with its top-left at (left, top) px from the pen.
+struct FreeTypeBitmap {
+    int width = 0, height = 0;
+    int left = 0, top = 0;  // top-left pixel corner relative to the pen, y down
+    std::vector<uint8_t> pixels;
+};
+
+class Font {
+public:
+    /// Opens face `face` of `path`; cubics are split into quadratics within `cubicToleranceEm`.
+    static Result<std::shared_ptr<Font>> load(const std::string& path, int face = 0,
+                                              double cubicToleranceEm = 0.001);
+    /// A font of given outlines (tests, torture shapes): glyph i answers code point `codepoints[i]`.
+    static std::shared_ptr<Font> synthetic(const std::string& name, std::vector<Glyph> glyphs,
+                                           std::vector<uint32_t> codepoints, double ascenderEm = 0.8,
+                                           double descenderEm = -0.2);
+    ~Font();
+    Font(const Font&) = delete;
+    Font& operator=(const Font&) = delete;
+
+    const std::string& path() const { return path_; }
+    const std::string& fileName() const { return fileName_; }
+    int face() const { return faceIndex_; }
+    bool isCff() const { return isCff_; }
+    double ascenderEm() const { return ascenderEm_; }
+    double descenderEm() const { return descenderEm_; }  // negative below the baseline
+    double lineHeightEm() const { return lineHeightEm_; }
+    double cubicToleranceEm() const { return cubicToleranceEm_; }
+    int glyphCount() const { return glyphCount_; }
+
+    /// Glyph index of a Unicode code point, 0 (.notdef) when the font lacks it.
+    uint32_t glyphIndex(uint32_t codepoint) const;
+    /// The glyph's outline and metrics, loaded on first use and cached; thread-safe.
+    Result<const Glyph*> glyph(uint32_t index) const;
+    /// Horizontal kerning between two glyphs, em (from the 'kern' table; 0 without one).
+    double kerningEm(uint32_t left, uint32_t right) const;
+    /// FreeType's anti-aliased rendering of a glyph at `sizePx` per em, pen at sub-pixel `phase`.
+    Result<FreeTypeBitmap> renderFreeType(uint32_t index, double sizePx, bool hinted, Vec2 phase) const;
+
+private:
+    Font() = default;
+    struct Impl;
+    std::unique_ptr<Impl> impl_;
+    std::string path_, fileName_;
+    int faceIndex_ = 0;
+    bool isCff_ = false;
+    double ascenderEm_ = 0, descenderEm_ = 0, lineHeightEm_ = 0, cubicToleranceEm_ = 0.001;
+    int glyphCount_ = 0;
+    mutable std::mutex mutex_;
+    mutable std::map<uint32_t, std::unique_ptr<Glyph>> glyphs_;
+    std::map<uint32_t, uint32_t> syntheticCmap_;  // code point → glyph, synthetic fonts only
+};
+
+}  // namespace gs

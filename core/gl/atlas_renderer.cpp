@@ -1,0 +1,140 @@
+#include "atlas_renderer.h"
+
+#include <chrono>
+#include <cmath>
+#include <set>
+
+#include "glyph_atlas.h"
+#include "parallel.h"
+#include "reference_rasterizer.h"
+
+namespace gs {
+
+Result<std::unique_ptr<MethodRenderer>> AtlasRenderer::create(const Settings& s) {
+    std::unique_ptr<AtlasRenderer> r(new AtlasRenderer());
+    r->settings_ = s.atlas;
+    auto prog = buildProgram("atlas.vert", "atlas.frag");
+    if (!prog.ok()) return makeError(prog.error());
+    r->program_ = std::move(prog.value());
+    return std::unique_ptr<MethodRenderer>(std::move(r));
+}
+
+Result<void> AtlasRenderer::setScene(const Scene& scene) {
+    auto start = std::chrono::steady_clock::now();
+    const Font& font = *scene.font;
+    double S = settings_.px > 0 ? settings_.px : scene.sizePx;
+    if (S != bitmapSizePx_) bitmaps_.clear();
+    bitmapSizePx_ = S;
+    std::set<uint32_t> wanted;
+    for (const auto& g : scene.glyphs) wanted.insert(g.glyph);
+    std::vector<uint32_t> missing;
+    for (uint32_t g : wanted)
+        if (!bitmaps_.count(g)) missing.push_back(g);
+    std::vector<Bitmap> made(missing.size());
+    std::vector<std::string> errors(missing.size());
+    parallelFor(missing.size(), [&](std::size_t i) {
+        auto glyph = font.glyph(missing[i]);
+        if (!glyph.ok()) {
+            errors[i] = glyph.error();
+            return;
+        }
+        Bitmap& bm = made[i];
+        if (settings_.source == AtlasSource::Reference) {
+            Box b = glyph.value()->outline.bounds();
+            if (b.empty()) return;
+            // One pixel of padding keeps bilinear filtering from reading a neighbour.
+            bm.x0 = static_cast<int>(std::floor(b.lo.x * S)) - 1;
+            bm.y0 = static_cast<int>(std::floor(-b.hi.y * S)) - 1;
+            bm.w = static_cast<int>(std::ceil(b.hi.x * S)) + 1 - bm.x0;
+            bm.h = static_cast<int>(std::ceil(-b.lo.y * S)) + 1 - bm.y0;
+            CoverageImage img(bm.w, bm.h);
+            rasterizeReference(glyph.value()->outline, placeGlyph(Vec2(-bm.x0, -bm.y0), S), S, img);
+            bm.coverage.resize(img.coverage.size());
+            for (std::size_t k = 0; k < img.coverage.size(); ++k)
+                bm.coverage[k] = static_cast<uint8_t>(std::lround(255.0 * std::clamp(img.coverage[k], 0.0, 1.0)));
+        } else {
+            auto ft = font.renderFreeType(missing[i], S, settings_.source == AtlasSource::FreeTypeHinted, Vec2(0.0));
+            if (!ft.ok()) {
+                errors[i] = ft.error();
+                return;
+            }
+            const FreeTypeBitmap& f = ft.value();
+            if (f.width == 0 || f.height == 0) return;
+            bm.x0 = f.left - 1;
+            bm.y0 = f.top - 1;
+            bm.w = f.width + 2;
+            bm.h = f.height + 2;
+            bm.coverage.assign(static_cast<std::size_t>(bm.w) * bm.h, 0);
+            for (int y = 0; y < f.height; ++y)
+                for (int x = 0; x < f.width; ++x)
+                    bm.coverage[static_cast<std::size_t>(y + 1) * bm.w + x + 1] = f.pixels[static_cast<std::size_t>(y) * f.width + x];
+        }
+    });
+    for (const auto& e : errors)
+        if (!e.empty()) return makeError(e);
+    for (std::size_t i = 0; i < missing.size(); ++i) bitmaps_[missing[i]] = std::move(made[i]);
+
+    // Pack the scene's glyphs and upload one texture.
+    std::vector<uint32_t> order(wanted.begin(), wanted.end());
+    std::vector<AtlasRect> sizes;
+    for (uint32_t g : order) sizes.push_back({0, 0, bitmaps_[g].w, bitmaps_[g].h});
+    AtlasPacking pack = packAtlas(sizes);
+    GLint maxTex = 0;
+    glGetIntegerv(GL_MAX_TEXTURE_SIZE, &maxTex);
+    if (pack.width > maxTex || pack.height > maxTex)
+        return makeError("atlas: the glyph atlas needs " + std::to_string(pack.width) + "×" +
+                         std::to_string(pack.height) + " texels, past this GPU's limit of " + std::to_string(maxTex) + ".");
+    std::vector<uint8_t> pixels(static_cast<std::size_t>(pack.width) * pack.height, 0);
+    std::map<uint32_t, AtlasRect> where;
+    for (std::size_t i = 0; i < order.size(); ++i) {
+        const Bitmap& bm = bitmaps_[order[i]];
+        const AtlasRect& r = pack.rects[i];
+        where[order[i]] = r;
+        for (int y = 0; y < bm.h; ++y)
+            std::copy_n(&bm.coverage[static_cast<std::size_t>(y) * bm.w], bm.w,
+                        &pixels[static_cast<std::size_t>(r.y + y) * pack.width + r.x]);
+    }
+    int levels = 1;
+    if (settings_.mipmaps)
+        while ((std::max(pack.width, pack.height) >> levels) > 0) ++levels;
+    texture_ = makeTexture(GL_TEXTURE_2D);
+    glTextureStorage2D(texture_.get(), levels, GL_R8, pack.width, pack.height);
+    glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+    glTextureSubImage2D(texture_.get(), 0, 0, 0, pack.width, pack.height, GL_RED, GL_UNSIGNED_BYTE, pixels.data());
+    if (levels > 1) glGenerateTextureMipmap(texture_.get());
+    glTextureParameteri(texture_.get(), GL_TEXTURE_MIN_FILTER, levels > 1 ? GL_LINEAR_MIPMAP_LINEAR : GL_LINEAR);
+    glTextureParameteri(texture_.get(), GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+    glTextureParameteri(texture_.get(), GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+    glTextureParameteri(texture_.get(), GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+
+    quads_.clear();
+    double k = scene.sizePx / S;
+    int drawn = 0;
+    for (const auto& inst : scene.glyphs) {
+        const Bitmap& bm = bitmaps_[inst.glyph];
+        if (bm.w == 0) continue;
+        const AtlasRect& r = where[inst.glyph];
+        float W = static_cast<float>(pack.width), H = static_cast<float>(pack.height);
+        quads_.addQuad(static_cast<float>(inst.penPx.x + bm.x0 * k), static_cast<float>(inst.penPx.y + bm.y0 * k),
+                       static_cast<float>(inst.penPx.x + (bm.x0 + bm.w) * k),
+                       static_cast<float>(inst.penPx.y + (bm.y0 + bm.h) * k), r.x / W, r.y / H, (r.x + r.w) / W,
+                       (r.y + r.h) / H);
+        ++drawn;
+    }
+    quads_.upload();
+    stats_.glyphCount = drawn;
+    stats_.gpuBytes = pixels.size() * (levels > 1 ? 4 : 3) / 3 + quads_.gpuBytes();
+    stats_.buildMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+    return {};
+}
+
+void AtlasRenderer::draw(const DrawParams& p) {
+    glUseProgram(program_.get());
+    glUniformMatrix4fv(glGetUniformLocation(program_.get(), "uTransform"), 1, GL_FALSE, &p.transform[0][0]);
+    glUniform4fv(glGetUniformLocation(program_.get(), "uColor"), 1, &p.color[0]);
+    glBindTextureUnit(0, texture_.get());
+    glUniform1i(glGetUniformLocation(program_.get(), "uAtlas"), 0);
+    quads_.draw();
+}
+
+}  // namespace gs

@@ -1,0 +1,34 @@
+// `atlas`: pre-rasterized coverage bitmaps packed in one R8 texture, drawn bilinearly
+// (thesis 1.4.1). atlas.px=auto rasterizes at the display size, like a glyph cache.
+#pragma once
+#include <map>
+
+#include "gl_objects.h"
+#include "method_renderer.h"
+#include "quad_batch.h"
+
+namespace gs {
+
+class AtlasRenderer : public MethodRenderer {
+public:
+    static Result<std::unique_ptr<MethodRenderer>> create(const Settings& s);
+    std::string id() const override { return "atlas"; }
+    Result<void> setScene(const Scene& scene) override;
+    void draw(const DrawParams& params) override;
+    MethodStats stats() const override { return stats_; }
+
+private:
+    struct Bitmap {
+        int x0 = 0, y0 = 0, w = 0, h = 0;  // pixel box relative to the pen, y down
+        std::vector<uint8_t> coverage;     // 0 = empty, 255 = covered
+    };
+    AtlasSettings settings_;
+    Program program_;
+    Texture texture_;
+    QuadBatch quads_;
+    std::map<uint32_t, Bitmap> bitmaps_;
+    double bitmapSizePx_ = -1;
+    MethodStats stats_;
+};
+
+}  // namespace gs

@@ -1,0 +1,130 @@
+#include "field_renderer.h"
+
+#include <chrono>
+#include <set>
+
+#include "glyph_atlas.h"
+#include "parallel.h"
+
+namespace gs {
+
+Result<std::unique_ptr<MethodRenderer>> FieldRenderer::create(FieldMethod method) {
+    std::unique_ptr<FieldRenderer> r(new FieldRenderer());
+    auto prog = buildProgram("sdf.vert", method.fragShader, method.defines);
+    if (!prog.ok()) return makeError(prog.error());
+    r->program_ = std::move(prog.value());
+    r->method_ = std::move(method);
+    return std::unique_ptr<MethodRenderer>(std::move(r));
+}
+
+const DistanceField* FieldRenderer::field(uint32_t glyph) const {
+    auto it = fields_.find(glyph);
+    return it == fields_.end() ? nullptr : &it->second;
+}
+
+double FieldRenderer::msPerGlyph() const {
+    if (fields_.empty()) return 0;
+    double total = 0;
+    for (const auto& [g, f] : fields_) total += f.buildMs;
+    return total / static_cast<double>(fields_.size());
+}
+
+Result<void> FieldRenderer::setScene(const Scene& scene) {
+    auto start = std::chrono::steady_clock::now();
+    std::set<uint32_t> wanted;
+    for (const auto& g : scene.glyphs) wanted.insert(g.glyph);
+    std::vector<uint32_t> missing;
+    for (uint32_t g : wanted)
+        if (!fields_.count(g)) missing.push_back(g);
+    std::vector<DistanceField> made(missing.size());
+    std::vector<std::string> errors(missing.size());
+    parallelFor(missing.size(), [&](std::size_t i) {
+        auto glyph = scene.font->glyph(missing[i]);
+        if (!glyph.ok()) errors[i] = glyph.error();
+        else if (!glyph.value()->outline.empty()) made[i] = method_.generate(glyph.value()->outline);
+    });
+    for (const auto& e : errors)
+        if (!e.empty()) return makeError(e);
+    for (std::size_t i = 0; i < missing.size(); ++i) fields_[missing[i]] = std::move(made[i]);
+
+    std::vector<uint32_t> order;
+    std::vector<AtlasRect> sizes;
+    int channels = 1;
+    for (uint32_t g : wanted) {
+        const DistanceField& f = fields_[g];
+        if (f.grid.width == 0) continue;
+        order.push_back(g);
+        sizes.push_back({0, 0, f.grid.width, f.grid.height});
+        channels = f.grid.channels;
+        spread_ = static_cast<float>(f.grid.spreadTexels);
+    }
+    AtlasPacking pack = packAtlas(sizes);
+    GLint maxTex = 0;
+    glGetIntegerv(GL_MAX_TEXTURE_SIZE, &maxTex);
+    if (pack.width > maxTex || pack.height > maxTex)
+        return makeError(method_.id + ": the field atlas needs " + std::to_string(pack.width) + "×" +
+                         std::to_string(pack.height) + " texels, past this GPU's limit of " + std::to_string(maxTex) +
+                         "; lower the resolution or the text.");
+    // One or four bytes a texel: MSDF's three channels travel in RGBA8 (alpha = MTSDF or unused).
+    int texelBytes = channels == 1 ? 1 : 4;
+    std::vector<uint8_t> pixels(static_cast<std::size_t>(pack.width) * pack.height * texelBytes, 0);
+    std::map<uint32_t, AtlasRect> where;
+    for (std::size_t i = 0; i < order.size(); ++i) {
+        const DistanceField& f = fields_[order[i]];
+        const AtlasRect& r = pack.rects[i];
+        where[order[i]] = r;
+        for (int v = 0; v < f.grid.height; ++v)
+            for (int u = 0; u < f.grid.width; ++u)
+                for (int c = 0; c < texelBytes; ++c) {
+                    uint8_t value = c < f.grid.channels ? f.at(u, v, c) : 255;
+                    pixels[(static_cast<std::size_t>(r.y + v) * pack.width + r.x + u) * texelBytes + c] = value;
+                }
+    }
+    atlasW_ = pack.width;
+    atlasH_ = pack.height;
+    texture_ = makeTexture(GL_TEXTURE_2D);
+    glTextureStorage2D(texture_.get(), 1, texelBytes == 1 ? GL_R8 : GL_RGBA8, pack.width, pack.height);
+    glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+    glTextureSubImage2D(texture_.get(), 0, 0, 0, pack.width, pack.height, texelBytes == 1 ? GL_RED : GL_RGBA,
+                        GL_UNSIGNED_BYTE, pixels.data());
+    glTextureParameteri(texture_.get(), GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+    glTextureParameteri(texture_.get(), GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+    glTextureParameteri(texture_.get(), GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+    glTextureParameteri(texture_.get(), GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+
+    quads_.clear();
+    int drawn = 0;
+    for (const auto& inst : scene.glyphs) {
+        auto it = where.find(inst.glyph);
+        if (it == where.end()) continue;
+        const FieldGrid& g = fields_[inst.glyph].grid;
+        const AtlasRect& r = it->second;
+        // The quad covers the whole field; field v grows upwards, layout y downwards.
+        Vec2 lo = g.originEm, hi = g.originEm + Vec2(g.width, g.height) / g.res;
+        double s = scene.sizePx;
+        quads_.addQuad(static_cast<float>(inst.penPx.x + lo.x * s), static_cast<float>(inst.penPx.y - hi.y * s),
+                       static_cast<float>(inst.penPx.x + hi.x * s), static_cast<float>(inst.penPx.y - lo.y * s),
+                       static_cast<float>(r.x), static_cast<float>(r.y + r.h), static_cast<float>(r.x + r.w),
+                       static_cast<float>(r.y));
+        ++drawn;
+    }
+    quads_.upload();
+    stats_.glyphCount = drawn;
+    stats_.gpuBytes = pixels.size() + quads_.gpuBytes();
+    stats_.buildMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+    return {};
+}
+
+void FieldRenderer::draw(const DrawParams& p) {
+    GLuint prog = program_.get();
+    glUseProgram(prog);
+    glUniformMatrix4fv(glGetUniformLocation(prog, "uTransform"), 1, GL_FALSE, &p.transform[0][0]);
+    glUniform4fv(glGetUniformLocation(prog, "uColor"), 1, &p.color[0]);
+    glUniform2f(glGetUniformLocation(prog, "uAtlasSize"), static_cast<float>(atlasW_), static_cast<float>(atlasH_));
+    glUniform1f(glGetUniformLocation(prog, "uSpread"), spread_);
+    glBindTextureUnit(0, texture_.get());
+    glUniform1i(glGetUniformLocation(prog, "uField"), 0);
+    quads_.draw();
+}
+
+}  // namespace gs

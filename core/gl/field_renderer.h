@@ -1,0 +1,45 @@
+// The distance-field methods (`sdf`, `msdf`): per-glyph fields from a generator, packed in
+// one atlas (R8 for SDF, RGBA8 for MSDF/MTSDF), one quad per glyph covering the field.
+// Which generator and fragment shader is the caller's choice (see renderer_factory.cpp).
+#pragma once
+#include <functional>
+#include <map>
+
+#include "distance_field.h"
+#include "gl_objects.h"
+#include "method_renderer.h"
+#include "quad_batch.h"
+
+namespace gs {
+
+struct FieldMethod {
+    std::string id;                                   // "sdf", "msdf"
+    std::string fragShader;                           // "sdf.frag", "msdf.frag"
+    std::vector<std::string> defines;                 // e.g. "SMOOTH_STEP"
+    std::function<DistanceField(const Outline&)> generate;
+};
+
+class FieldRenderer : public MethodRenderer {
+public:
+    static Result<std::unique_ptr<MethodRenderer>> create(FieldMethod method);
+    std::string id() const override { return method_.id; }
+    Result<void> setScene(const Scene& scene) override;
+    void draw(const DrawParams& params) override;
+    MethodStats stats() const override { return stats_; }
+    /// The field of a glyph of the current scene (for overlays and the loupe), or null.
+    const DistanceField* field(uint32_t glyph) const;
+    /// Mean generation time per glyph of the fields built so far, ms.
+    double msPerGlyph() const;
+
+private:
+    FieldMethod method_;
+    Program program_;
+    Texture texture_;
+    QuadBatch quads_;
+    std::map<uint32_t, DistanceField> fields_;
+    int atlasW_ = 0, atlasH_ = 0;
+    float spread_ = 4;
+    MethodStats stats_;
+};
+
+}  // namespace gs

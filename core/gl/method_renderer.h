@@ -1,0 +1,76 @@
+// One interface for every rendering method: build the GPU data a scene needs (only its
+// glyphs, cached by the parameters they depend on), then draw it with a transform.
+// Renderers output premultiplied coverage × colour; blending and the target are the caller's.
+#pragma once
+#include <glm/mat4x4.hpp>
+#include <glm/vec2.hpp>
+#include <glm/vec4.hpp>
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "font_loader.h"
+#include "result.h"
+#include "settings.h"
+
+namespace gs {
+
+/// A glyph of the scene: pen position in layout pixels (y down) at `sizePx` per em.
+struct GlyphInstance {
+    uint32_t glyph = 0;
+    Vec2 penPx{0.0};
+};
+
+struct Scene {
+    std::shared_ptr<const Font> font;
+    std::vector<GlyphInstance> glyphs;
+    double sizePx = 48;  // pixels per em of the layout (the intended display size)
+};
+
+/// Debug outputs a renderer may support (see DESIGN.md `--overlay`).
+enum class DebugView { None, Regions, Cost, Bands };
+
+struct DrawParams {
+    glm::mat4 transform{1.0f};     // layout px → clip space (may be a perspective)
+    glm::vec2 viewportPx{1, 1};    // target size, for dilation and derivatives
+    glm::vec4 color{0, 0, 0, 1};   // text colour, straight alpha
+    DebugView debug = DebugView::None;
+};
+
+struct MethodStats {
+    double buildMs = 0;            // CPU time to build the GPU data of the last scene
+    std::size_t gpuBytes = 0;      // textures + buffers
+    int glyphCount = 0;            // glyph quads drawn
+    int drawCalls = 1;
+};
+
+class MethodRenderer {
+public:
+    virtual ~MethodRenderer() = default;
+    virtual std::string id() const = 0;
+    /// Builds or reuses the data for the scene; an error leaves the renderer unable to draw.
+    virtual Result<void> setScene(const Scene& scene) = 0;
+    /// Binds its state and issues its draw calls into the bound framebuffer.
+    virtual void draw(const DrawParams& params) = 0;
+    virtual MethodStats stats() const = 0;
+    /// Whether draw() honours this debug view (regions: hybrids; cost and bands: Slug-based).
+    virtual bool supports(DebugView view) const { return view == DebugView::None; }
+};
+
+/// Creates the renderer of method `id` (DESIGN.md ids) with its settings; compiles its shaders.
+Result<std::unique_ptr<MethodRenderer>> createRenderer(const std::string& id, const Settings& settings);
+
+/// The standard 2D transform: layout px of a width × height image (y down) → clip space,
+/// optionally rotated by `rotateDeg` about the image centre.
+glm::mat4 imageTransform(double width, double height, double rotateDeg = 0);
+
+/// The same mapping as a point function in double precision: layout px → image px
+/// (perspective divide included), for references of transformed scenes.
+std::function<Vec2(Vec2)> layoutToImage(const glm::mat4& transform, double width, double height);
+
+/// A perspective view of the layout on a plane: yaw and pitch in degrees, distance in
+/// multiples of the image height; layout centre at the origin.
+glm::mat4 cameraTransform(double width, double height, double yawDeg, double pitchDeg, double distance);
+
+}  // namespace gs

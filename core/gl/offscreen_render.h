@@ -1,0 +1,25 @@
+// Renders a method's scene into an offscreen target and reads it back: the one path the
+// CLI, the quality protocol and the GPU tests share. Blending: premultiplied over the background.
+#pragma once
+#include <glm/vec4.hpp>
+
+#include "coverage_image.h"
+#include "gl_objects.h"
+#include "method_renderer.h"
+
+namespace gs {
+
+struct RenderRequest {
+    int width = 0, height = 0;
+    glm::mat4 transform{1.0f};     // layout px → clip; imageTransform(width, height) for 2D
+    glm::vec4 fg{0, 0, 0, 1}, bg{1, 1, 1, 1};
+    DebugView debug = DebugView::None;
+};
+
+/// Draws into `target` (resized to the request) and returns RGBA8, top row first.
+Result<std::vector<uint8_t>> renderRgba(MethodRenderer& renderer, OffscreenTarget& target, const RenderRequest& r);
+
+/// The red channel of RGBA8 as a grey image (black text on white gives the DESIGN.md convention).
+GreyImage greyFromRgba(const std::vector<uint8_t>& rgba, int width, int height);
+
+}  // namespace gs

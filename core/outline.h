@@ -1,0 +1,63 @@
+// The outline model shared by every generator: closed contours of quadratic Béziers
+// in em units, y up (font design space divided by units per em). No I/O, no GL.
+#pragma once
+#include <glm/common.hpp>
+#include <glm/geometric.hpp>
+#include <glm/vec2.hpp>
+#include <limits>
+#include <string>
+#include <vector>
+
+#include "result.h"
+
+namespace gs {
+
+using Vec2 = glm::dvec2;
+
+/// A quadratic Bézier p0 → p2 with control point p1 (a line has p1 at the midpoint).
+struct QuadCurve {
+    Vec2 p0, p1, p2;
+    Vec2 eval(double t) const {
+        double s = 1.0 - t;
+        return s * s * p0 + 2.0 * s * t * p1 + t * t * p2;
+    }
+    /// Derivative C'(t) = (2t − 2)p0 + 2(1 − 2t)p1 + 2t·p2 (thesis eq. 4.3, corrected).
+    Vec2 derivative(double t) const { return (2.0 * t - 2.0) * p0 + 2.0 * (1.0 - 2.0 * t) * p1 + 2.0 * t * p2; }
+    bool isLine() const;
+};
+
+struct Box {
+    Vec2 lo{std::numeric_limits<double>::infinity()};
+    Vec2 hi{-std::numeric_limits<double>::infinity()};
+    bool empty() const { return !(lo.x <= hi.x && lo.y <= hi.y); }
+    void add(Vec2 p);
+    void add(const Box& b);
+    Vec2 size() const { return hi - lo; }
+};
+
+/// One closed contour: curve i ends where curve i+1 begins, the last ends at the first's start.
+struct Contour {
+    std::vector<QuadCurve> curves;
+};
+
+struct Outline {
+    std::vector<Contour> contours;
+
+    bool empty() const { return contours.empty(); }
+    std::size_t curveCount() const;
+    /// Exact bounds of the curves (extrema of each quadratic, not its control polygon).
+    Box bounds() const;
+    /// Checks closure, finiteness and non-emptiness of each contour; the message names `glyphName`.
+    Result<void> validate(const std::string& where) const;
+    /// Signed area (positive = counter-clockwise in y-up space).
+    double signedArea() const;
+    void reverse();
+};
+
+/// Exact bounding box of one quadratic.
+Box curveBounds(const QuadCurve& c);
+
+/// Winding number of the outline around point p (ray towards +x, nonzero rule: inside when ≠ 0).
+int windingNumber(const Outline& outline, Vec2 p);
+
+}  // namespace gs

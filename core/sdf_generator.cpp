@@ -1,0 +1,97 @@
+#include "sdf_generator.h"
+
+#include <algorithm>
+#include <array>
+#include <chrono>
+#include <cmath>
+
+#include "curve_math.h"
+
+namespace gs {
+
+double signedDistance(const Outline& outline, Vec2 p) {
+    double best = 1e300;
+    for (const auto& contour : outline.contours)
+        for (const auto& c : contour.curves) best = std::min(best, distanceToCurve(c, p).distance);
+    return windingNumber(outline, p) != 0 ? best : -best;
+}
+
+std::vector<int8_t> insideMask(const Outline& outline, const FieldGrid& grid) {
+    std::vector<int8_t> mask(static_cast<std::size_t>(grid.width) * grid.height, -1);
+    std::vector<QuadCurve> pieces;
+    for (const auto& contour : outline.contours)
+        for (const auto& c : contour.curves) {
+            std::array<QuadCurve, 2> parts;
+            int n = splitYMonotone(c, parts);
+            for (int i = 0; i < n; ++i) pieces.push_back(parts[i]);
+        }
+    struct Crossing {
+        double x;
+        int dir;
+    };
+    std::vector<Crossing> xs;
+    for (int v = 0; v < grid.height; ++v) {
+        double y = grid.texelCenterEm(0, v).y;
+        xs.clear();
+        for (const auto& c : pieces) {
+            if (c.p0.y == c.p2.y) continue;
+            bool up = c.p2.y > c.p0.y;
+            double ylo = up ? c.p0.y : c.p2.y, yhi = up ? c.p2.y : c.p0.y;
+            if (y < ylo || y >= yhi) continue;  // half-open, so a shared end point counts once
+            double a = c.p0.y - 2.0 * c.p1.y + c.p2.y, b = 2.0 * (c.p1.y - c.p0.y), cc = c.p0.y - y;
+            std::array<double, 2> r{};
+            int n = solveQuadratic(a, b, cc, r);
+            double t = (y - c.p0.y) / (c.p2.y - c.p0.y), err = 1e300;
+            for (int i = 0; i < n; ++i) {
+                double ti = std::clamp(r[i], 0.0, 1.0);
+                if (std::abs(ti - r[i]) < err) err = std::abs(ti - r[i]), t = ti;
+            }
+            xs.push_back({c.eval(t).x, up ? 1 : -1});
+        }
+        if (xs.empty()) continue;
+        std::sort(xs.begin(), xs.end(), [](const Crossing& p, const Crossing& q) { return p.x < q.x; });
+        int total = 0;
+        for (const auto& c : xs) total += c.dir;
+        std::size_t next = 0;
+        int left = 0;
+        for (int u = 0; u < grid.width; ++u) {
+            double x = grid.texelCenterEm(u, v).x;
+            while (next < xs.size() && xs[next].x <= x) left += xs[next++].dir;
+            if (total - left != 0) mask[static_cast<std::size_t>(v) * grid.width + u] = 1;
+        }
+    }
+    return mask;
+}
+
+DistanceField generateSdf(const Outline& outline, const SdfSettings& settings) {
+    auto start = std::chrono::steady_clock::now();
+    DistanceField field;
+    field.grid = fieldGridFor(outline, settings.res, settings.spreadTexels, 1);
+    const FieldGrid& g = field.grid;
+    const double spreadEm = settings.spreadTexels / g.res;
+    // Distances past the spread clamp to it, so each curve only visits texels within the
+    // spread of its bounding box.
+    std::vector<double> dist(static_cast<std::size_t>(g.width) * g.height, spreadEm * 1.0001);
+    for (const auto& contour : outline.contours)
+        for (const auto& c : contour.curves) {
+            Box b = curveBounds(c);
+            int u0 = std::max(0, static_cast<int>(std::floor((b.lo.x - spreadEm - g.originEm.x) * g.res - 0.5)));
+            int u1 = std::min(g.width - 1, static_cast<int>(std::ceil((b.hi.x + spreadEm - g.originEm.x) * g.res - 0.5)));
+            int v0 = std::max(0, static_cast<int>(std::floor((b.lo.y - spreadEm - g.originEm.y) * g.res - 0.5)));
+            int v1 = std::min(g.height - 1, static_cast<int>(std::ceil((b.hi.y + spreadEm - g.originEm.y) * g.res - 0.5)));
+            for (int v = v0; v <= v1; ++v)
+                for (int u = u0; u <= u1; ++u) {
+                    double& d = dist[static_cast<std::size_t>(v) * g.width + u];
+                    double cd = distanceToCurve(c, g.texelCenterEm(u, v)).distance;
+                    if (cd < d) d = cd;
+                }
+        }
+    std::vector<int8_t> sign = insideMask(outline, g);
+    field.texels.resize(dist.size());
+    for (std::size_t i = 0; i < dist.size(); ++i)
+        field.texels[i] = encodeDistance(sign[i] * dist[i] * g.res, g.spreadTexels);
+    field.buildMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+    return field;
+}
+
+}  // namespace gs

@@ -1,0 +1,12 @@
+# Writes every shader file of DIR into one C++ source as raw string literals, keyed by file name.
+file(GLOB files ${DIR}/*.vert ${DIR}/*.frag ${DIR}/*.glsl)
+list(SORT files)
+set(body "// Generated from shaders/ by embed.cmake; do not edit.\n#include <map>\n#include <string>\nnamespace gs {\nconst std::map<std::string, std::string>& embeddedShaders() {\n  static const std::map<std::string, std::string> m = {\n")
+foreach(f ${files})
+  get_filename_component(name ${f} NAME)
+  file(READ ${f} text)
+  string(APPEND body "    {\"${name}\", R\"GSSHADER(${text})GSSHADER\"},\n")
+endforeach()
+string(APPEND body "  };\n  return m;\n}\n}  // namespace gs\n")
+file(WRITE ${OUT}.tmp "${body}")
+execute_process(COMMAND ${CMAKE_COMMAND} -E copy_if_different ${OUT}.tmp ${OUT})
