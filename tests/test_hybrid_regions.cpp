@@ -1,0 +1,182 @@
+#include "hybrid_regions.h"
+
+#include <gtest/gtest.h>
+
+#include <random>
+
+#include "test_helpers.h"
+
+namespace gs {
+namespace {
+
+bool insideConvex(const Polygon& p, Vec2 q, double eps) {
+    for (std::size_t i = 0; i < p.size(); ++i) {
+        Vec2 e = p[(i + 1) % p.size()] - p[i], d = q - p[i];
+        if (e.x * d.y - e.y * d.x < -eps) return false;
+    }
+    return true;
+}
+
+TEST(HybridRegions, CornerTriangleHasTheCornersAngleAndOrientation) {
+    auto corners = detectCorners(test::square(0, 0, 1), 170);
+    ASSERT_EQ(corners.size(), 4u);
+    for (const auto& c : corners) {
+        Triangle t = cornerTriangle(c, 0.25, 0.0);
+        EXPECT_NEAR(glm::length(t[0] - c.position), 0.0, 1e-12);  // apex on the corner
+        Polygon p(t.begin(), t.end());
+        EXPECT_NEAR(polygonArea(p), 0.5 * 0.25 * 0.25, 1e-12);    // right isosceles, legs 0.25
+        // The triangle lies inside the convex square (the wedge between the arms).
+        Vec2 centroid = (t[0] + t[1] + t[2]) / 3.0;
+        EXPECT_GT(centroid.x, 0);
+        EXPECT_LT(centroid.x, 1);
+        EXPECT_GT(centroid.y, 0);
+        EXPECT_LT(centroid.y, 1);
+        // With a margin every edge moves out by it: the inradius grows by exactly the margin.
+        Triangle m = cornerTriangle(c, 0.25, 0.01);
+        auto inradius = [](const Triangle& tr) {
+            Polygon q(tr.begin(), tr.end());
+            double per = glm::length(tr[1] - tr[0]) + glm::length(tr[2] - tr[1]) + glm::length(tr[0] - tr[2]);
+            return 2 * polygonArea(q) / per;
+        };
+        EXPECT_NEAR(inradius(m) - inradius(t), 0.01, 1e-12);
+        for (Vec2 v : t) EXPECT_TRUE(insideConvex(Polygon(m.begin(), m.end()), v, 0));
+    }
+}
+
+TEST(HybridRegions, ConvexHullByJarvisMarch) {
+    std::vector<Vec2> pts = {{0, 0}, {1, 0}, {1, 1}, {0, 1}, {0.5, 0.5}, {0.5, 0}, {0.2, 0.7}};
+    Polygon h = convexHull(pts);
+    ASSERT_EQ(h.size(), 4u);  // interior and collinear points dropped
+    EXPECT_NEAR(polygonArea(h), 1.0, 1e-12);
+    for (Vec2 p : pts) EXPECT_TRUE(insideConvex(h, p, 1e-12));
+}
+
+// Merged polygons: every input inside one of them, none overlapping; their triangulation has
+// each polygon's area and no two triangles overlap.
+TEST(HybridRegions, MergeAndTriangulationPreserveAreaWithoutOverlap) {
+    std::mt19937 rng(7);
+    std::uniform_real_distribution<double> pos(0, 1), ang(0, 2 * M_PI), open(0.3, 2.8);
+    std::vector<Polygon> input;
+    for (int i = 0; i < 40; ++i) {
+        Corner c{};
+        c.position = {pos(rng), pos(rng)};
+        double a = ang(rng), b = a + open(rng);
+        c.intoFromPrev = -Vec2(std::cos(a), std::sin(a));
+        c.intoFromNext = -Vec2(std::cos(b), std::sin(b));
+        Triangle t = cornerTriangle(c, 0.08, 0.005);
+        input.push_back({t[0], t[1], t[2]});
+    }
+    auto merged = mergeOverlapping(input);
+    EXPECT_LT(merged.size(), input.size());  // 40 triangles in a unit square must touch
+    for (const auto& tri : input) {
+        bool contained = false;
+        for (const auto& m : merged) {
+            bool all = true;
+            for (Vec2 v : tri) all = all && insideConvex(m, v, 1e-12);
+            contained = contained || all;
+        }
+        EXPECT_TRUE(contained);
+    }
+    std::vector<Polygon> triangles;
+    for (std::size_t i = 0; i < merged.size(); ++i) {
+        EXPECT_GT(polygonArea(merged[i]), 0);
+        for (std::size_t j = i + 1; j < merged.size(); ++j) EXPECT_FALSE(convexOverlap(merged[i], merged[j]));
+        double sum = 0;
+        for (const auto& t : triangulateConvex(merged[i])) {
+            Polygon p(t.begin(), t.end());
+            EXPECT_GE(polygonArea(p), 0);
+            sum += polygonArea(p);
+            triangles.push_back(p);
+        }
+        EXPECT_NEAR(sum, polygonArea(merged[i]), 1e-12);
+    }
+    for (std::size_t i = 0; i < triangles.size(); ++i)
+        for (std::size_t j = i + 1; j < triangles.size(); ++j) {
+            if (polygonArea(triangles[i]) > 1e-14 && polygonArea(triangles[j]) > 1e-14) {
+                EXPECT_FALSE(convexOverlap(triangles[i], triangles[j]));
+            }
+        }
+}
+
+TEST(HybridRegions, OverlapTestSeparatesTouchingPolygons) {
+    Polygon a = {{0, 0}, {1, 0}, {1, 1}, {0, 1}};
+    Polygon b = {{1, 0}, {2, 0}, {2, 1}, {1, 1}};   // shares an edge
+    Polygon c = {{0.9, 0.9}, {2, 0.9}, {2, 2}};      // overlaps a corner of a
+    EXPECT_FALSE(convexOverlap(a, b));
+    EXPECT_TRUE(convexOverlap(a, c));
+    EXPECT_EQ(mergeOverlapping({a, b}).size(), 2u);
+    EXPECT_EQ(mergeOverlapping({a, b, c}).size(), 1u);  // c joins a and b into one hull
+}
+
+// Listing 5.1's tiles: their union is exactly the marked cells, each covered once.
+TEST(HybridRegions, LargestRectangleMergeCoversMarkedTilesExactly) {
+    std::mt19937 rng(3);
+    for (int trial = 0; trial < 20; ++trial) {
+        int cols = 5 + trial % 13, rows = 4 + trial % 9;
+        std::vector<uint8_t> cells(static_cast<std::size_t>(cols) * rows);
+        std::bernoulli_distribution on(0.2 + 0.03 * trial);
+        for (auto& c : cells) c = on(rng) ? 1 : 0;
+        auto tiles = mergeTiles(cells, cols, rows);
+        std::vector<int> count(cells.size(), 0);
+        for (const auto& t : tiles) {
+            ASSERT_GE(t.col, 0);
+            ASSERT_LE(t.col + t.cols, cols);
+            ASSERT_GE(t.row, 0);
+            ASSERT_LE(t.row + t.rows, rows);
+            for (int r = t.row; r < t.row + t.rows; ++r)
+                for (int c = t.col; c < t.col + t.cols; ++c) ++count[static_cast<std::size_t>(r) * cols + c];
+        }
+        for (std::size_t i = 0; i < cells.size(); ++i) EXPECT_EQ(count[i], cells[i] ? 1 : 0) << "trial " << trial;
+        // Largest first: the areas never increase.
+        for (std::size_t i = 1; i < tiles.size(); ++i)
+            EXPECT_LE(tiles[i].cols * tiles[i].rows, tiles[i - 1].cols * tiles[i - 1].rows);
+    }
+    // A full matrix is one tile; an L is two.
+    EXPECT_EQ(mergeTiles(std::vector<uint8_t>(12, 1), 4, 3).size(), 1u);
+    EXPECT_EQ(mergeTiles({1, 0, 0, 1, 0, 0, 1, 1, 1}, 3, 3).size(), 2u);
+}
+
+TEST(HybridRegions, TilesMarkCellsMeetingTheCornerSquare) {
+    HybridSettings s;  // 64 texels/em, 4-texel square, 2 px tiles
+    auto corners = detectCorners(test::square(0.25, 0.25, 0.5), 170);
+    // At 192 px one SDF texel (3 px) is larger than 2 px: cells are one texel.
+    TileRegions t = buildTileRegions({0, 0}, {1, 1}, corners, s, 192);
+    EXPECT_DOUBLE_EQ(t.cellEm, 1.0 / 64);
+    EXPECT_EQ(t.cols, 64);
+    // Corners sit on cell boundaries (16/64 em): the 4-texel square meets 4 × 4 cells each.
+    int marked = 0;
+    for (auto m : t.slugCell) marked += m;
+    EXPECT_EQ(marked, 4 * 16);
+    int slugCells = 0, sdfCells = 0;
+    for (const auto& r : t.slugTiles) slugCells += r.cols * r.rows;
+    for (const auto& r : t.sdfTiles) sdfCells += r.cols * r.rows;
+    EXPECT_EQ(slugCells, marked);
+    EXPECT_EQ(sdfCells, 64 * 64 - marked);
+    EXPECT_EQ(t.slugTiles.size(), 4u);
+    // At 12 px a 2 px tile is 1/6 em: the last column is clipped to the box.
+    TileRegions small = buildTileRegions({0, 0}, {1, 1}, corners, s, 12);
+    EXPECT_EQ(small.cols, 6);
+    EXPECT_NEAR(small.box({5, 0, 1, 1}).hi.x, 1.0, 1e-12);
+}
+
+TEST(HybridRegions, SelectorIsAboveHalfWithinTheRadius) {
+    FieldGrid g;
+    g.width = g.height = 32;
+    g.res = 64;
+    g.originEm = {0, 0};
+    Vec2 seed = g.texelCenterEm(10, 10);
+    auto sel = seedSelector(g, {seed}, 2.0);
+    auto at = [&](int u, int v) { return sel[static_cast<std::size_t>(v) * g.width + u] / 255.0; };
+    EXPECT_GT(at(10, 10), 0.5);
+    EXPECT_GT(at(11, 11), 0.5);   // 1.41 texels
+    EXPECT_GT(at(12, 10), 0.5);   // 2 texels: on the boundary, rounded up
+    EXPECT_LT(at(13, 10), 0.5);   // 3 texels
+    EXPECT_LT(at(12, 12), 0.5);   // 2.83 texels
+    EXPECT_EQ(at(30, 30), 0.0);   // far: clamped
+    EXPECT_NEAR(at(10, 10), 0.5 + 2.0 / (2 * kSelectorRangeTexels), 1.0 / 255);
+    auto none = seedSelector(g, {}, 2.0);
+    for (auto v : none) EXPECT_EQ(v, 0);
+}
+
+}  // namespace
+}  // namespace gs
