@@ -1,0 +1,176 @@
+#include "slug_renderer.h"
+
+#include <chrono>
+#include <cstddef>
+#include <map>
+#include <set>
+
+namespace gs {
+
+// [SECTION] textures
+
+Result<void> SlugTextures::upload(const SlugData& d) {
+    GLint maxTex = 0;
+    glGetIntegerv(GL_MAX_TEXTURE_SIZE, &maxTex);
+    if (maxTex < kSlugTextureWidth || d.curveRows > maxTex || d.bandRows > maxTex)
+        return makeError("slug: the curve or band texture needs " + std::to_string(kSlugTextureWidth) + " × " +
+                         std::to_string(std::max(d.curveRows, d.bandRows)) + " texels, past this GPU's limit of " +
+                         std::to_string(maxTex) + "; draw fewer glyphs.");
+    glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+    curves_ = makeTexture(GL_TEXTURE_2D);
+    if (d.precision == 32) {
+        glTextureStorage2D(curves_.get(), 1, GL_RGBA32F, kSlugTextureWidth, d.curveRows);
+        glTextureSubImage2D(curves_.get(), 0, 0, 0, kSlugTextureWidth, d.curveRows, GL_RGBA, GL_FLOAT,
+                            d.curveFloat.data());
+    } else {
+        glTextureStorage2D(curves_.get(), 1, GL_RGBA16F, kSlugTextureWidth, d.curveRows);
+        glTextureSubImage2D(curves_.get(), 0, 0, 0, kSlugTextureWidth, d.curveRows, GL_RGBA, GL_HALF_FLOAT,
+                            d.curveHalf.data());
+    }
+    bands_ = makeTexture(GL_TEXTURE_2D);
+    glTextureStorage2D(bands_.get(), 1, GL_RG16UI, kSlugTextureWidth, d.bandRows);
+    glTextureSubImage2D(bands_.get(), 0, 0, 0, kSlugTextureWidth, d.bandRows, GL_RG_INTEGER, GL_UNSIGNED_SHORT,
+                        d.bandTexels.data());
+    for (GLuint t : {curves_.get(), bands_.get()}) {
+        glTextureParameteri(t, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+        glTextureParameteri(t, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+    }
+    bytes_ = d.gpuBytes();
+    std::string err = glErrorText();
+    if (!err.empty()) return makeError("slug: uploading the curve and band textures failed: " + err + ".");
+    return {};
+}
+
+void SlugTextures::bind(GLuint program, int curveUnit, int bandUnit) const {
+    glBindTextureUnit(static_cast<GLuint>(curveUnit), curves_.get());
+    glBindTextureUnit(static_cast<GLuint>(bandUnit), bands_.get());
+    glUniform1i(glGetUniformLocation(program, "uSlugCurves"), curveUnit);
+    glUniform1i(glGetUniformLocation(program, "uSlugBands"), bandUnit);
+}
+
+SlugBandOptions slugBandOptions(const SlugSettings& s) {
+    SlugBandOptions o;
+    o.hbands = s.hbands;
+    o.vbands = s.vbands;
+    o.precision = s.precision;
+    o.expandEm = s.aa == SlugAa::Ss ? 0.5 / s.ssMinPx : 0.0;
+    return o;
+}
+
+std::vector<std::string> slugDefines(SlugAa aa, bool evenOdd) {
+    std::vector<std::string> d;
+    if (aa == SlugAa::Ss) d.push_back("SLUG_AA_SS");
+    if (aa == SlugAa::Wa) d.push_back("SLUG_AA_WA");
+    if (evenOdd) d.push_back("SLUG_EVEN_ODD");
+    return d;
+}
+
+// [SECTION] renderer
+
+namespace {
+
+struct SlugVertex {
+    float x, y;          // layout px
+    float u, v;          // em
+    float glyph[4];      // band start, h bands, v bands, corner
+    float band[4];       // band transform
+};
+
+}  // namespace
+
+Result<std::unique_ptr<MethodRenderer>> SlugRenderer::create(const Settings& s) {
+    std::unique_ptr<SlugRenderer> r(new SlugRenderer());
+    r->settings_ = s.slug;
+    std::vector<std::string> defines = slugDefines(s.slug.aa, s.slug.evenOdd);
+    auto prog = buildProgram("slug.vert", "slug.frag", defines);
+    if (!prog.ok()) return makeError(prog.error());
+    r->program_ = std::move(prog.value());
+    defines.push_back("SLUG_DEBUG");
+    auto debug = buildProgram("slug.vert", "slug.frag", defines);
+    if (!debug.ok()) return makeError(debug.error());
+    r->debugProgram_ = std::move(debug.value());
+    return std::unique_ptr<MethodRenderer>(std::move(r));
+}
+
+Result<void> SlugRenderer::setScene(const Scene& scene) {
+    auto start = std::chrono::steady_clock::now();
+    std::set<uint32_t> wanted;
+    for (const auto& g : scene.glyphs) wanted.insert(g.glyph);
+    std::vector<uint32_t> order(wanted.begin(), wanted.end());
+    auto built = buildSlugData(*scene.font, order, slugBandOptions(settings_));
+    if (!built.ok()) return makeError(built.error());
+    data_ = std::move(built.value());
+    auto up = textures_.upload(data_);
+    if (!up.ok()) return up;
+    std::map<uint32_t, const SlugGlyphInfo*> info;
+    for (const auto& g : data_.glyphs) info[g.glyph] = &g;
+
+    std::vector<SlugVertex> verts;
+    const double s = scene.sizePx;
+    int drawn = 0;
+    for (const auto& inst : scene.glyphs) {
+        const SlugGlyphInfo* g = info[inst.glyph];
+        if (!g || g->empty) continue;
+        const Box& b = g->emBox;
+        auto vertex = [&](double ex, double ey, int corner) {
+            SlugVertex v{};
+            v.x = static_cast<float>(inst.penPx.x + ex * s);
+            v.y = static_cast<float>(inst.penPx.y - ey * s);
+            v.u = static_cast<float>(ex);
+            v.v = static_cast<float>(ey);
+            v.glyph[0] = static_cast<float>(g->bandStart);
+            v.glyph[1] = static_cast<float>(g->hbands);
+            v.glyph[2] = static_cast<float>(g->vbands);
+            v.glyph[3] = static_cast<float>(corner);
+            v.band[0] = g->bandScaleX;
+            v.band[1] = g->bandScaleY;
+            v.band[2] = g->bandOffsetX;
+            v.band[3] = g->bandOffsetY;
+            return v;
+        };
+        SlugVertex bl = vertex(b.lo.x, b.lo.y, 0), br = vertex(b.hi.x, b.lo.y, 1);
+        SlugVertex tl = vertex(b.lo.x, b.hi.y, 2), tr = vertex(b.hi.x, b.hi.y, 3);
+        verts.insert(verts.end(), {tl, tr, br, tl, br, bl});
+        ++drawn;
+    }
+    if (!vao_) {
+        vao_ = makeVertexArray();
+        vbo_ = makeBuffer();
+        GLuint vao = vao_.get();
+        glVertexArrayVertexBuffer(vao, 0, vbo_.get(), 0, sizeof(SlugVertex));
+        const GLuint offsets[4] = {offsetof(SlugVertex, x), offsetof(SlugVertex, u), offsetof(SlugVertex, glyph),
+                                   offsetof(SlugVertex, band)};
+        const GLint sizes[4] = {2, 2, 4, 4};
+        for (GLuint i = 0; i < 4; ++i) {
+            glEnableVertexArrayAttrib(vao, i);
+            glVertexArrayAttribFormat(vao, i, sizes[i], GL_FLOAT, GL_FALSE, offsets[i]);
+            glVertexArrayAttribBinding(vao, i, 0);
+        }
+    }
+    glNamedBufferData(vbo_.get(), static_cast<GLsizeiptr>(verts.size() * sizeof(SlugVertex)),
+                      verts.empty() ? nullptr : verts.data(), GL_STATIC_DRAW);
+    vertexCount_ = static_cast<int>(verts.size());
+    sizePx_ = static_cast<float>(s);
+    stats_.glyphCount = drawn;
+    stats_.drawCalls = 1;
+    stats_.gpuBytes = textures_.gpuBytes() + verts.size() * sizeof(SlugVertex);
+    stats_.buildMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+    return {};
+}
+
+void SlugRenderer::draw(const DrawParams& p) {
+    if (vertexCount_ == 0) return;
+    bool debug = p.debug == DebugView::Cost || p.debug == DebugView::Bands;
+    GLuint prog = debug ? debugProgram_.get() : program_.get();
+    glUseProgram(prog);
+    glUniformMatrix4fv(glGetUniformLocation(prog, "uTransform"), 1, GL_FALSE, &p.transform[0][0]);
+    glUniform2f(glGetUniformLocation(prog, "uViewport"), p.viewportPx.x, p.viewportPx.y);
+    glUniform1f(glGetUniformLocation(prog, "uSizePx"), sizePx_);
+    glUniform4fv(glGetUniformLocation(prog, "uColor"), 1, &p.color[0]);
+    if (debug) glUniform1i(glGetUniformLocation(prog, "uDebug"), p.debug == DebugView::Cost ? 1 : 2);
+    textures_.bind(prog);
+    glBindVertexArray(vao_.get());
+    glDrawArrays(GL_TRIANGLES, 0, vertexCount_);
+}
+
+}  // namespace gs

@@ -1,0 +1,56 @@
+// The `slug` method (thesis 4, Lengyel 2017): curve and band textures from core/slug_bands,
+// one dilated quad per glyph, coverage from the curves in the pixel shader (shaders/slug*).
+// SlugTextures is the GPU half of the data on its own, for other methods that draw with
+// slug_common.glsl (the hybrids). Neither builds SDFs nor decides which pixels use Slug.
+#pragma once
+#include "gl_objects.h"
+#include "method_renderer.h"
+#include "slug_bands.h"
+
+namespace gs {
+
+/// The curve (RGBA16F / RGBA32F) and band (RG16UI) textures of a SlugData.
+class SlugTextures {
+public:
+    /// Uploads `data`; the error names the GPU limit it passes.
+    Result<void> upload(const SlugData& data);
+    /// Binds the textures to units `curveUnit`, `bandUnit` and sets uSlugCurves / uSlugBands of `program`.
+    void bind(GLuint program, int curveUnit = 0, int bandUnit = 1) const;
+    std::size_t gpuBytes() const { return bytes_; }
+
+private:
+    Texture curves_, bands_;
+    std::size_t bytes_ = 0;
+};
+
+/// Band options for the settings: counts, precision, and ss's band growth (half a pixel at ss_min_px).
+SlugBandOptions slugBandOptions(const SlugSettings& s);
+/// The shader defines of the settings' AA mode and fill rule (SLUG_AA_SS, SLUG_AA_WA, SLUG_EVEN_ODD).
+std::vector<std::string> slugDefines(SlugAa aa, bool evenOdd);
+
+class SlugRenderer : public MethodRenderer {
+public:
+    static Result<std::unique_ptr<MethodRenderer>> create(const Settings& settings);
+    std::string id() const override { return "slug"; }
+    Result<void> setScene(const Scene& scene) override;
+    void draw(const DrawParams& params) override;
+    MethodStats stats() const override { return stats_; }
+    bool supports(DebugView view) const override {
+        return view == DebugView::None || view == DebugView::Cost || view == DebugView::Bands;
+    }
+    /// The data of the last scene (glyph order: ascending glyph index), for overlays and reports.
+    const SlugData& data() const { return data_; }
+
+private:
+    SlugSettings settings_;
+    Program program_, debugProgram_;
+    SlugTextures textures_;
+    SlugData data_;
+    Buffer vbo_;
+    VertexArray vao_;
+    int vertexCount_ = 0;
+    float sizePx_ = 1;
+    MethodStats stats_;
+};
+
+}  // namespace gs

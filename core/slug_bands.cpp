@@ -1,0 +1,342 @@
+#include "slug_bands.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <limits>
+
+#include "parallel.h"
+
+namespace gs {
+
+// [SECTION] half floats
+
+uint16_t halfFromFloat(float f) {
+    uint32_t x;
+    std::memcpy(&x, &f, 4);
+    uint32_t sign = (x >> 16) & 0x8000u;
+    uint32_t mag = x & 0x7FFFFFFFu;
+    if (mag >= 0x7F800000u) return static_cast<uint16_t>(sign | 0x7C00u | (mag > 0x7F800000u ? 0x200u : 0u));
+    if (mag >= 0x477FF000u) return static_cast<uint16_t>(sign | 0x7C00u);  // rounds past 65504: infinity
+    if (mag < 0x38800000u) {
+        // Subnormal half (or zero): value = m · 2^-24; round the float's significand to that grid.
+        if (mag < 0x33000000u) return static_cast<uint16_t>(sign);  // below half the smallest subnormal
+        int e = static_cast<int>(mag >> 23);
+        uint32_t m = (mag & 0x7FFFFFu) | 0x800000u;
+        int shift = 126 - e;  // 14 + (127 - 1 - e): bits dropped to reach 2^-24 units
+        uint32_t kept = m >> shift, rest = m & ((1u << shift) - 1), halfway = 1u << (shift - 1);
+        if (rest > halfway || (rest == halfway && (kept & 1u))) ++kept;
+        return static_cast<uint16_t>(sign | kept);
+    }
+    // Normal: rebias the exponent, round 13 dropped bits to nearest even (a carry may bump the exponent).
+    uint32_t h = ((mag - 0x38000000u) >> 13);
+    uint32_t rest = mag & 0x1FFFu;
+    if (rest > 0x1000u || (rest == 0x1000u && (h & 1u))) ++h;
+    return static_cast<uint16_t>(sign | h);
+}
+
+float floatFromHalf(uint16_t h) {
+    uint32_t sign = static_cast<uint32_t>(h & 0x8000u) << 16;
+    uint32_t e = (h >> 10) & 0x1Fu, m = h & 0x3FFu;
+    uint32_t x;
+    if (e == 0) {
+        float v = std::ldexp(static_cast<float>(m), -24);
+        std::memcpy(&x, &v, 4);
+        x |= sign;
+    } else if (e == 31) {
+        x = sign | 0x7F800000u | (m << 13);
+    } else {
+        x = sign | ((e + 112u) << 23) | (m << 13);
+    }
+    float f;
+    std::memcpy(&f, &x, 4);
+    return f;
+}
+
+float quantiseSlug(double v, int precision) {
+    float f = static_cast<float>(v);
+    return precision == 32 ? f : floatFromHalf(halfFromFloat(f));
+}
+
+// [SECTION] quantised outline
+
+std::vector<std::vector<QuadCurve>> quantiseOutline(const Outline& outline, int precision) {
+    std::vector<std::vector<QuadCurve>> out;
+    auto q = [precision](Vec2 p) { return Vec2(quantiseSlug(p.x, precision), quantiseSlug(p.y, precision)); };
+    for (const auto& contour : outline.contours) {
+        const auto& cs = contour.curves;
+        std::vector<QuadCurve> qc;
+        for (std::size_t i = 0; i < cs.size(); ++i) {
+            // The end point is the next curve's quantised start, so contours close exactly.
+            QuadCurve c{q(cs[i].p0), q(cs[i].p1), q(cs[(i + 1) % cs.size()].p0)};
+            if (c.p0 == c.p1 && c.p1 == c.p2) continue;  // a point: no crossing, no area
+            qc.push_back(c);
+        }
+        if (!qc.empty()) out.push_back(std::move(qc));
+    }
+    return out;
+}
+
+// [SECTION] bands
+
+namespace {
+
+struct Extent {
+    double lo, hi;
+};
+
+// Curve lists of `n` bands along one axis. `lo(i)`/`hi(i)` are the curve's control-point range
+// on the band axis, `key(i)` the sort key (max on the ray axis), `skip(i)` a straight line
+// parallel to the rays (never crossed).
+std::vector<std::vector<int>> bandLists(const std::vector<Extent>& ext, const std::vector<double>& key,
+                                        const std::vector<bool>& skip, int n, float scale, float offset,
+                                        double growEm) {
+    std::vector<std::vector<int>> lists(static_cast<std::size_t>(n));
+    for (int b = 0; b < n; ++b) {
+        // Samples with floor(em · scale + offset) = b, before clamping; the end bands reach to infinity.
+        double lo = b == 0 ? -std::numeric_limits<double>::infinity() : (b - double(offset)) / double(scale);
+        double hi = b == n - 1 ? std::numeric_limits<double>::infinity() : (b + 1 - double(offset)) / double(scale);
+        lo -= growEm;
+        hi += growEm;
+        auto& list = lists[static_cast<std::size_t>(b)];
+        for (std::size_t i = 0; i < ext.size(); ++i)
+            if (!skip[i] && ext[i].hi >= lo && ext[i].lo <= hi) list.push_back(static_cast<int>(i));
+        std::stable_sort(list.begin(), list.end(), [&key](int a, int c) { return key[a] > key[c]; });
+    }
+    return lists;
+}
+
+void bandTransform(double lo, double hi, int n, float& scale, float& offset) {
+    double size = std::max(hi - lo, 1e-6);
+    scale = static_cast<float>(n / size);
+    offset = static_cast<float>(-lo * double(scale));
+}
+
+struct Axis {
+    std::vector<Extent> ext;
+    std::vector<double> key;
+    std::vector<bool> skip;
+};
+
+// Axis data for horizontal bands (band axis y, ray axis x) or vertical bands (swap).
+Axis axisOf(const std::vector<QuadCurve>& curves, bool horizontal) {
+    Axis a;
+    for (const auto& c : curves) {
+        auto along = [horizontal](Vec2 p) { return horizontal ? p.y : p.x; };
+        auto ray = [horizontal](Vec2 p) { return horizontal ? p.x : p.y; };
+        double y0 = along(c.p0), y1 = along(c.p1), y2 = along(c.p2);
+        a.ext.push_back({std::min({y0, y1, y2}), std::max({y0, y1, y2})});
+        a.key.push_back(std::max({ray(c.p0), ray(c.p1), ray(c.p2)}));
+        a.skip.push_back(y0 == y1 && y1 == y2);
+    }
+    return a;
+}
+
+double growOf(double expandEm) { return kSlugBandOverlapEm + expandEm; }
+
+// Auto count: the fewest bands reaching the smallest largest-list within the entry budget.
+int autoBandCount(const Axis& a, double lo, double hi, double expandEm, double budget) {
+    int relevant = 0;
+    for (bool s : a.skip) relevant += !s;
+    int best = 1;
+    std::size_t bestMax = std::numeric_limits<std::size_t>::max();
+    for (int n = 1; n <= kSlugMaxBands; ++n) {
+        float scale, offset;
+        bandTransform(lo, hi, n, scale, offset);
+        auto lists = bandLists(a.ext, a.key, a.skip, n, scale, offset, growOf(expandEm));
+        std::size_t total = 0, largest = 0;
+        for (const auto& l : lists) {
+            total += l.size();
+            largest = std::max(largest, l.size());
+        }
+        if (n > 1 && static_cast<double>(total) > budget * relevant + n) continue;
+        if (largest < bestMax) {
+            bestMax = largest;
+            best = n;
+        }
+    }
+    return best;
+}
+
+}  // namespace
+
+SlugGlyphBands buildGlyphBands(const std::vector<QuadCurve>& curves, const Box& emBox, int hbands, int vbands,
+                               double expandEm, float& scaleX, float& scaleY, float& offsetX, float& offsetY) {
+    SlugGlyphBands b;
+    bandTransform(emBox.lo.y, emBox.hi.y, hbands, scaleY, offsetY);
+    bandTransform(emBox.lo.x, emBox.hi.x, vbands, scaleX, offsetX);
+    Axis h = axisOf(curves, true), v = axisOf(curves, false);
+    b.h = bandLists(h.ext, h.key, h.skip, hbands, scaleY, offsetY, growOf(expandEm));
+    b.v = bandLists(v.ext, v.key, v.skip, vbands, scaleX, offsetX, growOf(expandEm));
+    return b;
+}
+
+// [SECTION] textures
+
+namespace {
+
+// One glyph's share of the textures before placement.
+struct GlyphBuild {
+    std::vector<std::vector<QuadCurve>> contours;
+    SlugGlyphInfo info;
+    SlugGlyphBands bands;
+};
+
+GlyphBuild buildGlyph(const Outline& outline, uint32_t id, const SlugBandOptions& o) {
+    GlyphBuild g;
+    g.info.glyph = id;
+    g.contours = quantiseOutline(outline, o.precision);
+    std::vector<QuadCurve> flat;
+    for (const auto& c : g.contours) flat.insert(flat.end(), c.begin(), c.end());
+    g.info.curves = static_cast<int>(flat.size());
+    if (flat.empty()) return g;
+    Box box;
+    for (const auto& c : flat) box.add(curveBounds(c));
+    g.info.emBox = box;
+    g.info.empty = false;
+    int hb = o.hbands, vb = o.vbands;
+    if (hb == 0) hb = autoBandCount(axisOf(flat, true), box.lo.y, box.hi.y, o.expandEm, o.autoBudget);
+    if (vb == 0) vb = autoBandCount(axisOf(flat, false), box.lo.x, box.hi.x, o.expandEm, o.autoBudget);
+    g.info.hbands = hb;
+    g.info.vbands = vb;
+    g.bands = buildGlyphBands(flat, box, hb, vb, o.expandEm, g.info.bandScaleX, g.info.bandScaleY,
+                              g.info.bandOffsetX, g.info.bandOffsetY);
+    auto stats = [](const std::vector<std::vector<int>>& lists, int& mx, double& mean) {
+        std::size_t total = 0;
+        for (const auto& l : lists) {
+            total += l.size();
+            mx = std::max(mx, static_cast<int>(l.size()));
+        }
+        mean = lists.empty() ? 0 : static_cast<double>(total) / static_cast<double>(lists.size());
+    };
+    stats(g.bands.h, g.info.hMaxCurves, g.info.hMeanCurves);
+    stats(g.bands.v, g.info.vMaxCurves, g.info.vMeanCurves);
+    return g;
+}
+
+class CurveWriter {
+public:
+    explicit CurveWriter(int precision) : precision_(precision) {}
+    // Writes a contour; `where` receives each curve's first texel index.
+    void contour(const std::vector<QuadCurve>& curves, std::vector<uint32_t>& where) {
+        // pos_ is where the next curve starts; within a contour it already holds that curve's
+        // start point (the previous end point), which the write below repeats bit for bit.
+        for (const auto& c : curves) {
+            if (pos_ % kSlugTextureWidth == kSlugTextureWidth - 1) {
+                // One texel left in the row: it keeps the end point alone; the contour resumes below.
+                pos_ += 1;
+            }
+            set(pos_, c.p0, c.p1);
+            where.push_back(static_cast<uint32_t>(pos_));
+            set(pos_ + 1, c.p2, Vec2(0.0));
+            pos_ += 1;
+        }
+        pos_ += 1;
+    }
+    int rows() const { return static_cast<int>(pos_ / kSlugTextureWidth) + 1; }
+    void finish(SlugData& d) {
+        d.curveRows = rows();
+        std::size_t n = static_cast<std::size_t>(d.curveRows) * kSlugTextureWidth * 4;
+        values_.resize(n, 0.0f);
+        if (precision_ == 32) {
+            d.curveFloat = std::move(values_);
+        } else {
+            d.curveHalf.resize(n);
+            for (std::size_t i = 0; i < n; ++i) d.curveHalf[i] = halfFromFloat(values_[i]);
+        }
+    }
+
+private:
+    void set(std::size_t texel, Vec2 a, Vec2 b) {
+        if (values_.size() < (texel + 1) * 4) values_.resize((texel + 1) * 4 + 4 * kSlugTextureWidth, 0.0f);
+        float* t = &values_[texel * 4];
+        t[0] = static_cast<float>(a.x);
+        t[1] = static_cast<float>(a.y);
+        t[2] = static_cast<float>(b.x);
+        t[3] = static_cast<float>(b.y);
+    }
+    int precision_;
+    std::size_t pos_ = 0;
+    std::vector<float> values_;
+};
+
+}  // namespace
+
+std::size_t SlugData::gpuBytes() const {
+    return curveHalf.size() * 2 + curveFloat.size() * 4 + bandTexels.size() * 2;
+}
+
+Result<SlugData> buildSlugData(const std::vector<const Outline*>& outlines, const std::vector<uint32_t>& ids,
+                               const SlugBandOptions& options, const std::string& where) {
+    SlugBandOptions o = options;
+    if (o.precision != 32) o.precision = 16;
+    o.hbands = std::clamp(o.hbands, 0, kSlugMaxBands);
+    o.vbands = std::clamp(o.vbands, 0, kSlugMaxBands);
+    std::vector<GlyphBuild> built(outlines.size());
+    parallelFor(outlines.size(), [&](std::size_t i) { built[i] = buildGlyph(*outlines[i], ids[i], o); });
+
+    SlugData d;
+    d.precision = o.precision;
+    CurveWriter curves(o.precision);
+    std::vector<uint16_t>& bands = d.bandTexels;
+    for (auto& g : built) {
+        SlugGlyphInfo& info = g.info;
+        if (info.empty) {
+            d.glyphs.push_back(info);
+            continue;
+        }
+        std::vector<uint32_t> loc;
+        for (const auto& c : g.contours) curves.contour(c, loc);
+        // Headers, then lists; a list equal to the previous band's is shared, not repeated.
+        std::size_t start = bands.size() / 2;
+        int headers = info.hbands + info.vbands;
+        std::vector<uint16_t> local(static_cast<std::size_t>(headers) * 2, 0);
+        auto emit = [&](const std::vector<std::vector<int>>& lists, int headerBase) -> bool {
+            const std::vector<int>* prev = nullptr;
+            uint32_t prevOffset = 0;
+            for (std::size_t b = 0; b < lists.size(); ++b) {
+                const auto& list = lists[b];
+                uint32_t offset = static_cast<uint32_t>(local.size() / 2);
+                if (prev && *prev == list) {
+                    offset = prevOffset;
+                } else {
+                    for (int c : list) {
+                        uint32_t t = loc[static_cast<std::size_t>(c)];
+                        local.push_back(static_cast<uint16_t>(t % kSlugTextureWidth));
+                        local.push_back(static_cast<uint16_t>(t / kSlugTextureWidth));
+                    }
+                }
+                if (offset > 0xFFFFu || list.size() > 0xFFFFu) return false;
+                local[(headerBase + b) * 2] = static_cast<uint16_t>(list.size());
+                local[(headerBase + b) * 2 + 1] = static_cast<uint16_t>(offset);
+                prev = &list;
+                prevOffset = offset;
+            }
+            return true;
+        };
+        if (!emit(g.bands.h, 0) || !emit(g.bands.v, info.hbands))
+            return makeError(where + ", glyph " + std::to_string(info.glyph) +
+                             ": its Slug band data passes 65,536 texels; use fewer bands.");
+        info.bandStart = static_cast<uint32_t>(start);
+        info.bandTexels = static_cast<int>(local.size() / 2);
+        bands.insert(bands.end(), local.begin(), local.end());
+        d.glyphs.push_back(info);
+    }
+    curves.finish(d);
+    std::size_t texels = bands.size() / 2;
+    d.bandRows = static_cast<int>(texels / kSlugTextureWidth) + 1;
+    bands.resize(static_cast<std::size_t>(d.bandRows) * kSlugTextureWidth * 2, 0);
+    return d;
+}
+
+Result<SlugData> buildSlugData(const Font& font, const std::vector<uint32_t>& glyphs, const SlugBandOptions& options) {
+    std::vector<const Outline*> outlines;
+    for (uint32_t g : glyphs) {
+        auto glyph = font.glyph(g);
+        if (!glyph.ok()) return makeError(glyph.error());
+        outlines.push_back(&glyph.value()->outline);
+    }
+    return buildSlugData(outlines, glyphs, options, font.fileName());
+}
+
+}  // namespace gs

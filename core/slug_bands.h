@@ -1,0 +1,95 @@
+// Slug's GPU data (thesis 4.2, Lengyel 2017) for a set of glyphs, as plain arrays: the curve
+// texture (control points, RGBA16F or RGBA32F, 4096 texels wide) and the band texture (RG16UI:
+// per-glyph band headers, then curve lists), plus per-glyph vertex attributes. No GL here.
+//
+// Data rules (what the shader in shaders/slug_common.glsl relies on):
+// - Curve texel k holds (p0.x, p0.y, p1.x, p1.y), texel k+1 holds (p2.x, p2.y, ...). Where a
+//   curve ends at the next curve's start, texel k+1 is that next curve's first texel (shared).
+//   A curve never straddles two rows: a row with one texel left gets the end point and the
+//   contour resumes at the start of the next row. Unused texels are 0.
+// - Every coordinate is quantised once (half floats for precision 16); bands, bounds and sort
+//   keys are computed on the quantised values, exactly those the shader reads.
+// - Band texture, from a glyph's `bandStart`: hbands headers (count, offset) for horizontal
+//   bands (bottom to top), then vbands headers for vertical bands (left to right), then lists
+//   of (texel x, texel y) of curves. Offsets count from `bandStart`; texel i of the texture is
+//   (i mod 4096, i div 4096), so a glyph's data may continue on the next row.
+// - Horizontal lists hold curves whose y-range meets the band (grown by kSlugBandOverlapEm and
+//   `expandEm`), sorted by descending max x (the early exit); straight horizontal curves are
+//   never listed there. Vertical lists likewise in x, sorted by descending max y.
+#pragma once
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "font_loader.h"
+#include "result.h"
+
+namespace gs {
+
+constexpr int kSlugTextureWidth = 4096;
+constexpr int kSlugMaxBands = 32;
+/// Bands grow by this much on both sides, so a curve on a boundary (and a sample whose
+/// band index rounds either way in fp32) finds the curve in both bands.
+constexpr double kSlugBandOverlapEm = 1.0 / 16384.0;
+
+struct SlugBandOptions {
+    int hbands = 16;         // horizontal bands per glyph, 1–32; 0 = auto
+    int vbands = 16;         // vertical bands per glyph, 1–32; 0 = auto
+    double expandEm = 0;     // extra growth of every band, em (ss: half a pixel at ss_min_px)
+    int precision = 16;      // curve texture float bits: 16 (RGBA16F) or 32 (RGBA32F)
+    double autoBudget = 4;   // auto: list entries per direction ≤ autoBudget × curves + bands
+};
+
+/// One glyph's place in the textures: what a vertex needs to find its bands.
+struct SlugGlyphInfo {
+    uint32_t glyph = 0;
+    bool empty = true;         // no curves: draw nothing
+    uint32_t bandStart = 0;    // band texel index (linear) of the first header
+    int hbands = 0, vbands = 0;
+    Box emBox;                 // exact bounds of the quantised curves, em: the quad, the band space
+    // Band index = floor(em · scale + offset), clamped; fp32 values exactly as the shader uses them.
+    float bandScaleX = 0, bandScaleY = 0, bandOffsetX = 0, bandOffsetY = 0;
+    // Statistics of this glyph.
+    int curves = 0;            // curves stored (degenerate ones dropped)
+    int hMaxCurves = 0, vMaxCurves = 0;
+    double hMeanCurves = 0, vMeanCurves = 0;
+    int bandTexels = 0;        // headers + list entries
+};
+
+struct SlugData {
+    int precision = 16;
+    int curveRows = 0;
+    std::vector<uint16_t> curveHalf;   // precision 16: RGBA16F bits, 4096 × curveRows × 4
+    std::vector<float> curveFloat;     // precision 32: RGBA32F, 4096 × curveRows × 4
+    int bandRows = 0;
+    std::vector<uint16_t> bandTexels;  // RG16UI, 4096 × bandRows × 2
+    std::vector<SlugGlyphInfo> glyphs; // in the order asked
+    std::size_t gpuBytes() const;
+};
+
+/// IEEE half-float conversions (round to nearest even; subnormals kept).
+uint16_t halfFromFloat(float f);
+float floatFromHalf(uint16_t h);
+/// The value the curve texture stores for `v` at `precision` bits.
+float quantiseSlug(double v, int precision);
+
+/// The curve lists of one glyph's bands, from quantised curves (for tests and the builder).
+struct SlugGlyphBands {
+    std::vector<std::vector<int>> h, v;  // curve indices per band, sorted as the shader needs
+};
+/// Bands of quantised curves over box `emBox` with the given counts (1–32 each).
+SlugGlyphBands buildGlyphBands(const std::vector<QuadCurve>& curves, const Box& emBox, int hbands, int vbands,
+                               double expandEm, float& scaleX, float& scaleY, float& offsetX, float& offsetY);
+
+/// The curves of `outline` as the texture stores them: quantised, contours closed exactly,
+/// degenerate (single-point) curves dropped.
+std::vector<std::vector<QuadCurve>> quantiseOutline(const Outline& outline, int precision);
+
+/// Builds the textures for `outlines` (one per glyph, `ids[i]` naming it); the error names
+/// `where` and the glyph when a glyph's band data passes the 16-bit offsets.
+Result<SlugData> buildSlugData(const std::vector<const Outline*>& outlines, const std::vector<uint32_t>& ids,
+                               const SlugBandOptions& options, const std::string& where);
+/// The same for glyphs of a font (outlines loaded through the font's cache).
+Result<SlugData> buildSlugData(const Font& font, const std::vector<uint32_t>& glyphs, const SlugBandOptions& options);
+
+}  // namespace gs

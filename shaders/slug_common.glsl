@@ -1,0 +1,163 @@
+// Slug coverage (thesis 4, Lengyel 2017): the fractional winding number along a ray from the
+// sample towards +x through the glyph's horizontal band, and towards +y through its vertical
+// band, each crossing counted by how far into the pixel it lies. Data layout: core/slug_bands.h.
+// It does not write the output; the caller decides (slug.frag, the hybrids).
+//
+// Options (defines): SLUG_AA_SS (three rays a direction, ±1/4 px), SLUG_AA_WA (weights from the
+// slope at the nearest crossing), neither: the average of the two rays; SLUG_EVEN_ODD;
+// SLUG_DEBUG (slugCost counts curves evaluated).
+uniform sampler2D uSlugCurves;   // RGBA16F or RGBA32F control points
+uniform usampler2D uSlugBands;   // RG16UI headers (count, offset) and lists (texel x, y)
+
+struct SlugGlyph {
+    int bandStart;       // band texel (linear) of the first header
+    ivec2 bandCount;     // (horizontal bands, vertical bands)
+    vec4 bandTransform;  // band index = floor(em · xy + zw): x → vertical band, y → horizontal band
+};
+
+int slugCost = 0;             // curves evaluated by the last slugCoverage (SLUG_DEBUG)
+ivec2 slugBand = ivec2(0);    // (vertical band, horizontal band) of the last sample
+
+// Texel i of a 4096-wide texture, row-major.
+ivec2 slugTexel(int i) { return ivec2(i & 4095, i >> 12); }
+
+// Which roots cross the ray (thesis Table 4.1 with the errata): the y-signs of the three control
+// points index the table 0x2E74 with a 2-bit stride; bit 0 → t1 counts, bit 1 → t2 counts.
+// Lengyel's classes make this exact in the signs alone, so curves sharing an end point agree.
+uint slugRootCode(float y0, float y1, float y2) {
+    uint shift = (y0 > 0.0 ? 2u : 0u) + (y1 > 0.0 ? 4u : 0u) + (y2 > 0.0 ? 8u : 0u);
+    return (0x2E74u >> shift) & 3u;
+}
+
+// Rays of one direction: `w` sums crossings (up to 3 rays), `nearest` / `slope` the crossing
+// closest to the sample in pixels and the curve's derivative there (x, y in pixels, for WA).
+struct SlugRays {
+    vec3 w;
+    float nearest;
+    vec2 slope;
+};
+
+// Roots of C_y(t) = a t² − 2b t + c (eq. 4.1 corrected): t1 = (b − √(b² − ac))/a where C_y falls
+// through zero, t2 = (b + √(b² − ac))/a where it rises. A line (|a| tiny against |b|) has
+// t = c/(2b). The discriminant is clamped at zero: classes C and F without real roots then get
+// t1 = t2 = b/a, and their two contributions cancel exactly. Otherwise each root is taken in the
+// form that does not cancel (t1 = c/(b + √·) for b ≥ 0) — that form equals (b − √·)/a only
+// where the discriminant is not clamped, hence the separate case.
+vec2 slugRoots(float a, float b, float c) {
+    if (abs(a) <= 1e-6 * abs(b)) return vec2(c / (2.0 * b));
+    float disc = b * b - a * c;
+    if (disc <= 0.0) return vec2(b / a);
+    float d = sqrt(disc);
+    if (b >= 0.0) {
+        float q = b + d;
+        return vec2(c / q, q / a);
+    }
+    float q = b - d;
+    return vec2(q / a, c / q);
+}
+
+// One curve, already translated so the sample is at the origin and swizzled so the ray runs
+// along +x; `offsets` are the rays' heights (em). A crossing at x adds clamp(x·ppe + 1/2, 0, 1):
+// 1 past half a pixel ahead, 0 half a pixel behind. Rising crossings count +1, falling −1
+// (outer contours counter-clockwise, y up; a swizzled frame only flips the sign, which the fill
+// rules ignore).
+void slugCurve(vec2 p0, vec2 p1, vec2 p2, float ppe, vec3 offsets, int rays, bool swapped, vec2 slopeScale,
+               inout SlugRays r) {
+    float ay = p0.y - 2.0 * p1.y + p2.y, by = p0.y - p1.y;
+    float ax = p0.x - 2.0 * p1.x + p2.x, bx = p0.x - p1.x;
+    for (int k = 0; k < rays; ++k) {
+        float o = offsets[k];
+        uint code = slugRootCode(p0.y - o, p1.y - o, p2.y - o);
+        if (code == 0u) continue;
+        vec2 t = slugRoots(ay, by, p0.y - o);
+        vec2 x = ((ax * t - 2.0 * bx) * t + p0.x) * ppe;  // crossings, px along the ray
+        float cover = 0.0;
+        if ((code & 1u) != 0u) cover -= clamp(x.x + 0.5, 0.0, 1.0);
+        if (code > 1u) cover += clamp(x.y + 0.5, 0.0, 1.0);
+        r.w[k] += cover;
+#ifdef SLUG_AA_WA
+        // C'(t)/2 = (a t − b) per axis; kept for the crossing nearest to the sample.
+        for (int j = 0; j < 2; ++j) {
+            bool counts = j == 0 ? (code & 1u) != 0u : code > 1u;
+            float dist = abs(x[j]);
+            if (counts && dist < r.nearest) {
+                r.nearest = dist;
+                vec2 s = vec2(ax * t[j] - bx, ay * t[j] - by);
+                r.slope = (swapped ? s.yx : s) * slopeScale;
+            }
+        }
+#endif
+    }
+}
+
+// Walks one band's list. `vertical`: the band is a column and the ray runs along +y.
+void slugBandRays(int header, int bandStart, vec2 em, vec2 ppe, vec3 offsets, int rays, bool vertical,
+                  inout SlugRays r) {
+    uvec2 h = texelFetch(uSlugBands, slugTexel(header), 0).xy;
+    int list = bandStart + int(h.y);
+    vec2 e = vertical ? em.yx : em;
+    float ppeRay = vertical ? ppe.y : ppe.x;
+    for (int i = 0; i < int(h.x); ++i) {
+        ivec2 loc = ivec2(texelFetch(uSlugBands, slugTexel(list + i), 0).xy);
+        vec4 a = texelFetch(uSlugCurves, loc, 0);
+        vec2 c = texelFetch(uSlugCurves, ivec2(loc.x + 1, loc.y), 0).xy;
+        vec2 p0 = (vertical ? a.yx : a.xy) - e;
+        vec2 p1 = (vertical ? a.wz : a.zw) - e;
+        vec2 p2 = (vertical ? c.yx : c.xy) - e;
+        // Early exit: lists are sorted by descending max along the ray, so once a curve lies
+        // wholly more than half a pixel behind the sample, so do all that follow.
+        if (max(max(p0.x, p1.x), p2.x) * ppeRay < -0.5) break;
+#ifdef SLUG_DEBUG
+        ++slugCost;
+#endif
+        slugCurve(p0, p1, p2, ppeRay, offsets, rays, vertical, ppe, r);
+    }
+}
+
+// Coverage of a winding number: nonzero (|w| clamped) or even-odd (distance to the nearest even).
+float slugFill(float w) {
+#ifdef SLUG_EVEN_ODD
+    float a = abs(w);
+    return min(abs(a - 2.0 * floor(0.5 * a + 0.5)), 1.0);
+#else
+    return min(abs(w), 1.0);
+#endif
+}
+
+/// Coverage in [0, 1] of the pixel at em point `em`; `emPerPixel` = fwidth(em), taken by the
+/// caller in uniform control flow.
+float slugCoverage(vec2 em, vec2 emPerPixel, SlugGlyph g) {
+    vec2 ppe = 1.0 / max(emPerPixel, vec2(1e-12));
+    vec2 band = clamp(floor(em * g.bandTransform.xy + g.bandTransform.zw), vec2(0.0), vec2(g.bandCount.yx - 1));
+    slugBand = ivec2(band);
+    slugCost = 0;
+    int hHeader = g.bandStart + slugBand.y;
+    int vHeader = g.bandStart + g.bandCount.x + slugBand.x;
+#ifdef SLUG_AA_SS
+    // Three rays a direction, the outer ones a quarter pixel to either side (bands were grown
+    // by half a pixel at slug.ss_min_px so their lists hold for these rays too).
+    const int rays = 3;
+    vec3 offX = vec3(0.0, -0.25, 0.25) * emPerPixel.y;
+    vec3 offY = vec3(0.0, -0.25, 0.25) * emPerPixel.x;
+#else
+    const int rays = 1;
+    vec3 offX = vec3(0.0), offY = vec3(0.0);
+#endif
+    SlugRays rx = SlugRays(vec3(0.0), 1e30, vec2(0.0));
+    SlugRays ry = SlugRays(vec3(0.0), 1e30, vec2(0.0));
+    slugBandRays(hHeader, g.bandStart, em, ppe, offX, rays, false, rx);
+    slugBandRays(vHeader, g.bandStart, em, ppe, offY, rays, true, ry);
+#if defined(SLUG_AA_SS)
+    return (slugFill(rx.w.x) + slugFill(rx.w.y) + slugFill(rx.w.z) + slugFill(ry.w.x) + slugFill(ry.w.y) +
+            slugFill(ry.w.z)) / 6.0;
+#elif defined(SLUG_AA_WA)
+    // Eq. 4.4 corrected: the horizontal ray is exact for a vertical edge, so it gets the weight
+    // |C'y| / (|C'x| + |C'y|); a zero derivative (no crossing) falls back to the average.
+    vec2 s = abs(rx.nearest <= ry.nearest ? rx.slope : ry.slope);
+    float sum = s.x + s.y;
+    float wx = sum > 0.0 ? s.y / sum : 0.5;
+    return wx * slugFill(rx.w.x) + (1.0 - wx) * slugFill(ry.w.x);
+#else
+    return 0.5 * (slugFill(rx.w.x) + slugFill(ry.w.x));  // eq. 4.2
+#endif
+}
