@@ -3,8 +3,6 @@
 
 #include "atlas_renderer.h"
 #include "field_renderer.h"
-#include "hybrid_renderer.h"
-#include "msdf_generator.h"
 #include "sdf_generator.h"
 #include "slug_renderer.h"
 
@@ -14,19 +12,10 @@ Result<std::unique_ptr<MethodRenderer>> createRenderer(const std::string& id, co
     std::vector<std::string> step;
     if (s.sdf.smoothStep) step.push_back("SMOOTH_STEP");
     if (id == "atlas") return AtlasRenderer::create(s);
-    if (id == "hybrid-stencil") return HybridRenderer::create(HybridMode::Stencil, s);
-    if (id == "hybrid-tiles") return HybridRenderer::create(HybridMode::Tiles, s);
-    if (id == "hybrid-combined") return HybridRenderer::create(HybridMode::Combined, s);
-    if (id == "hybrid-error") return HybridRenderer::create(HybridMode::Error, s);
     if (id == "slug") return SlugRenderer::create(s);
     if (id == "sdf") {
         SdfSettings sdf = s.sdf;
         return FieldRenderer::create({"sdf", "sdf.frag", step, [sdf](const Outline& o) { return generateSdf(o, sdf); }});
-    }
-    if (id == "msdf") {
-        MsdfSettings msdf = s.msdf;
-        if (msdf.mtsdf) step.push_back("MTSDF");
-        return FieldRenderer::create({"msdf", "msdf.frag", step, [msdf](const Outline& o) { return generateMsdf(o, msdf); }});
     }
     return makeError("Unknown method '" + id + "' (glyphscope methods lists them).");
 }
