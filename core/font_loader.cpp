@@ -32,58 +32,82 @@ std::string ftErrorText(FT_Error e) {
     return s ? std::string(s) : "FreeType error " + std::to_string(e);
 }
 
-// Collects FreeType's decomposition into contours of quadratics, in em units.
-struct Decomposer {
-    double scale;  // 1 / units per em
-    double tolerance;
+// Reads FreeType's outline points and tags into contours of quadratics, in em units, in
+// double precision. (FT_Outline_Decompose would compute TrueType's implied on-curve points as
+// integer midpoints in font units, off by half a unit: visible at large sizes.)
+Outline decomposeOutline(const FT_Outline& ft, double scale, double tolerance) {
     Outline outline;
-    Vec2 pen{0.0};
-    bool open = false;
-
-    Vec2 toEm(const FT_Vector* v) const { return Vec2(v->x * scale, v->y * scale); }
-
-    void close() {
-        if (!open) return;
-        auto& curves = outline.contours.back().curves;
-        if (!curves.empty()) {
-            Vec2 start = curves.front().p0;
-            if (glm::length(pen - start) > 1e-12) curves.push_back({pen, 0.5 * (pen + start), start});
-            else curves.back().p2 = start;
+    int start = 0;
+    for (int c = 0; c < ft.n_contours; ++c) {
+        int end = ft.contours[c];
+        int n = end - start + 1;
+        if (n <= 0) {
+            start = end + 1;
+            continue;
         }
-        if (curves.empty()) outline.contours.pop_back();
-        open = false;
+        auto pt = [&](int i) { return Vec2(ft.points[start + i].x * scale, ft.points[start + i].y * scale); };
+        auto tag = [&](int i) { return FT_CURVE_TAG(ft.tags[start + i]); };
+        // Start on an on-curve point; a contour of only conic points starts at an implied midpoint.
+        int first = -1;
+        for (int i = 0; i < n; ++i)
+            if (tag(i) == FT_CURVE_TAG_ON) {
+                first = i;
+                break;
+            }
+        Contour contour;
+        Vec2 startPt = first >= 0 ? pt(first) : 0.5 * (pt(0) + pt(n - 1));
+        Vec2 pen = startPt;
+        std::vector<Vec2> pending;  // control points since the last on-curve point
+        int pendingTag = FT_CURVE_TAG_ON;
+        auto emitLine = [&](Vec2 to) {
+            if (to != pen) contour.curves.push_back({pen, 0.5 * (pen + to), to});
+            pen = to;
+        };
+        auto flush = [&](Vec2 to) {
+            if (pending.empty()) {
+                emitLine(to);
+            } else if (pendingTag == FT_CURVE_TAG_CONIC) {
+                // Consecutive conic controls imply on-curve points at their midpoints.
+                for (std::size_t k = 0; k < pending.size(); ++k) {
+                    Vec2 next = k + 1 < pending.size() ? 0.5 * (pending[k] + pending[k + 1]) : to;
+                    contour.curves.push_back({pen, pending[k], next});
+                    pen = next;
+                }
+            } else {
+                Vec2 c1 = pending.size() > 0 ? pending[0] : pen;
+                Vec2 c2 = pending.size() > 1 ? pending[1] : c1;
+                CubicCurve cubic{pen, c1, c2, to};
+                if (cubic.p3 != cubic.p0 || cubic.p1 != cubic.p0 || cubic.p2 != cubic.p0)
+                    cubicToQuadratics(cubic, tolerance, contour.curves);
+                pen = to;
+            }
+            pending.clear();
+            pendingTag = FT_CURVE_TAG_ON;
+        };
+        // The points after the start, once around; an all-conic contour starts at the implied
+        // midpoint of its last and first points, so every point follows it.
+        int count = first >= 0 ? n - 1 : n;
+        for (int k = 0; k < count; ++k) {
+            int i = first >= 0 ? (first + 1 + k) % n : k;
+            int t = tag(i);
+            if (t == FT_CURVE_TAG_ON) {
+                flush(pt(i));
+                continue;
+            }
+            if (!pending.empty() && pendingTag != t) flush(t == FT_CURVE_TAG_CONIC ? pt(i) : pending.back());
+            pending.push_back(pt(i));
+            pendingTag = t;
+        }
+        flush(startPt);
+        // Remove a zero-length closing curve and make the contour exactly closed.
+        if (!contour.curves.empty()) {
+            contour.curves.back().p2 = contour.curves.front().p0;
+            outline.contours.push_back(std::move(contour));
+        }
+        start = end + 1;
     }
-    static int moveTo(const FT_Vector* to, void* user) {
-        auto* d = static_cast<Decomposer*>(user);
-        d->close();
-        d->outline.contours.emplace_back();
-        d->pen = d->toEm(to);
-        d->open = true;
-        return 0;
-    }
-    static int lineTo(const FT_Vector* to, void* user) {
-        auto* d = static_cast<Decomposer*>(user);
-        Vec2 p = d->toEm(to);
-        if (p != d->pen) d->outline.contours.back().curves.push_back({d->pen, 0.5 * (d->pen + p), p});
-        d->pen = p;
-        return 0;
-    }
-    static int conicTo(const FT_Vector* control, const FT_Vector* to, void* user) {
-        auto* d = static_cast<Decomposer*>(user);
-        Vec2 c = d->toEm(control), p = d->toEm(to);
-        if (p != d->pen || c != d->pen) d->outline.contours.back().curves.push_back({d->pen, c, p});
-        d->pen = p;
-        return 0;
-    }
-    static int cubicTo(const FT_Vector* c1, const FT_Vector* c2, const FT_Vector* to, void* user) {
-        auto* d = static_cast<Decomposer*>(user);
-        CubicCurve cubic{d->pen, d->toEm(c1), d->toEm(c2), d->toEm(to)};
-        if (cubic.p3 != cubic.p0 || cubic.p1 != cubic.p0 || cubic.p2 != cubic.p0)
-            cubicToQuadratics(cubic, d->tolerance, d->outline.contours.back().curves);
-        d->pen = cubic.p3;
-        return 0;
-    }
-};
+    return outline;
+}
 
 }  // namespace
 
@@ -168,16 +192,7 @@ Result<const Glyph*> Font::glyph(uint32_t index) const {
     else g->name = "gid " + std::to_string(index);
     g->advanceEm = f->glyph->advance.x / impl_->unitsPerEm;
     if (f->glyph->format == FT_GLYPH_FORMAT_OUTLINE) {
-        Decomposer d{1.0 / impl_->unitsPerEm, cubicToleranceEm_, {}, Vec2(0.0), false};
-        FT_Outline_Funcs funcs{};
-        funcs.move_to = &Decomposer::moveTo;
-        funcs.line_to = &Decomposer::lineTo;
-        funcs.conic_to = &Decomposer::conicTo;
-        funcs.cubic_to = &Decomposer::cubicTo;
-        if (FT_Error e = FT_Outline_Decompose(&f->glyph->outline, &funcs, &d))
-            return makeError(fileName_ + ", glyph '" + g->name + "': outline cannot be read (" + ftErrorText(e) + ").");
-        d.close();
-        g->outline = std::move(d.outline);
+        g->outline = decomposeOutline(f->glyph->outline, 1.0 / impl_->unitsPerEm, cubicToleranceEm_);
         auto valid = g->outline.validate(fileName_ + ", glyph '" + g->name + "'");
         if (!valid.ok()) return makeError(valid.error());
         // Normalise orientation so the filled side has winding +1 (counter-clockwise, y up).
@@ -203,21 +218,57 @@ Result<FreeTypeBitmap> Font::renderFreeType(uint32_t index, double sizePx, bool 
     FT_F26Dot6 size26 = static_cast<FT_F26Dot6>(std::lround(sizePx * 64.0));
     if (FT_Error e = FT_Set_Char_Size(f, size26, size26, 72, 72))
         return makeError(fileName_ + ": cannot set size " + std::to_string(sizePx) + " px (" + ftErrorText(e) + ").");
-    FT_Vector delta{static_cast<FT_Pos>(std::lround(phase.x * 64.0)), static_cast<FT_Pos>(std::lround(-phase.y * 64.0))};
-    FT_Set_Transform(f, nullptr, &delta);
-    FT_Int32 flags = FT_LOAD_RENDER | FT_LOAD_NO_BITMAP | (hinted ? FT_LOAD_TARGET_NORMAL : FT_LOAD_NO_HINTING);
-    FT_Error e = FT_Load_Glyph(f, index, flags);
-    FT_Set_Transform(f, nullptr, nullptr);
-    if (e) return makeError(fileName_ + ", glyph " + std::to_string(index) + ": FreeType cannot render it (" + ftErrorText(e) + ").");
-    const FT_Bitmap& bm = f->glyph->bitmap;
+    // Load the scaled outline and render it ourselves, so the pen phase is exact (26.6) and no
+    // bitmap-preset rounding moves the glyph.
+    FT_Int32 flags = FT_LOAD_NO_BITMAP | (hinted ? FT_LOAD_TARGET_NORMAL : FT_LOAD_NO_HINTING);
+    if (FT_Error e = FT_Load_Glyph(f, index, flags))
+        return makeError(fileName_ + ", glyph " + std::to_string(index) + ": FreeType cannot load it (" + ftErrorText(e) + ").");
     FreeTypeBitmap out;
-    out.width = static_cast<int>(bm.width);
-    out.height = static_cast<int>(bm.rows);
-    out.left = f->glyph->bitmap_left;
-    out.top = -f->glyph->bitmap_top;
-    out.pixels.resize(static_cast<std::size_t>(out.width) * out.height);
-    for (int y = 0; y < out.height; ++y)
-        std::memcpy(&out.pixels[static_cast<std::size_t>(y) * out.width], bm.buffer + static_cast<std::ptrdiff_t>(y) * bm.pitch, out.width);
+    if (f->glyph->format != FT_GLYPH_FORMAT_OUTLINE) return out;
+    FT_Outline* o = &f->glyph->outline;
+    FT_Outline_Translate(o, std::lround(phase.x * 64.0), std::lround(-phase.y * 64.0));
+    FT_BBox box;
+    FT_Outline_Get_CBox(o, &box);
+    FT_Pos x0 = box.xMin & ~63, y0 = box.yMin & ~63, x1 = (box.xMax + 63) & ~63, y1 = (box.yMax + 63) & ~63;
+    out.width = static_cast<int>((x1 - x0) / 64);
+    out.height = static_cast<int>((y1 - y0) / 64);
+    out.left = static_cast<int>(x0 / 64);
+    out.top = static_cast<int>(-y1 / 64);
+    if (out.width <= 0 || out.height <= 0) return FreeTypeBitmap{};
+    out.pixels.assign(static_cast<std::size_t>(out.width) * out.height, 0);
+    FT_Outline_Translate(o, -x0, -y0);
+    // Direct (span) rendering in 256-px tiles: a long, nearly horizontal edge of a huge glyph
+    // fills FreeType's cell pool in one row (error 98); clipped to a tile it does not.
+    struct Target {
+        FreeTypeBitmap* bm;
+    } target{&out};
+    auto spans = [](int y, int count, const FT_Span* span, void* user) {
+        FreeTypeBitmap* b = static_cast<Target*>(user)->bm;
+        int row = b->height - 1 - y;  // FreeType's y grows upwards
+        if (row < 0 || row >= b->height) return;
+        for (int k = 0; k < count; ++k)
+            for (int x = span[k].x; x < span[k].x + span[k].len && x < b->width; ++x)
+                if (x >= 0 && b->pixels[static_cast<std::size_t>(row) * b->width + x] == 0) b->pixels[static_cast<std::size_t>(row) * b->width + x] = span[k].coverage;
+    };
+    const int strip = 256;
+    auto render = [&](FT_Outline* src) -> FT_Error {
+        std::fill(out.pixels.begin(), out.pixels.end(), 0);
+        for (int y = 0; y < out.height; y += strip)
+            for (int x = 0; x < out.width; x += strip) {
+                FT_Raster_Params params{};
+                params.source = src;
+                params.flags = FT_RASTER_FLAG_AA | FT_RASTER_FLAG_DIRECT | FT_RASTER_FLAG_CLIP;
+                params.gray_spans = spans;
+                params.user = &target;
+                params.clip_box = {x, y, std::min(out.width, x + strip), std::min(out.height, y + strip)};
+                if (FT_Error e = FT_Outline_Render(impl_->library, src, &params)) return e;
+            }
+        return 0;
+    };
+    FT_Error e = render(o);
+    if (e)
+        return makeError(fileName_ + ", glyph " + std::to_string(index) + ": FreeType cannot render it (" +
+                         ftErrorText(e) + ").");
     return out;
 }
 

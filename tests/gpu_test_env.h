@@ -1,0 +1,22 @@
+// One headless GL context for every GPU test in the binary (created on first use).
+#pragma once
+#include <gtest/gtest.h>
+
+#include <memory>
+
+#include "gl_context.h"
+
+namespace gs::test {
+
+inline HeadlessContext* gpuContext() {
+    static auto ctx = HeadlessContext::create();
+    return ctx.ok() ? ctx.value().get() : nullptr;
+}
+
+}  // namespace gs::test
+
+/// Fails the test (never skips) when no context can be made: CI must have llvmpipe.
+#define GS_REQUIRE_GPU()                                                              \
+    do {                                                                              \
+        if (!gs::test::gpuContext()) FAIL() << "no OpenGL 4.5 context through EGL"; \
+    } while (0)

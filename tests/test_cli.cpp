@@ -1,0 +1,151 @@
+// The command-line contract of DESIGN.md: exit codes, one-line errors, JSON shape, .notdef.
+#include <gtest/gtest.h>
+
+#include <array>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "test_helpers.h"
+
+namespace {
+
+struct Run {
+    int code;
+    std::string err, out;
+};
+
+std::string tmpPath(const std::string& name) {
+    auto dir = std::filesystem::temp_directory_path() / "glyphscope-tests";
+    std::filesystem::create_directories(dir);
+    return (dir / name).string();
+}
+
+Run run(const std::string& binary, const std::string& args, const std::string& env = "") {
+    std::string errFile = tmpPath("stderr.txt"), outFile = tmpPath("stdout.txt");
+    std::string cmd = env + " " + std::string(GS_BINARY_DIR) + "/" + binary + " " + args + " >" + outFile + " 2>" + errFile;
+    int status = std::system(cmd.c_str());
+    auto slurp = [](const std::string& p) {
+        std::ifstream in(p);
+        std::stringstream ss;
+        ss << in.rdbuf();
+        return ss.str();
+    };
+    return {WEXITSTATUS(status), slurp(errFile), slurp(outFile)};
+}
+
+int lines(const std::string& s) {
+    int n = 0;
+    for (char c : s) n += c == '\n';
+    return n;
+}
+
+std::string font(const std::string& name) { return gs::test::fontPath(name); }
+
+}  // namespace
+
+TEST(Cli, BadFontFilesAreRuntimeErrorsOnOneLine) {
+    std::string truncated = tmpPath("truncated.ttf");
+    {
+        std::ifstream in(font("OpenSans-Regular.ttf"), std::ios::binary);
+        std::vector<char> bytes(4000);
+        in.read(bytes.data(), bytes.size());
+        std::ofstream(truncated, std::ios::binary).write(bytes.data(), bytes.size());
+    }
+    std::string notFont = tmpPath("not-a-font.ttf");
+    std::ofstream(notFont) << "hello, this is not a font\n";
+    for (const std::string& path : {truncated, notFont, tmpPath(""), tmpPath("missing.ttf")}) {
+        Run r = run("glyphscope", "render --font " + path + " --method sdf --out " + tmpPath("x.png"));
+        EXPECT_EQ(r.code, 1) << path << ": " << r.err;
+        EXPECT_EQ(lines(r.err), 1) << r.err;
+        EXPECT_NE(r.err.find("glyphscope: "), std::string::npos);
+        std::string name = std::filesystem::path(path).filename().string();
+        if (!name.empty()) EXPECT_NE(r.err.find(name), std::string::npos) << r.err;
+    }
+}
+
+TEST(Cli, UsageErrorsExitTwoAndNameTheParameter) {
+    std::string f = font("OpenSans-Regular.ttf");
+    struct Case {
+        std::string args, mention;
+    } cases[] = {
+        {"render --font " + f + " --method sdf --set sdf.nope=3 --out x.png", "sdf.nope"},
+        {"render --font " + f + " --method sdf --set sdf.res=2 --out x.png", "sdf.res"},
+        {"render --font " + f + " --method sdf --set sdf.spread=nan --out x.png", "sdf.spread"},
+        {"render --font " + f + " --method atlas --set sdf.res=32 --out x.png", "sdf.res"},
+        {"render --font " + f + " --method sdf --size -4 --out x.png", "--size"},
+        {"render --font " + f + " --method sdf --size 0 --out x.png", "--size"},
+        {"render --font " + f + " --method nosuch --out x.png", "nosuch"},
+        {"render --font " + f + " --method sdf --text '' --out x.png", "--text"},
+        {"quality --font " + f + " --methods sdf --sizes 12,abc --json x.json", "--sizes"},
+        {"render --font " + f + " --method sdf --bogus 1 --out x.png", "--bogus"},
+        {"frobnicate", "frobnicate"},
+    };
+    for (const auto& c : cases) {
+        Run r = run("glyphscope", c.args);
+        EXPECT_EQ(r.code, 2) << c.args << ": " << r.err;
+        EXPECT_EQ(lines(r.err), 1) << c.args << ": " << r.err;
+        EXPECT_NE(r.err.find(c.mention), std::string::npos) << c.args << ": " << r.err;
+    }
+}
+
+TEST(Cli, MissingCharacterIsNotdefWithOneWarning) {
+    std::string out = tmpPath("notdef.png");
+    Run r = run("glyphscope", "render --font " + font("EBGaramond-Initials.ttf") + " --method sdf --text 'AzzD' --out " + out);
+    EXPECT_EQ(r.code, 0) << r.err;
+    EXPECT_EQ(lines(r.err), 1) << r.err;  // 'z' named once, though it appears twice
+    EXPECT_NE(r.err.find("'z'"), std::string::npos) << r.err;
+    EXPECT_TRUE(std::filesystem::exists(out));
+}
+
+TEST(Cli, NoContextIsARuntimeError) {
+    // No EGL vendor library: the context cannot be made; a clear line and exit 1.
+    Run r = run("glyphscope", "render --font " + font("OpenSans-Regular.ttf") + " --method sdf --out " + tmpPath("x.png"),
+                "__EGL_VENDOR_LIBRARY_FILENAMES=/nonexistent.json");
+    EXPECT_EQ(r.code, 1) << r.err;
+    EXPECT_EQ(lines(r.err), 1) << r.err;
+    EXPECT_NE(r.err.find("OpenGL"), std::string::npos) << r.err;
+}
+
+TEST(Cli, QualityJsonHasTheDesignShape) {
+    std::string out = tmpPath("q.json");
+    Run r = run("glyphscope-bench", "quality --font " + font("OpenSans-Regular.ttf") +
+                                        " --methods atlas,sdf --sizes 24 --glyphs ab --set sdf.res=32,64 --json " + out);
+    ASSERT_EQ(r.code, 0) << r.err;
+    auto j = nlohmann::json::parse(std::ifstream(out));
+    for (const char* k : {"kind", "tool_version", "command", "date", "font", "face", "device", "results"})
+        EXPECT_TRUE(j.contains(k)) << k;
+    EXPECT_EQ(j["kind"], "quality");
+    EXPECT_EQ(j["font"], "OpenSans-Regular.ttf");
+    for (const char* k : {"vendor", "renderer", "version"}) EXPECT_TRUE(j["device"].contains(k));
+    ASSERT_EQ(j["results"].size(), 3u);  // atlas + the sdf.res sweep
+    for (const auto& res : j["results"]) {
+        for (const char* k : {"method", "label", "params", "size_px", "glyph_count", "build_ms", "gpu_bytes", "rmse_mean",
+                              "rmse_var", "rmse_max", "per_glyph", "skipped"})
+            EXPECT_TRUE(res.contains(k)) << k;
+        EXPECT_EQ(res["glyph_count"], 2);
+        EXPECT_EQ(res["per_glyph"].size(), 2u);
+        EXPECT_TRUE(res["per_glyph"][0].contains("codepoint"));
+    }
+    EXPECT_EQ(j["results"][1]["params"]["sdf.res"], 32);
+    EXPECT_EQ(j["results"][2]["params"]["sdf.res"], 64);
+    EXPECT_EQ(j["results"][1]["label"], "SDF (32 × 32)");
+    // A coarser field is worse.
+    EXPECT_GT(j["results"][1]["rmse_mean"].get<double>(), j["results"][2]["rmse_mean"].get<double>());
+}
+
+TEST(Cli, HelpVersionAndMethods) {
+    EXPECT_EQ(run("glyphscope", "--version").code, 0);
+    Run h = run("glyphscope", "--help");
+    EXPECT_EQ(h.code, 0);
+    EXPECT_NE(h.out.find("quality"), std::string::npos);
+    Run m = run("glyphscope-bench", "methods --json");
+    ASSERT_EQ(m.code, 0);
+    auto j = nlohmann::json::parse(m.out);
+    EXPECT_GE(j["methods"].size(), 2u);
+    bool hasRes = false;
+    for (const auto& p : j["params"]) hasRes = hasRes || p["key"] == "sdf.res";
+    EXPECT_TRUE(hasRes);
+}
