@@ -1,0 +1,71 @@
+// The inspector's application core between the panels and the GL: owns the state, the
+// fonts, the panes and their rebuilds, runs one frame of UI, and saves screenshots.
+// The GLFW window and the ImGui backends are app/inspector.cpp's; this needs only a context.
+#pragma once
+#include <nlohmann/json.hpp>
+
+#include <array>
+#include <map>
+#include <memory>
+#include <string>
+
+#include "gl_context.h"
+#include "inspector_pane.h"
+#include "inspector_state.h"
+#include "ui_context.h"
+
+struct GLFWwindow;
+
+namespace gs::inspector {
+
+class InspectorApp {
+public:
+    InspectorApp(GLFWwindow* window, ui::InspectorState state, std::string commandLine);
+    /// Runs the UI and renders the panes for one frame (between ImGui::NewFrame and Render).
+    void frame();
+    /// Draws the panes into the window framebuffer (before ImGui's draw data).
+    void present(int fbWidth, int fbHeight);
+    /// True while a pane still waits for a build.
+    bool busy() const;
+
+    /// The panes as one image (the view, gaps included) in `dir`, with a JSON beside it; the PNG path.
+    Result<std::string> saveViewScreenshot(const std::string& dir);
+    /// The whole window (read from the back buffer) at `path`, with `path`.json.
+    Result<void> saveWindowScreenshot(const std::string& path, int fbWidth, int fbHeight);
+    /// A dropped file: opened as the font.
+    void dropFile(const std::string& path) { pendingFont_ = path; }
+    /// A one-line note for stderr and the window (startup warnings).
+    void note(const std::string& line);
+
+    ui::InspectorState& state() { return state_; }
+    ui::UiContext& ui() { return ui_; }
+    const ui::InspectorStatus& status() const { return status_; }
+    /// Window px of pane 1's top-left (for scripts).
+    float viewX() const { return rects_[0].x0; }
+    float viewY() const { return rects_[0].y0; }
+
+private:
+    Result<std::shared_ptr<const Font>> loadFont(const std::string& path, int face, double toleranceEm);
+    std::shared_ptr<const Font> paneFont(int pane);
+    void openFont(const std::string& path);
+    void drawSidePanel(ui::UiRequests& req);
+    void updatePanes();
+    void handleRequests(const ui::UiRequests& req);
+    void refreshStatus();
+    nlohmann::json screenshotJson(const std::string& image) const;
+    PaneFrame paneFrame(int pane, const std::shared_ptr<const Font>& font) const;
+
+    GLFWwindow* window_;
+    ui::InspectorState state_;
+    ui::UiContext ui_;
+    ui::InspectorStatus status_;
+    std::string commandLine_;
+    std::array<PaneView, ui::kMaxPanes> panes_;
+    std::array<ui::PaneRect, ui::kMaxPanes> rects_{};
+    std::map<std::string, std::shared_ptr<const Font>> fonts_;  // by path|face|tolerance
+    std::string pendingFont_;
+    float fbScale_ = 1;
+    DeviceInfo device_;
+};
+
+}  // namespace gs::inspector

@@ -1,0 +1,298 @@
+#include "inspector_pane.h"
+
+#include <glm/gtc/matrix_transform.hpp>
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+
+#include "field_renderer.h"
+#include "inspector_overlays.h"
+#include "overlays.h"
+#include "scene_reference.h"
+
+namespace gs::inspector {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double msSince(Clock::time_point t) { return std::chrono::duration<double, std::milli>(Clock::now() - t).count(); }
+
+// Colours go through 8 bits, so the view matches the `--fg/--bg rrggbb` of its command.
+glm::vec4 quantised(const std::array<float, 3>& c) {
+    glm::vec4 v(1.0f);
+    for (int k = 0; k < 3; ++k) v[k] = std::round(std::clamp(c[k], 0.0f, 1.0f) * 255.0f) / 255.0f;
+    return v;
+}
+
+std::string matrixKey(const glm::mat4& m) {
+    std::string s(sizeof m, '\0');
+    std::memcpy(s.data(), &m, sizeof m);
+    return s;
+}
+
+Result<cli::TextScene> layout(const std::shared_ptr<const Font>& font, const std::string& text, double sizePx) {
+    if (text.empty()) {
+        cli::TextScene ts;
+        ts.scene.font = font;
+        ts.scene.sizePx = sizePx;
+        return ts;
+    }
+    // Width and height are the pane's business; 1 × 1 skips makeTextScene's fitting.
+    return cli::makeTextScene(font, text, sizePx, 1, 1, nullptr);
+}
+
+}  // namespace
+
+glm::mat4 paneTransform(const ui::InspectorState& s, int width, int height) {
+    const ui::ViewState& v = s.view;
+    glm::mat4 z = glm::translate(glm::mat4(1.0f), glm::vec3(static_cast<float>(v.panX), static_cast<float>(v.panY), 0)) *
+                  glm::scale(glm::mat4(1.0f), glm::vec3(static_cast<float>(v.zoom), static_cast<float>(v.zoom), 1));
+    glm::mat4 base = v.world ? cameraTransform(width, height, v.yawDeg, v.pitchDeg, v.distance)
+                             : imageTransform(width, height, v.rotateDeg);
+    return base * z;
+}
+
+PaneView::~PaneView() {
+    if (timerQuery_) glDeleteQueries(1, &timerQuery_);
+}
+
+std::string PaneView::buildKey(const ui::PaneState& want, const Font* font) const {
+    char ptr[32];
+    std::snprintf(ptr, sizeof ptr, "%p", static_cast<const void*>(font));
+    std::string k = want.method + "|" + ptr;
+    for (const auto& [key, value] : ui::paneParams(want)) k += "|" + key + "=" + value;
+    return k;
+}
+
+bool PaneView::needsBuild(const ui::PaneState& want, const Font* font) const {
+    std::string k = buildKey(want, font);
+    return k != builtKey_ && k != failedKey_;
+}
+
+void PaneView::build(const ui::PaneState& want, const std::shared_ptr<const Font>& font, const std::string& text,
+                     double sizePx) {
+    auto start = Clock::now();
+    std::string key = buildKey(want, font.get());
+    status.building = false;
+    auto fail = [&](const std::string& why) {
+        status.error = want.method + ": " + why;
+        failedKey_ = key;
+    };
+    auto made = createRenderer(want.method, want.settings);
+    if (!made.ok()) return fail(made.error());
+    auto ts = layout(font, text, sizePx);
+    if (!ts.ok()) return fail(ts.error());
+    auto set = made.value()->setScene(ts.value().scene);
+    if (!set.ok()) return fail(set.error());
+    std::string err = glErrorText();
+    if (!err.empty()) return fail(err + " while building.");
+    renderer_ = std::move(made.value());
+    builtFont_ = font;
+    builtKey_ = key;
+    failedKey_.clear();
+    scene_ = std::move(ts.value());
+    char ptr[32];
+    std::snprintf(ptr, sizeof ptr, "%p", static_cast<const void*>(font.get()));
+    sceneKey_ = std::string(ptr) + "|" + std::to_string(sizePx) + "|" + text;
+    ++generation_;
+    ++status.builds;
+    status.error.clear();
+    status.builtMethod = want.method;
+    status.label = methodLabel(want.method, want.settings);
+    status.rebuildMs = msSince(start);
+    status.stats = renderer_->stats();
+    for (int i = 0; i < 4; ++i) status.supports[i] = renderer_->supports(static_cast<DebugView>(i));
+    status.hasField = dynamic_cast<const FieldRenderer*>(renderer_.get()) != nullptr;
+    status.drawMs = 0;
+}
+
+bool PaneView::ensureScene(const std::shared_ptr<const Font>& font, const std::string& text, double sizePx, int, int) {
+    char ptr[32];
+    std::snprintf(ptr, sizeof ptr, "%p", static_cast<const void*>(font.get()));
+    std::string key = std::string(ptr) + "|" + std::to_string(sizePx) + "|" + text;
+    if (key == sceneKey_) return true;
+    sceneKey_ = key;
+    auto ts = layout(font, text, sizePx);
+    if (!ts.ok()) {
+        status.error = ts.error();
+        return false;
+    }
+    auto start = Clock::now();
+    auto set = renderer_->setScene(ts.value().scene);
+    if (!set.ok()) {
+        status.error = status.builtMethod + ": " + set.error();
+        // Put the last good scene back, so the renderer can still draw.
+        if (scene_) (void)renderer_->setScene(scene_->scene);
+        return false;
+    }
+    status.error.clear();
+    scene_ = std::move(ts.value());
+    ++generation_;
+    status.stats = renderer_->stats();
+    status.rebuildMs = msSince(start);
+    return true;
+}
+
+void PaneView::readTimer() {
+    if (!timerPending_) return;
+    GLint available = 0;
+    glGetQueryObjectiv(timerQuery_, GL_QUERY_RESULT_AVAILABLE, &available);
+    if (!available) return;
+    GLuint64 ns = 0;
+    glGetQueryObjectui64v(timerQuery_, GL_QUERY_RESULT, &ns);
+    timerPending_ = false;
+    double ms = static_cast<double>(ns) / 1e6;
+    status.drawMs = status.drawMs > 0 ? 0.9 * status.drawMs + 0.1 * ms : ms;
+}
+
+void PaneView::drawDirect(const PaneFrame& f) {
+    const ui::InspectorState& s = *f.state;
+    target.bind();
+    glDisable(GL_DEPTH_TEST);
+    glDisable(GL_CULL_FACE);
+    glDisable(GL_STENCIL_TEST);
+    glDisable(GL_SCISSOR_TEST);
+    glm::vec4 bg = quantised(s.doc.bg);
+    glClearColor(bg.r, bg.g, bg.b, 1);
+    glClearStencil(0);
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT);
+    if (!renderer_ || !scene_) return;
+    glEnable(GL_BLEND);
+    glBlendFunc(GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
+    DrawParams p;
+    p.transform = f.transform;
+    p.viewportPx = glm::vec2(f.width, f.height);
+    p.color = quantised(s.doc.fg);
+    if (s.overlays.debug != DebugView::None && renderer_->supports(s.overlays.debug)) p.debug = s.overlays.debug;
+    if (f.software) {
+        // llvmpipe's timer queries are wrong: wall clock around the draw and glFinish.
+        glFinish();
+        auto start = Clock::now();
+        renderer_->draw(p);
+        glFinish();
+        double ms = msSince(start);
+        status.drawMs = status.drawMs > 0 ? 0.9 * status.drawMs + 0.1 * ms : ms;
+    } else {
+        if (!timerQuery_) glGenQueries(1, &timerQuery_);
+        readTimer();
+        bool timing = !timerPending_;
+        if (timing) glBeginQuery(GL_TIME_ELAPSED, timerQuery_);
+        renderer_->draw(p);
+        if (timing) glEndQuery(GL_TIME_ELAPSED), timerPending_ = true;
+    }
+    glDisable(GL_BLEND);
+}
+
+void PaneView::render(const PaneFrame& f) {
+    const ui::InspectorState& s = *f.state;
+    status.width = f.width;
+    status.height = f.height;
+    target.resize(f.width, f.height);
+    if (renderer_) ensureScene(builtFont_, s.doc.text, s.doc.sizePx, f.width, f.height);
+    const ui::OverlayState& o = s.overlays;
+    bool cpu = o.error || o.points || o.wireframe || (o.field && status.hasField);
+    status.errorRmse = -1;
+    if (!cpu || !renderer_ || !scene_) {
+        compositeKey_.clear();
+        drawDirect(f);
+        return;
+    }
+    char head[160];
+    std::snprintf(head, sizeof head, "%d|%dx%d|%d%d%d%d%d|%.4f,%.4f,%.4f|%.4f,%.4f,%.4f", generation_, f.width, f.height,
+                  o.error, o.points, o.wireframe, o.field, static_cast<int>(o.debug), s.doc.fg[0], s.doc.fg[1],
+                  s.doc.fg[2], s.doc.bg[0], s.doc.bg[1], s.doc.bg[2]);
+    std::string key = head + matrixKey(f.transform);
+    if (key == compositeKey_) {
+        status.errorRmse = lastRmse_;
+        return;
+    }
+    compositeKey_ = key;
+    RenderRequest req;
+    req.width = f.width;
+    req.height = f.height;
+    req.transform = f.transform;
+    req.fg = quantised(s.doc.fg);
+    req.bg = quantised(s.doc.bg);
+    std::vector<cli::Overlay> list;
+    if (o.debug == DebugView::Regions && renderer_->supports(o.debug)) list.push_back(cli::Overlay::Regions);
+    if (o.debug == DebugView::Cost && renderer_->supports(o.debug)) list.push_back(cli::Overlay::Cost);
+    if (o.debug == DebugView::Bands && renderer_->supports(o.debug)) list.push_back(cli::Overlay::Bands);
+    if (o.error) list.push_back(cli::Overlay::Error);
+    if (o.points) list.push_back(cli::Overlay::Points);
+    cli::OverlayContext oc{*builtFont_, *scene_, req, *renderer_, scratch_, s.view.zoom * (s.view.world ? 4.0 : 1.0)};
+    Result<cli::OutputImage> image = makeError("not drawn");
+    std::vector<std::vector<Vec2>> draws;
+    if (o.wireframe) draws = captureDrawnTriangles([&] { image = cli::renderWithOverlays(oc, list, true); });
+    else image = cli::renderWithOverlays(oc, list, true);
+    if (!image.ok()) {
+        status.error = image.error();
+        drawDirect(f);
+        return;
+    }
+    std::vector<uint8_t>& rgb = image.value().pixels;
+    lastRmse_ = -1;
+    for (const auto& note : image.value().notes) std::sscanf(note.c_str(), "error overlay: RMSE %lf", &lastRmse_);
+    status.errorRmse = lastRmse_;
+    if (o.field) drawFieldTexels(rgb, f.width, f.height, *renderer_, scene_->scene, f.transform);
+    if (o.wireframe) drawWireframe(rgb, f.width, f.height, draws, layoutToImage(f.transform, f.width, f.height));
+    target.upload(rgb, 3);
+}
+
+ui::LoupeData PaneView::sampleLoupe(const PaneFrame& f, int cx, int cy, int r) {
+    ui::LoupeData d;
+    if (!renderer_ || !scene_ || f.width <= 0 || f.height <= 0) return d;
+    std::string key = std::to_string(generation_) + "|" + std::to_string(f.width) + "x" + std::to_string(f.height) +
+                      matrixKey(f.transform);
+    if (key != cleanKey_) {
+        // The rendered coverage comes from a black-on-white draw, whatever the colours and overlays.
+        RenderRequest req;
+        req.width = f.width;
+        req.height = f.height;
+        req.transform = f.transform;
+        auto rgba = renderRgba(*renderer_, scratch_, req);
+        if (!rgba.ok()) return d;
+        cleanGrey_ = greyFromRgba(rgba.value(), f.width, f.height);
+        cleanKey_ = key;
+    }
+    std::string lkey = key + "|" + std::to_string(cx) + "," + std::to_string(cy) + "," + std::to_string(r) + "|" +
+                       compositeKey_;
+    if (lkey == loupeKey_) return loupe_;
+    int n = 2 * r + 1, x0 = cx - r, y0 = cy - r;
+    d.valid = true;
+    d.centreX = cx, d.centreY = cy, d.radius = r;
+    d.pixels.resize(static_cast<std::size_t>(n) * n);
+    CoverageImage ref(n, n);
+    std::vector<PlacedOutline> placed;
+    for (const auto& g : scene_->scene.glyphs) placed.push_back({g.glyph, g.penPx});
+    auto toImage = layoutToImage(f.transform, f.width, f.height);
+    rasterizeScene(*builtFont_, placed, scene_->scene.sizePx,
+                   [&](Vec2 p) { return toImage(p) - Vec2(x0, y0); }, f.state->view.zoom * (f.state->view.world ? 4.0 : 1.0),
+                   ref);
+    // What is on screen, clipped to the pane.
+    int rx0 = std::max(0, x0), ry0 = std::max(0, y0), rx1 = std::min(f.width, x0 + n), ry1 = std::min(f.height, y0 + n);
+    std::vector<uint8_t> shown;
+    if (rx1 > rx0 && ry1 > ry0) shown = target.read(rx0, ry0, rx1 - rx0, ry1 - ry0);
+    for (int y = 0; y < n; ++y)
+        for (int x = 0; x < n; ++x) {
+            ui::LoupePixel& p = d.pixels[static_cast<std::size_t>(y) * n + x];
+            int ix = x0 + x, iy = y0 + y;
+            p.reference = std::clamp(ref.at(x, y), 0.0, 1.0);
+            bool inside = ix >= 0 && iy >= 0 && ix < f.width && iy < f.height;
+            p.rendered = inside ? 1.0 - cleanGrey_.at(ix, iy) / 255.0 : 0.0;
+            if (inside && ix >= rx0 && ix < rx1 && iy >= ry0 && iy < ry1) {
+                const uint8_t* c = &shown[(static_cast<std::size_t>(iy - ry0) * (rx1 - rx0) + (ix - rx0)) * 4];
+                for (int k = 0; k < 3; ++k) p.rgb[k] = c[k] / 255.0f;
+            } else {
+                for (int k = 0; k < 3; ++k) p.rgb[k] = 0.2f;
+            }
+        }
+    d.methodValue = methodValueAt(*renderer_, scene_->scene, f.transform, f.width, f.height, Vec2(cx + 0.5, cy + 0.5));
+    loupeKey_ = lkey;
+    loupe_ = d;
+    return d;
+}
+
+}  // namespace gs::inspector

@@ -1,0 +1,71 @@
+// One pane of the inspector: its method's renderer (rebuilt when the method, a parameter or
+// the font changes; the scene re-set when only the text or size does), its view target,
+// the draw with timing, the overlay composite and the loupe's samples.
+// A failed build or draw keeps the last good renderer and reports why.
+#pragma once
+#include <memory>
+#include <optional>
+#include <string>
+
+#include "inspector_state.h"
+#include "inspector_target.h"
+#include "offscreen_render.h"
+#include "text_scene.h"
+
+namespace gs::inspector {
+
+/// Everything a pane's image depends on, for one frame.
+struct PaneFrame {
+    const ui::InspectorState* state = nullptr;
+    std::shared_ptr<const Font> font;
+    int width = 0, height = 0;   // pane px
+    glm::mat4 transform{1.0f};   // layout px → clip
+    double maxScale = 1;         // magnification bound, for the reference
+    bool software = false;       // time with the CPU clock instead of timer queries
+};
+
+class PaneView {
+public:
+    ~PaneView();
+    /// Whether the renderer must be (re)built for this pane state and font.
+    bool needsBuild(const ui::PaneState& want, const Font* font) const;
+    /// Builds now (blocking) and sets the scene; on failure keeps the previous renderer.
+    void build(const ui::PaneState& want, const std::shared_ptr<const Font>& font, const std::string& text,
+               double sizePx);
+    /// Draws this frame's image (re-sets the scene when the text or size changed).
+    void render(const PaneFrame& f);
+    /// The loupe: (2r + 1)² pixels around (cx, cy) of this pane.
+    ui::LoupeData sampleLoupe(const PaneFrame& f, int cx, int cy, int radius);
+
+    ui::PaneStatus status;
+    ViewTarget target;
+    const cli::TextScene* textScene() const { return scene_ ? &*scene_ : nullptr; }
+    const MethodRenderer* renderer() const { return renderer_.get(); }
+
+private:
+    std::string buildKey(const ui::PaneState& want, const Font* font) const;
+    bool ensureScene(const std::shared_ptr<const Font>& font, const std::string& text, double sizePx, int w, int h);
+    void drawDirect(const PaneFrame& f);
+    void readTimer();
+
+    std::unique_ptr<MethodRenderer> renderer_;
+    std::shared_ptr<const Font> builtFont_;
+    std::string builtKey_, failedKey_;
+    std::optional<cli::TextScene> scene_;
+    std::string sceneKey_;
+    int generation_ = 0;          // bumps when the renderer or its scene changes
+    std::string compositeKey_;    // what the uploaded overlay image shows
+    std::string cleanKey_;        // what cleanGrey_ shows (the loupe's rendered coverage)
+    GreyImage cleanGrey_;
+    OffscreenTarget scratch_;
+    std::string loupeKey_;
+    ui::LoupeData loupe_;
+    double lastRmse_ = -1;
+    GLuint timerQuery_ = 0;
+    bool timerPending_ = false;
+};
+
+/// The pane's transform: view px = layout px · zoom + pan, then the 2D image transform or the camera.
+glm::mat4 paneTransform(const ui::InspectorState& s, int width, int height);
+
+}  // namespace gs::inspector

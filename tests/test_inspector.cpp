@@ -1,0 +1,402 @@
+// End-to-end tests of the inspector window (app/inspector*.cpp, ui/): the built binary is
+// started under the X server CTest runs in (test.sh: xvfb-run), saves a screenshot and a
+// JSON of its state, and the view is checked against `glyphscope render` of the command the
+// inspector itself reports ("copy as command"). UI changes are driven through --ui-script,
+// which sets ImGui's mouse and keyboard input each frame. Without DISPLAY these tests skip.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <functional>
+#include <future>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#define STB_IMAGE_STATIC
+#define STB_IMAGE_IMPLEMENTATION
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wunused-function"
+#pragma GCC diagnostic ignored "-Wmissing-field-initializers"
+#pragma GCC diagnostic ignored "-Wshadow"
+#include <stb/stb_image.h>
+#pragma GCC diagnostic pop
+
+#include "settings.h"
+
+namespace {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+// Bounds of "the same picture": the view and `render` draw with the same renderer and GL
+// state on the same Mesa rasterizer (GLX window vs EGL surfaceless), so only float rounding
+// of the zoomed transform can differ.
+constexpr double kMaxRmseGrey = 0.5;
+constexpr int kMaxPixelDiff = 16;
+
+struct Image {
+    int width = 0, height = 0;
+    std::vector<uint8_t> rgb;
+    const uint8_t* at(int x, int y) const { return &rgb[(static_cast<std::size_t>(y) * width + x) * 3]; }
+};
+
+Image loadPng(const std::string& path) {
+    Image img;
+    int n = 0;
+    unsigned char* p = stbi_load(path.c_str(), &img.width, &img.height, &n, 3);
+    if (!p) return img;
+    img.rgb.assign(p, p + static_cast<std::size_t>(img.width) * img.height * 3);
+    stbi_image_free(p);
+    return img;
+}
+
+json loadJson(const std::string& path) {
+    std::ifstream in(path);
+    if (!in) return json();
+    return json::parse(in, nullptr, false);
+}
+
+class InspectorWindow : public ::testing::Test {
+protected:
+    void SetUp() override {
+        const char* d = std::getenv("DISPLAY");
+        if (!d || !*d) GTEST_SKIP() << "no DISPLAY: the inspector window tests need an X server (test.sh runs ctest under xvfb-run).";
+        dir_ = fs::temp_directory_path() / ("gs_inspector_" + std::to_string(::getpid()) + "_" +
+                                            ::testing::UnitTest::GetInstance()->current_test_info()->name());
+        fs::remove_all(dir_);
+        fs::create_directories(dir_ / "config");
+    }
+    void TearDown() override {
+        if (!HasFailure() && !dir_.empty()) fs::remove_all(dir_);
+    }
+    std::string path(const std::string& name) const { return (dir_ / name).string(); }
+
+    /// The shell line that runs the inspector with this test's config directory, output in `logName`.
+    std::string inspectorLine(const std::string& args, const std::string& logName = "log.txt") const {
+        return "XDG_CONFIG_HOME=" + path("config") + " " + std::string(GS_BINARY_DIR) + "/glyphscope " + args + " > " +
+               path(logName) + " 2>&1";
+    }
+    /// Runs the inspector; the exit status.
+    int inspector(const std::string& args) const { return run(inspectorLine(args)); }
+    std::string log(const std::string& name = "log.txt") const {
+        std::ifstream in(path(name));
+        return std::string(std::istreambuf_iterator<char>(in), {});
+    }
+
+    /// The shell line of a `glyphscope render` command as the inspector printed it, writing `out`.
+    std::string renderLine(std::string line, const std::string& out) const {
+        const std::string head = "glyphscope render", tail = "--out view.png";
+        EXPECT_EQ(line.rfind(head, 0), 0u) << line;
+        auto at = line.rfind(tail);
+        EXPECT_NE(at, std::string::npos) << line;
+        return std::string(GS_BINARY_DIR) + "/glyphscope render" + line.substr(head.size(), at - head.size()) +
+               "--out " + out + " > " + out + ".log 2>&1";
+    }
+    int render(const std::string& line, const std::string& out) const { return run(renderLine(line, out)); }
+
+    static int run(const std::string& line) {
+        int rc = std::system(line.c_str());
+        return WIFEXITED(rc) ? WEXITSTATUS(rc) : -1;
+    }
+    /// Runs shell lines at once (starting `glyphscope` is mostly loading its shared libraries).
+    static std::vector<int> runAll(const std::vector<std::string>& lines) {
+        std::vector<std::future<int>> jobs;
+        for (const auto& l : lines) jobs.push_back(std::async(std::launch::async, [l] { return run(l); }));
+        std::vector<int> rcs;
+        for (auto& j : jobs) rcs.push_back(j.get());
+        return rcs;
+    }
+
+    fs::path dir_;
+};
+
+// The window's pane `pane` against `render` of its command: RMSE and worst channel difference.
+void expectPaneMatchesRender(const Image& window, const json& pane, const std::string& out, int renderRc) {
+    ASSERT_EQ(renderRc, 0) << pane["render_command"];
+    Image ref = loadPng(out);
+    int x0 = pane["rect"]["x"], y0 = pane["rect"]["y"], w = pane["rect"]["width"], h = pane["rect"]["height"];
+    ASSERT_EQ(ref.width, w);
+    ASSERT_EQ(ref.height, h);
+    double sum = 0;
+    int worst = 0;
+    for (int y = 0; y < h; ++y)
+        for (int x = 0; x < w; ++x)
+            for (int k = 0; k < 3; ++k) {
+                int d = std::abs(window.at(x0 + x, y0 + y)[k] - ref.at(x, y)[k]);
+                sum += d * d;
+                worst = std::max(worst, d);
+            }
+    double rmse = std::sqrt(sum / (3.0 * w * h));
+    EXPECT_LE(rmse, kMaxRmseGrey) << pane["method"] << ": view vs render RMSE";
+    EXPECT_LE(worst, kMaxPixelDiff) << pane["method"] << ": view vs render worst pixel";
+}
+
+// The side panel is drawn: ImGui's dark window background with light text on it.
+void expectPanelDrawn(const Image& window, int panelWidth) {
+    int background = 0, text = 0;
+    for (int y = 0; y < window.height; ++y)
+        for (int x = 0; x < panelWidth; ++x) {
+            const uint8_t* p = window.at(x, y);
+            if (p[0] < 40 && p[1] < 40 && p[2] < 40) ++background;
+            if (p[0] > 200 && p[1] > 200 && p[2] > 200) ++text;
+        }
+    int area = panelWidth * window.height;
+    EXPECT_GT(background, area / 5) << "the side panel's background is missing";
+    EXPECT_GT(text, 300) << "the side panel has no text";
+}
+
+int countPixels(const Image& img, const json& pane, const std::function<bool(const uint8_t*)>& pred) {
+    int x0 = pane["rect"]["x"], y0 = pane["rect"]["y"], w = pane["rect"]["width"], h = pane["rect"]["height"];
+    int n = 0;
+    for (int y = y0; y < y0 + h; ++y)
+        for (int x = x0; x < x0 + w; ++x) n += pred(img.at(x, y)) ? 1 : 0;
+    return n;
+}
+
+// Tall enough that every panel widget a script clicks is on screen.
+const char* kWindow = "--reset --no-save --window 1000x900 --panel-width 380";
+
+TEST_F(InspectorWindow, EveryMethodOpensMatchesRenderAndShowsItsDebugViews) {
+    // Per method: a plain shot, then each renderer debug view through its radio button
+    // (a view the renderer lacks is disabled, so its click changes nothing).
+    const char* views[] = {"regions", "cost", "bands"};
+    std::vector<std::string> lines;
+    for (const auto& m : gs::methodList()) {
+        std::string p = path(m.id);
+        std::string script = "shot " + p + "_plain.png";
+        for (const char* v : views)
+            script += std::string("; click overlay.debug=") + v + "; wait 2; shot " + p + "_" + v + ".png";
+        lines.push_back(inspectorLine(std::string(kWindow) + " --method " + m.id + " --ui-script '" + script +
+                                          "; click overlay.debug=none' --screenshot " + p + "_end.png --frames 2",
+                                      m.id + ".log"));
+    }
+    std::vector<int> rcs = runAll(lines);
+    // What to check against `render`: the plain view and each debug view the renderer has.
+    struct Check {
+        std::string method, shot, view;
+        json pane;
+    };
+    std::vector<Check> checks;
+    std::vector<std::string> renders;
+    for (std::size_t i = 0; i < gs::methodList().size(); ++i) {
+        const std::string& id = gs::methodList()[i].id;
+        SCOPED_TRACE(id);
+        ASSERT_EQ(rcs[i], 0) << log(id + ".log");
+        std::string plain = path(id + "_plain.png");
+        json j = loadJson(plain + ".json");
+        ASSERT_TRUE(j.is_object());
+        const json& pane = j["panes_status"][0];
+        EXPECT_EQ(pane["built_method"], id);
+        EXPECT_EQ(pane["error"], "");
+        EXPECT_GE(pane["builds"].get<int>(), 1);
+        EXPECT_GT(pane["glyph_count"].get<int>(), 10);
+        EXPECT_GT(pane["gpu_bytes"].get<long>(), 0);
+        Image window = loadPng(plain);
+        ASSERT_EQ(window.width, 1000);
+        expectPanelDrawn(window, j["panel"]["width"]);
+        EXPECT_GT(countPixels(window, pane, [](const uint8_t* p) { return p[0] < 100; }), 2000) << "the text is drawn";
+        checks.push_back({id, plain, "", pane});
+        for (const auto& v : pane["supports"]) {
+            std::string shot = path(id + "_" + v.get<std::string>() + ".png");
+            json dj = loadJson(shot + ".json");
+            EXPECT_EQ(dj["overlays"]["debug"], v) << "the radio button switched the view";
+            checks.push_back({id, shot, v, dj["panes_status"][0]});
+        }
+    }
+    for (const auto& c : checks) renders.push_back(renderLine(c.pane["render_command"], c.shot + ".render.png"));
+    std::vector<int> renderRcs = runAll(renders);
+    for (std::size_t i = 0; i < checks.size(); ++i) {
+        const Check& c = checks[i];
+        SCOPED_TRACE(c.method + " " + c.view);
+        Image img = loadPng(c.shot);
+        if (!c.view.empty()) {
+            int coloured = countPixels(img, c.pane, [](const uint8_t* p) {
+                return std::max({p[0], p[1], p[2]}) - std::min({p[0], p[1], p[2]}) > 60;
+            });
+            EXPECT_GT(coloured, 500) << "a debug view colours the text";
+        }
+        expectPaneMatchesRender(img, c.pane, c.shot + ".render.png", renderRcs[i]);
+    }
+}
+
+TEST_F(InspectorWindow, ZoomPanColoursAndCameraReproduceWithTheCommand) {
+    struct Case {
+        const char* args;
+    } cases[] = {
+        {"--method sdf --zoom 3.7 --pan -130.25,-40.5 --rotate 12 --fg 203040 --bg f0e8d0 --overlay points"},
+        {"--method atlas --zoom 2.5 --pan -40,-20"},  // atlas.px=auto: the command pins the raster size
+        {"--method sdf --camera 30,-40,1.4 --size 64 --overlay error"},
+    };
+    std::vector<std::string> lines, renders;
+    for (std::size_t i = 0; i < std::size(cases); ++i)
+        lines.push_back(inspectorLine(std::string(kWindow) + " " + cases[i].args + " --screenshot " +
+                                          path("case" + std::to_string(i) + ".png"),
+                                      "case" + std::to_string(i) + ".log"));
+    std::vector<int> rcs = runAll(lines);
+    std::vector<json> panes;
+    for (std::size_t i = 0; i < std::size(cases); ++i) {
+        ASSERT_EQ(rcs[i], 0) << cases[i].args << "\n" << log("case" + std::to_string(i) + ".log");
+        json j = loadJson(path("case" + std::to_string(i) + ".png.json"));
+        panes.push_back(j["panes_status"][0]);
+        renders.push_back(renderLine(panes.back()["render_command"], path("case" + std::to_string(i) + "_render.png")));
+    }
+    std::vector<int> renderRcs = runAll(renders);
+    for (std::size_t i = 0; i < std::size(cases); ++i) {
+        SCOPED_TRACE(cases[i].args);
+        expectPaneMatchesRender(loadPng(path("case" + std::to_string(i) + ".png")), panes[i],
+                                path("case" + std::to_string(i) + "_render.png"), renderRcs[i]);
+    }
+}
+
+TEST_F(InspectorWindow, ScriptChangesMethodAndParametersAndRebuilds) {
+    std::string shot = path("after.png");
+    std::string script =
+        "wait 2; click method; click method=sdf; wait 3; shot " + path("sdf.png") +
+        "; click param.0.sdf.step; click param.0.sdf.step=smooth; wait 3; "
+        "ctrlclick param.0.sdf.res; key backspace; type 24; key enter; wait 3";
+    ASSERT_EQ(inspector(std::string(kWindow) + " --method atlas --ui-script '" + script + "' --screenshot " + shot), 0)
+        << log();
+    json before = loadJson(path("sdf.png") + ".json");
+    json after = loadJson(shot + ".json");
+    ASSERT_TRUE(after.is_object()) << log();
+    EXPECT_EQ(before["panes_status"][0]["built_method"], "sdf");
+    EXPECT_EQ(after["panes"][0]["method"], "sdf");
+    EXPECT_EQ(after["panes"][0]["params"]["sdf.step"], "smooth");
+    EXPECT_EQ(after["panes"][0]["params"]["sdf.res"], "24");
+    // atlas, then sdf, then smooth, then res 24: each change rebuilt the renderer.
+    EXPECT_GE(after["panes_status"][0]["builds"].get<int>(), 4);
+    EXPECT_GT(after["panes_status"][0]["builds"].get<int>(), before["panes_status"][0]["builds"].get<int>());
+    // The rebuilt view is what `render` draws for the new state.
+    const json& pane = after["panes_status"][0];
+    EXPECT_NE(pane["render_command"].get<std::string>().find("--set sdf.res=24"), std::string::npos);
+    std::string out = path("after_render.png");
+    expectPaneMatchesRender(loadPng(shot), pane, out, render(pane["render_command"], out));
+}
+
+TEST_F(InspectorWindow, OverlaysPutTheirPixelsOnTheView) {
+    // Each overlay is switched on through its checkbox; its colours appear only with it.
+    std::string s = "wait 2; shot " + path("plain.png") + "; click overlay.error; wait 2; shot " + path("error.png") +
+                    "; click overlay.error; click overlay.points; wait 2; shot " + path("points.png") +
+                    "; click overlay.points; click overlay.wireframe; wait 2; shot " + path("wire.png") +
+                    "; click overlay.wireframe; click overlay.field; wait 2; shot " + path("field.png") +
+                    "; click overlay.field; wait 2";
+    ASSERT_EQ(inspector(std::string(kWindow) + " --method sdf --size 64 --ui-script '" + s + "' --screenshot " +
+                        path("end.png")),
+              0)
+        << log();
+    json j = loadJson(path("plain.png") + ".json");
+    const json& pane = j["panes_status"][0];
+    auto red = [](const uint8_t* p) { return p[0] > 180 && p[1] < 120 && p[2] < 120; };
+    auto blue = [](const uint8_t* p) { return p[2] > 180 && p[0] < 120 && p[1] < 120; };
+    auto green = [](const uint8_t* p) { return p[0] == 20 && p[1] == 160 && p[2] == 40; };
+    auto cyan = [](const uint8_t* p) { return p[0] == 0 && p[1] == 190 && p[2] == 230; };
+    // Field texels: the grey of "just outside" (encoded distance between 1 and 3 texels out).
+    auto fieldGrey = [](const uint8_t* p) { return p[0] == p[1] && p[1] == p[2] && p[0] > 40 && p[0] < 110; };
+    Image plain = loadPng(path("plain.png"));
+    EXPECT_EQ(countPixels(plain, pane, red) + countPixels(plain, pane, blue), 0);
+    EXPECT_EQ(countPixels(plain, pane, green), 0);
+    EXPECT_EQ(countPixels(plain, pane, cyan), 0);
+    int plainGrey = countPixels(plain, pane, fieldGrey);
+    Image error = loadPng(path("error.png"));
+    EXPECT_GT(countPixels(error, pane, red) + countPixels(error, pane, blue), 20) << "error overlay";
+    json je = loadJson(path("error.png") + ".json");
+    EXPECT_GT(je["panes_status"][0]["error_rmse"].get<double>(), 0.0);
+    EXPECT_GT(countPixels(loadPng(path("points.png")), pane, green), 200) << "on-curve points";
+    EXPECT_GT(countPixels(loadPng(path("wire.png")), pane, cyan), 500) << "wireframe";
+    EXPECT_GT(countPixels(loadPng(path("field.png")), pane, fieldGrey), plainGrey + 2000) << "field texels";
+    json end = loadJson(path("end.png") + ".json");
+    EXPECT_FALSE(end["overlays"]["field"].get<bool>());
+}
+
+TEST_F(InspectorWindow, ComparePanesEachMatchTheirOwnCommand) {
+    std::vector<std::string> methods;
+    for (const auto& m : gs::methodList()) methods.push_back(m.id);
+    while (methods.size() < 4) methods.push_back(methods.front());
+    std::string list = methods[0] + "," + methods[1] + "," + methods[2] + "," + methods[3];
+    std::string shot = path("compare.png");
+    ASSERT_EQ(inspector("--reset --no-save --window 1200x600 --compare " + list + " --set 2:font.cubic_tolerance_em=0.002 --screenshot " + shot), 0)
+        << log();
+    json j = loadJson(shot + ".json");
+    ASSERT_EQ(j["panes_status"].size(), 4u);
+    Image window = loadPng(shot);
+    std::vector<std::string> renders;
+    for (int i = 0; i < 4; ++i)
+        renders.push_back(renderLine(j["panes_status"][i]["render_command"], path("pane" + std::to_string(i) + ".png")));
+    std::vector<int> rcs = runAll(renders);
+    for (int i = 0; i < 4; ++i) {
+        const json& pane = j["panes_status"][i];
+        SCOPED_TRACE(pane["method"].get<std::string>());
+        EXPECT_EQ(pane["built_method"], methods[static_cast<std::size_t>(i)]);
+        // One locked camera: every pane has the same size and the same transform.
+        EXPECT_EQ(pane["rect"]["width"], j["panes_status"][0]["rect"]["width"]);
+        ASSERT_EQ(rcs[static_cast<std::size_t>(i)], 0);
+        Image ref = loadPng(path("pane" + std::to_string(i) + ".png"));
+        // Pane labels sit in the top-left corner and the active pane has a border: compare inside.
+        double sum = 0;
+        int x0 = pane["rect"]["x"], y0 = pane["rect"]["y"], w = pane["rect"]["width"], h = pane["rect"]["height"];
+        for (int y = 24; y < h - 2; ++y)
+            for (int x = 2; x < w - 2; ++x)
+                for (int k = 0; k < 3; ++k) {
+                    double d = window.at(x0 + x, y0 + y)[k] - ref.at(x, y)[k];
+                    sum += d * d;
+                }
+        EXPECT_LE(std::sqrt(sum / (3.0 * (w - 4) * (h - 26))), kMaxRmseGrey);
+    }
+    EXPECT_EQ(j["panes"][1]["params"]["font.cubic_tolerance_em"], "0.002");
+    EXPECT_EQ(j["panes"][0]["params"]["font.cubic_tolerance_em"], "0.001");
+}
+
+TEST_F(InspectorWindow, StatePersistsBetweenRuns) {
+    ASSERT_EQ(inspector("--method sdf --set sdf.res=40 --text 'Persist me' --window 900x400 --screenshot " + path("a.png")), 0)
+        << log();
+    // No options: the saved state comes back.
+    ASSERT_EQ(inspector("--screenshot " + path("b.png")), 0) << log();
+    json j = loadJson(path("b.png") + ".json");
+    EXPECT_EQ(j["panes"][0]["method"], "sdf");
+    EXPECT_EQ(j["panes"][0]["params"]["sdf.res"], "40");
+    EXPECT_EQ(j["doc"]["text"], "Persist me");
+    EXPECT_EQ(j["window"]["width"], 900);
+    EXPECT_TRUE(fs::exists(path("config/glyphscope/inspector.json")));
+    EXPECT_TRUE(fs::exists(path("config/glyphscope/imgui.ini")));
+}
+
+TEST_F(InspectorWindow, MissingFontShowsTheReasonAndKeepsDrawing) {
+    // Starts with a font that is not there, then a typed path that is not there either.
+    std::string first = path("first.png"), shot = path("nofont.png");
+    std::string s = "shot " + first + "; click fontpath; type /nonexistent/Other.ttf; key enter; wait 2";
+    ASSERT_EQ(inspector(std::string(kWindow) + " --method sdf --font /nonexistent/Missing.ttf --ui-script '" + s +
+                        "' --screenshot " + shot),
+              0)
+        << log();
+    json j = loadJson(first + ".json");
+    EXPECT_NE(j["font_error"].get<std::string>().find("Missing.ttf"), std::string::npos) << j["font_error"];
+    EXPECT_EQ(j["panes_status"][0]["built_method"], "sdf");
+    j = loadJson(shot + ".json");
+    EXPECT_NE(j["font_error"].get<std::string>().find("Other.ttf"), std::string::npos) << j["font_error"];
+    EXPECT_NE(j["doc"]["font"].get<std::string>().find("OpenSans-Regular.ttf"), std::string::npos);
+    EXPECT_EQ(j["panes_status"][0]["builds"], 1) << "the last good font stays; nothing was rebuilt";
+    EXPECT_GT(countPixels(loadPng(shot), j["panes_status"][0], [](const uint8_t* p) { return p[0] < 100; }), 2000);
+}
+
+TEST_F(InspectorWindow, LoupeShowsRenderedAndReferenceCoverage) {
+    // Pane pixel (14, 40) is inside the stem of the 'H' at 48 px (origin 8, ascender ~51).
+    std::string shot = path("loupe.png");
+    ASSERT_EQ(inspector(std::string(kWindow) + " --method sdf --loupe 14,40 --screenshot " + shot), 0) << log();
+    json j = loadJson(shot + ".json");
+    ASSERT_TRUE(j.contains("loupe_sample")) << j.dump();
+    const json& l = j["loupe_sample"];
+    EXPECT_GT(l["reference"].get<double>(), 0.99);
+    EXPECT_NEAR(l["rendered"].get<double>(), l["reference"].get<double>(), 0.05);
+    EXPECT_NE(l["method_value"].get<std::string>().find("winding number 1"), std::string::npos) << l["method_value"];
+    EXPECT_NE(l["method_value"].get<std::string>().find("field distance +"), std::string::npos) << l["method_value"];
+}
+
+TEST_F(InspectorWindow, UsageErrorsExitWithTwo) {
+    EXPECT_EQ(inspector("--method nosuch --screenshot " + path("x.png")), 2);
+    EXPECT_EQ(inspector("--ui-script 'fly away' --screenshot " + path("x.png")), 2);
+}
+
+}  // namespace

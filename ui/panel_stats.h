@@ -1,0 +1,10 @@
+// The stats panel: per pane, the time of the text draw (GPU timer query, or CPU time on a
+// software renderer, labelled so), glyph count, build time, GPU memory and draw calls.
+#pragma once
+#include "inspector_state.h"
+
+namespace gs::ui {
+
+void drawStatsPanel(const InspectorState& s, const InspectorStatus& status);
+
+}  // namespace gs::ui

@@ -1,0 +1,12 @@
+#include "ui_context.h"
+
+#include <imgui.h>
+
+namespace gs::ui {
+
+void UiContext::mark(const std::string& id) {
+    ImVec2 a = ImGui::GetItemRectMin(), b = ImGui::GetItemRectMax();
+    items[id] = {a.x, a.y, b.x, b.y};
+}
+
+}  // namespace gs::ui

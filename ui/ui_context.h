@@ -1,0 +1,24 @@
+// Per-session UI bookkeeping shared by the panels: the screen rectangle of each named widget
+// (so tests and --ui-script can drive the UI by name), slider values being dragged and the
+// errors of parameters that did not apply. Owned by the app; no static UI state.
+#pragma once
+#include <array>
+#include <map>
+#include <string>
+
+namespace gs::ui {
+
+struct UiContext {
+    std::map<std::string, std::array<float, 4>> items;  // id → x0, y0, x1, y1 (window px)
+    std::map<std::string, double> editing;              // param key → value while its slider is held
+    std::map<std::string, std::string> paramErrors;     // param key → why the last value was refused
+    bool liveParams = true;                             // apply slider moves while dragging (fast builds)
+    std::string fontPathEdit;                           // the font path being typed
+    double zoomTarget = 0;                              // smooth zoom: where the wheel is heading (0 = none)
+    float zoomAnchorX = 0, zoomAnchorY = 0;             // pane px kept still while zooming
+
+    /// Records the last ImGui item's rectangle under `id`.
+    void mark(const std::string& id);
+};
+
+}  // namespace gs::ui
