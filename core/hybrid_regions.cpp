@@ -131,11 +131,11 @@ double polygonArea(const Polygon& polygon) {
     return 0.5 * a;
 }
 
-StencilRegions buildStencilRegions(const std::vector<Corner>& corners, const HybridSettings& settings, double sizePx,
-                                   double marginPx) {
+StencilRegions buildStencilRegions(const std::vector<Corner>& corners, const HybridSettings& settings,
+                                   double marginTexels) {
     StencilRegions out;
     std::vector<Polygon> tris;
-    const double sideEm = settings.sideTexels / settings.sdfRes, marginEm = marginPx / sizePx;
+    const double sideEm = settings.sideTexels / settings.sdfRes, marginEm = marginTexels / settings.sdfRes;
     for (const Corner& c : corners) {
         Triangle t = cornerTriangle(c, sideEm, marginEm);
         tris.push_back({t[0], t[1], t[2]});

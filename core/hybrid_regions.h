@@ -42,10 +42,10 @@ struct StencilRegions {
     std::vector<Triangle> triangles;  // their triangulation: the Slug primitives, em
 };
 
-/// Thesis 5.2 for one glyph: a triangle of side `sideTexels` SDF texels per corner, edges
-/// pushed out by `marginPx` at the intended size `sizePx`, overlaps merged and triangulated.
-StencilRegions buildStencilRegions(const std::vector<Corner>& corners, const HybridSettings& settings, double sizePx,
-                                   double marginPx);
+/// Thesis 5.2 for one glyph: a triangle of side hybrid.side_texels SDF texels per corner, edges
+/// pushed out by `marginTexels`, overlaps merged and triangulated.
+StencilRegions buildStencilRegions(const std::vector<Corner>& corners, const HybridSettings& settings,
+                                   double marginTexels);
 
 // [SECTION] Tiles (5.3)
 

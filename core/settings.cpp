@@ -224,6 +224,10 @@ const std::vector<MethodInfo>& methodList() {
         {"atlas", "1.4.1", "pre-rasterized coverage bitmaps in an atlas, bilinear"},
         {"sdf", "3, 3.3", "single-channel signed distance field atlas"},
         {"slug", "4", "winding number from quadratic curves in the pixel shader, banded"},
+        {"hybrid-stencil", "5.2", "Slug in corner triangles marked in the stencil buffer, SDF elsewhere"},
+        {"hybrid-tiles", "5.3", "glyph cut into tiles, corner tiles drawn with Slug, merged by largest rectangle"},
+        {"hybrid-combined", "5.4", "one quad; a second field (distance to corners) picks SDF or Slug per pixel"},
+        {"hybrid-error", "9.2 (ours)", "as combined, but the Slug region comes from measured SDF error"},
     };
     return m;
 }

@@ -3,6 +3,7 @@
 
 #include "atlas_renderer.h"
 #include "field_renderer.h"
+#include "hybrid_renderer.h"
 #include "sdf_generator.h"
 #include "slug_renderer.h"
 
@@ -12,6 +13,10 @@ Result<std::unique_ptr<MethodRenderer>> createRenderer(const std::string& id, co
     std::vector<std::string> step;
     if (s.sdf.smoothStep) step.push_back("SMOOTH_STEP");
     if (id == "atlas") return AtlasRenderer::create(s);
+    if (id == "hybrid-stencil") return HybridRenderer::create(HybridMode::Stencil, s);
+    if (id == "hybrid-tiles") return HybridRenderer::create(HybridMode::Tiles, s);
+    if (id == "hybrid-combined") return HybridRenderer::create(HybridMode::Combined, s);
+    if (id == "hybrid-error") return HybridRenderer::create(HybridMode::Error, s);
     if (id == "slug") return SlugRenderer::create(s);
     if (id == "sdf") {
         SdfSettings sdf = s.sdf;

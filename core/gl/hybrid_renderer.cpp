@@ -1,0 +1,321 @@
+#include "hybrid_renderer.h"
+
+#include <chrono>
+#include <cstdio>
+#include <set>
+
+#include "glyph_atlas.h"
+#include "hybrid_regions.h"
+#include "hybrid_regions_error.h"
+#include "parallel.h"
+#include "sdf_generator.h"
+
+namespace gs {
+
+// [SECTION] region counts
+
+double RegionCounts::slugFraction() const {
+    long all = slugPixels + sdfPixels;
+    return all ? static_cast<double>(slugPixels) / static_cast<double>(all) : 0.0;
+}
+
+double RegionCounts::slugInkFraction() const {
+    long all = slugInk + sdfInk;
+    return all ? static_cast<double>(slugInk) / static_cast<double>(all) : 0.0;
+}
+
+RegionCounts countHybridRegions(const std::vector<uint8_t>& rgba, int width, int height) {
+    RegionCounts c;
+    for (std::size_t i = 0; i < static_cast<std::size_t>(width) * height; ++i) {
+        uint8_t r = rgba[4 * i], g = rgba[4 * i + 1], b = rgba[4 * i + 2];
+        // hybrid_common.glsl: Slug (g, g, 255), SDF (255, g, g), g = 200 · (1 − coverage).
+        bool slug = b == 255 && r == g && r <= 200, sdf = r == 255 && b == g && b <= 200;
+        bool ink = g < 200;
+        if (slug) ++c.slugPixels, c.slugInk += ink;
+        if (sdf) ++c.sdfPixels, c.sdfInk += ink;
+    }
+    return c;
+}
+
+std::string describeRegions(const RegionCounts& c) {
+    char buf[200];
+    std::snprintf(buf, sizeof buf,
+                  "regions: Slug %.1f%% / SDF %.1f%% of the %ld pixels drawn; of the %ld with ink, Slug %.1f%% (blue: Slug, red: SDF)",
+                  100 * c.slugFraction(), 100 * (1 - c.slugFraction()), c.slugPixels + c.sdfPixels,
+                  c.slugInk + c.sdfInk, 100 * c.slugInkFraction());
+    return buf;
+}
+
+// [SECTION] creation
+
+Result<std::unique_ptr<MethodRenderer>> HybridRenderer::create(HybridMode mode, const Settings& s) {
+    std::unique_ptr<HybridRenderer> r(new HybridRenderer());
+    r->mode_ = mode;
+    r->settings_ = s;
+    std::vector<std::string> defines = slugDefines(s.hybrid.slugAa, false);
+    if (s.sdf.smoothStep) defines.push_back("SMOOTH_STEP");
+    if (mode == HybridMode::Error) defines.push_back("HYBRID_ERROR");
+    auto build = [&](const std::string& frag, bool debug, Program& out) -> Result<void> {
+        std::vector<std::string> d = defines;
+        if (debug) d.push_back("HYBRID_REGIONS");
+        auto p = buildProgram("hybrid.vert", frag, d);
+        if (!p.ok()) return makeError(p.error());
+        out = std::move(p.value());
+        return {};
+    };
+    bool split = mode == HybridMode::Stencil || mode == HybridMode::Tiles;
+    const std::string slugFrag = split ? "hybrid_slug.frag" : "hybrid_combined.frag";
+    for (bool debug : {false, true}) {
+        auto ok = build(slugFrag, debug, debug ? r->slugDebug_ : r->slugProgram_);
+        if (!ok.ok()) return makeError(ok.error());
+        if (!split) continue;
+        ok = build("hybrid_sdf.frag", debug, debug ? r->sdfDebug_ : r->sdfProgram_);
+        if (!ok.ok()) return makeError(ok.error());
+    }
+    return std::unique_ptr<MethodRenderer>(std::move(r));
+}
+
+std::string HybridRenderer::id() const {
+    switch (mode_) {
+        case HybridMode::Stencil: return "hybrid-stencil";
+        case HybridMode::Tiles: return "hybrid-tiles";
+        case HybridMode::Combined: return "hybrid-combined";
+        case HybridMode::Error: return "hybrid-error";
+    }
+    return "hybrid";
+}
+
+const HybridRenderer::GlyphData* HybridRenderer::glyph(uint32_t index) const {
+    auto it = glyphs_.find(index);
+    return it == glyphs_.end() ? nullptr : &it->second;
+}
+
+// [SECTION] per-glyph data
+
+namespace {
+
+bool anyAboveHalf(const std::vector<uint8_t>& selector) {
+    for (uint8_t v : selector)
+        if (v > 127) return true;
+    return false;
+}
+
+}  // namespace
+
+HybridRenderer::GlyphData HybridRenderer::build(const Outline& outline) const {
+    const HybridSettings& h = settings_.hybrid;
+    GlyphData d;
+    // The hybrids' SDF: thesis 5's 64 per em, the SDF's default spread, 16 bits (hybrid_regions_field.h).
+    d.field = generateHybridSdf(outline, h.sdfRes, kHybridSpreadTexels);
+    d.corners = detectCorners(outline, h.thetaMaxDeg);
+    switch (mode_) {
+        case HybridMode::Stencil:
+        case HybridMode::Tiles: d.anySlug = !d.corners.empty(); break;
+        case HybridMode::Combined: {
+            auto sel = cornerSelector(d.field.grid, d.corners, h.cornerRadiusTexels);
+            d.anySlug = anyAboveHalf(sel);
+            appendSelectors(d.field, {sel});
+            break;
+        }
+        case HybridMode::Error: {
+            std::vector<std::vector<uint8_t>> selectors;
+            std::vector<uint8_t> any(static_cast<std::size_t>(d.field.grid.width) * d.field.grid.height, 0);
+            for (double scale : {1.0, 2.0, 4.0}) {
+                ErrorMaskOptions o;
+                o.maxErrorGrey = h.maxErrorGrey;
+                o.scales = {scale};
+                o.smoothStep = settings_.sdf.smoothStep;
+                o.slugAa = h.slugAa;
+                ErrorMask m = measureSdfError(outline, d.field, o);
+                for (std::size_t i = 0; i < any.size(); ++i) any[i] |= m.marked[i];
+                selectors.push_back(errorSelector(m));
+                d.anySlug = d.anySlug || anyAboveHalf(selectors.back());
+            }
+            for (uint8_t v : any) d.markedTexels += v;
+            appendSelectors(d.field, selectors);
+            break;
+        }
+    }
+    return d;
+}
+
+// [SECTION] scene
+
+Result<void> HybridRenderer::setScene(const Scene& scene) {
+    auto start = std::chrono::steady_clock::now();
+    std::set<uint32_t> wanted;
+    for (const auto& g : scene.glyphs) wanted.insert(g.glyph);
+    std::vector<uint32_t> missing;
+    for (uint32_t g : wanted)
+        if (!glyphs_.count(g)) missing.push_back(g);
+    std::vector<GlyphData> made(missing.size());
+    std::vector<std::string> errors(missing.size());
+    parallelFor(missing.size(), [&](std::size_t i) {
+        auto glyph = scene.font->glyph(missing[i]);
+        if (!glyph.ok()) errors[i] = glyph.error();
+        else if (!glyph.value()->outline.empty()) made[i] = build(glyph.value()->outline);
+    });
+    for (const auto& e : errors)
+        if (!e.empty()) return makeError(e);
+    for (std::size_t i = 0; i < missing.size(); ++i) glyphs_[missing[i]] = std::move(made[i]);
+
+    // Slug data only for the glyphs that draw any pixel with Slug.
+    std::vector<uint32_t> slugGlyphs;
+    for (uint32_t g : wanted)
+        if (glyphs_[g].anySlug) slugGlyphs.push_back(g);
+    SlugSettings slug;  // the hybrids' Slug: default bands and precision, hybrid.slug_aa
+    slug.aa = settings_.hybrid.slugAa;
+    auto built = buildSlugData(*scene.font, slugGlyphs, slugBandOptions(slug));
+    if (!built.ok()) return makeError(built.error());
+    slugData_ = std::move(built.value());
+    auto up = slugTextures_.upload(slugData_);
+    if (!up.ok()) return up;
+    std::map<uint32_t, const SlugGlyphInfo*> slugInfo;
+    for (const auto& g : slugData_.glyphs) slugInfo[g.glyph] = &g;
+
+    // The field atlas: R16, RG16 (combined) or RGBA16 (error).
+    std::vector<uint32_t> order;
+    std::vector<AtlasRect> sizes;
+    for (uint32_t g : wanted)
+        if (glyphs_[g].field.grid.width > 0) order.push_back(g), sizes.push_back({0, 0, glyphs_[g].field.grid.width, glyphs_[g].field.grid.height});
+    AtlasPacking pack = packAtlas(sizes);
+    GLint maxTex = 0;
+    glGetIntegerv(GL_MAX_TEXTURE_SIZE, &maxTex);
+    if (pack.width > maxTex || pack.height > maxTex)
+        return makeError(id() + ": the field atlas needs " + std::to_string(pack.width) + "×" + std::to_string(pack.height) +
+                         " texels, past this GPU's limit of " + std::to_string(maxTex) + "; lower hybrid.sdf_res or the text.");
+    const int channels = mode_ == HybridMode::Combined ? 2 : mode_ == HybridMode::Error ? 4 : 1;
+    std::vector<uint16_t> pixels(static_cast<std::size_t>(pack.width) * pack.height * channels, 0);
+    std::map<uint32_t, AtlasRect> where;
+    for (std::size_t i = 0; i < order.size(); ++i) {
+        const HybridField& f = glyphs_[order[i]].field;
+        const AtlasRect& r = pack.rects[i];
+        where[order[i]] = r;
+        for (int v = 0; v < f.grid.height; ++v)
+            for (int u = 0; u < f.grid.width; ++u)
+                for (int c = 0; c < channels; ++c)
+                    pixels[(static_cast<std::size_t>(r.y + v) * pack.width + r.x + u) * channels + c] =
+                        f.texels[(static_cast<std::size_t>(v) * f.grid.width + u) * channels + c];
+    }
+    atlasW_ = pack.width;
+    atlasH_ = pack.height;
+    const GLenum internal = channels == 1 ? GL_R16 : channels == 2 ? GL_RG16 : GL_RGBA16;
+    const GLenum format = channels == 1 ? GL_RED : channels == 2 ? GL_RG : GL_RGBA;
+    field_ = makeTexture(GL_TEXTURE_2D);
+    glTextureStorage2D(field_.get(), 1, internal, pack.width, pack.height);
+    glPixelStorei(GL_UNPACK_ALIGNMENT, 2);
+    glTextureSubImage2D(field_.get(), 0, 0, 0, pack.width, pack.height, format, GL_UNSIGNED_SHORT, pixels.data());
+    glTextureParameteri(field_.get(), GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+    glTextureParameteri(field_.get(), GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+    glTextureParameteri(field_.get(), GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+    glTextureParameteri(field_.get(), GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+
+    // Region geometry depends on the intended size (margins, tile cells): once per glyph.
+    const double s = scene.sizePx;
+    std::map<uint32_t, StencilRegions> stencil;
+    std::map<uint32_t, TileRegions> tiles;
+    for (uint32_t g : order) {
+        const GlyphData& d = glyphs_[g];
+        const FieldGrid& fg = d.field.grid;
+        if (mode_ == HybridMode::Stencil) stencil[g] = buildStencilRegions(d.corners, settings_.hybrid, kStencilMarginTexels);
+        if (mode_ == HybridMode::Tiles)
+            tiles[g] = buildTileRegions(fg.originEm, fg.originEm + Vec2(fg.width, fg.height) / fg.res, d.corners,
+                                        settings_.hybrid, s);
+    }
+    sdfBatch_.clear();
+    slugBatch_.clear();
+    int drawn = 0;
+    for (const auto& inst : scene.glyphs) {
+        auto it = where.find(inst.glyph);
+        if (it == where.end()) continue;
+        const GlyphData& d = glyphs_[inst.glyph];
+        const FieldGrid& fg = d.field.grid;
+        HybridPlacement p;
+        p.penPx = inst.penPx;
+        p.sizePx = s;
+        p.fieldOriginEm = fg.originEm;
+        p.fieldRes = fg.res;
+        p.atlasTexel = Vec2(it->second.x, it->second.y);
+        auto si = slugInfo.find(inst.glyph);
+        p.slug = si == slugInfo.end() ? nullptr : si->second;
+        const Vec2 lo = fg.originEm, hi = fg.originEm + Vec2(fg.width, fg.height) / fg.res;
+        switch (mode_) {
+            case HybridMode::Stencil:
+                sdfBatch_.addBox(p, lo, hi);
+                if (p.slug)
+                    for (const Triangle& t : stencil[inst.glyph].triangles) slugBatch_.addTriangle(p, t[0], t[1], t[2]);
+                break;
+            case HybridMode::Tiles: {
+                const TileRegions& t = tiles[inst.glyph];
+                for (const TileRect& r : t.sdfTiles) sdfBatch_.addBox(p, t.box(r).lo, t.box(r).hi);
+                if (p.slug)
+                    for (const TileRect& r : t.slugTiles) slugBatch_.addBox(p, t.box(r).lo, t.box(r).hi);
+                break;
+            }
+            case HybridMode::Combined:
+            case HybridMode::Error: slugBatch_.addBox(p, lo, hi); break;
+        }
+        ++drawn;
+    }
+    sdfBatch_.upload();
+    slugBatch_.upload();
+    stats_.glyphCount = drawn;
+    stats_.drawCalls = mode_ == HybridMode::Stencil || mode_ == HybridMode::Tiles ? 2 : 1;
+    stats_.gpuBytes = pixels.size() * sizeof(uint16_t) + slugTextures_.gpuBytes() + sdfBatch_.gpuBytes() + slugBatch_.gpuBytes();
+    stats_.buildMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+    return {};
+}
+
+// [SECTION] drawing
+
+void HybridRenderer::useProgram(GLuint prog, const DrawParams& p, bool slug) const {
+    glUseProgram(prog);
+    glUniformMatrix4fv(glGetUniformLocation(prog, "uTransform"), 1, GL_FALSE, &p.transform[0][0]);
+    glUniform4fv(glGetUniformLocation(prog, "uColor"), 1, &p.color[0]);
+    glUniform2f(glGetUniformLocation(prog, "uAtlasSize"), static_cast<float>(atlasW_), static_cast<float>(atlasH_));
+    glUniform1f(glGetUniformLocation(prog, "uSpread"), static_cast<float>(kHybridSpreadTexels));
+    glBindTextureUnit(0, field_.get());
+    glUniform1i(glGetUniformLocation(prog, "uField"), 0);
+    if (slug) slugTextures_.bind(prog, 1, 2);
+}
+
+void HybridRenderer::draw(const DrawParams& p) {
+    const bool debug = p.debug == DebugView::Regions;
+    if (debug) {
+        glEnable(GL_DEPTH_TEST);
+        glDepthFunc(GL_LESS);
+        glDepthMask(GL_TRUE);
+    }
+    GLuint slugProg = (debug ? slugDebug_ : slugProgram_).get();
+    GLuint sdfProg = (debug ? sdfDebug_ : sdfProgram_).get();
+    switch (mode_) {
+        case HybridMode::Stencil:
+            // Thesis 5.2: the corner triangles with Slug mark the stencil; the SDF quads skip those pixels.
+            glEnable(GL_STENCIL_TEST);
+            glStencilMask(0xFF);
+            glStencilFunc(GL_ALWAYS, 1, 0xFF);
+            glStencilOp(GL_KEEP, GL_REPLACE, GL_REPLACE);
+            useProgram(slugProg, p, true);
+            slugBatch_.draw();
+            glStencilFunc(GL_NOTEQUAL, 1, 0xFF);
+            glStencilOp(GL_KEEP, GL_KEEP, GL_KEEP);
+            useProgram(sdfProg, p, false);
+            sdfBatch_.draw();
+            glDisable(GL_STENCIL_TEST);
+            break;
+        case HybridMode::Tiles:
+            useProgram(slugProg, p, true);
+            slugBatch_.draw();
+            useProgram(sdfProg, p, false);
+            sdfBatch_.draw();
+            break;
+        case HybridMode::Combined:
+        case HybridMode::Error:
+            useProgram(slugProg, p, true);
+            slugBatch_.draw();
+            break;
+    }
+    if (debug) glDisable(GL_DEPTH_TEST);
+}
+
+}  // namespace gs

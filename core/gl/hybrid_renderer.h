@@ -1,0 +1,75 @@
+// The SDF/Slug hybrids (thesis 5 and our error-driven variant): `hybrid-stencil` (Slug corner
+// triangles marking the stencil, then SDF quads), `hybrid-tiles` (Slug and SDF tiles, two
+// buffers), `hybrid-combined` (one quad, corner-distance selector) and `hybrid-error` (one quad,
+// measured-error selector). Regions come from core/hybrid_regions*; this file only builds GPU
+// data and draws. The region view colours Slug pixels blue and SDF pixels red.
+#pragma once
+#include <map>
+
+#include "corner_detection.h"
+#include "hybrid_regions_field.h"
+#include "gl_objects.h"
+#include "hybrid_batch.h"
+#include "method_renderer.h"
+#include "slug_renderer.h"
+
+namespace gs {
+
+enum class HybridMode { Stencil, Tiles, Combined, Error };
+
+/// Stencil triangles reach this far (SDF texels) past the outline, so the corner's anti-aliased
+/// fringe is drawn by Slug too (thesis 5.2: "scaled slightly"). Measured on Open Sans, 48/96/192
+/// px: 0 → 1.19/1.12/1.07, 0.25 → 1.30/1.04/0.77, 0.5 → 1.50/1.09/0.80 grey RMSE; a margin in
+/// pixels (1 px: 1.85/1.38/1.19 with an 8-bit field) grows the Slug area where Slug + WA is worse.
+constexpr double kStencilMarginTexels = 0.25;
+/// The hybrids' SDF spread, texels: the SDF method's default, which covers the ramp at 12 px.
+constexpr double kHybridSpreadTexels = 4.0;
+
+/// Pixels of a DebugView::Regions image by the path that drew them; "ink" counts only those
+/// with coverage above zero.
+struct RegionCounts {
+    long slugPixels = 0, sdfPixels = 0;
+    long slugInk = 0, sdfInk = 0;
+    double slugFraction() const;     // of all pixels the glyph primitives drew
+    double slugInkFraction() const;  // of the pixels with ink
+};
+/// Reads back the classes of the region view (RGBA8, any row order).
+RegionCounts countHybridRegions(const std::vector<uint8_t>& rgba, int width, int height);
+/// One line for `render --overlay regions`.
+std::string describeRegions(const RegionCounts& counts);
+
+class HybridRenderer : public MethodRenderer {
+public:
+    static Result<std::unique_ptr<MethodRenderer>> create(HybridMode mode, const Settings& settings);
+    std::string id() const override;
+    Result<void> setScene(const Scene& scene) override;
+    void draw(const DrawParams& params) override;
+    MethodStats stats() const override { return stats_; }
+    bool supports(DebugView view) const override { return view == DebugView::None || view == DebugView::Regions; }
+
+    /// Per glyph of the current scene: its corners and whether any of it is drawn with Slug.
+    struct GlyphData {
+        HybridField field;            // SDF in channel 0, selectors after it (combined, error)
+        std::vector<Corner> corners;
+        bool anySlug = false;
+        int markedTexels = 0;         // error: texels marked at any scale
+    };
+    const GlyphData* glyph(uint32_t index) const;
+
+private:
+    HybridMode mode_ = HybridMode::Stencil;
+    Settings settings_;
+    Program sdfProgram_, slugProgram_, sdfDebug_, slugDebug_;  // stencil, tiles; combined uses slug*
+    std::map<uint32_t, GlyphData> glyphs_;
+    Texture field_;
+    int atlasW_ = 0, atlasH_ = 0;
+    SlugTextures slugTextures_;
+    SlugData slugData_;
+    HybridBatch sdfBatch_, slugBatch_;  // combined and error draw everything from slugBatch_
+    MethodStats stats_;
+
+    GlyphData build(const Outline& outline) const;
+    void useProgram(GLuint program, const DrawParams& p, bool slug) const;
+};
+
+}  // namespace gs

@@ -1,0 +1,217 @@
+#include "hybrid_regions_error.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <limits>
+
+#include "hybrid_regions.h"
+#include "reference_rasterizer.h"
+#include "slug_bands.h"
+
+namespace gs {
+
+// [SECTION] SDF model (hybrid_sdf.frag)
+
+double sdfModelCoverage(const HybridField& field, Vec2 p, double pxPerEm, bool smoothStep) {
+    const FieldGrid& g = field.grid;
+    // Texel-centre coordinates: GL's bilinear filter blends the four centres around p.
+    Vec2 t = (p - g.originEm) * g.res - 0.5;
+    double fu = std::floor(t.x), fv = std::floor(t.y);
+    double ax = t.x - fu, ay = t.y - fv;
+    int u0 = static_cast<int>(fu), v0 = static_cast<int>(fv);
+    auto at = [&](int u, int v) {
+        u = std::clamp(u, 0, g.width - 1);
+        v = std::clamp(v, 0, g.height - 1);
+        return field.value(u, v);
+    };
+    double e = (1 - ay) * ((1 - ax) * at(u0, v0) + ax * at(u0 + 1, v0)) +
+               ay * ((1 - ax) * at(u0, v0 + 1) + ax * at(u0 + 1, v0 + 1));
+    double dTexels = (e - 0.5) * 2.0 * g.spreadTexels;
+    double dPx = dTexels * pxPerEm / g.res;
+    if (smoothStep) {
+        double x = std::clamp(dPx + 0.5, 0.0, 1.0);
+        return x * x * (3 - 2 * x);
+    }
+    return std::clamp(dPx + 0.5, 0.0, 1.0);
+}
+
+// [SECTION] Slug model (slug_common.glsl)
+
+namespace {
+
+constexpr int kModelBins = 128;
+
+// Which roots of the ray's crossing count, from the signs of the three control points' y
+// (thesis Table 4.1 with the errata): bit 0 → t1 (falling), bit 1 → t2 (rising).
+unsigned rootCode(double y0, double y1, double y2) {
+    unsigned shift = (y0 > 0 ? 2u : 0u) + (y1 > 0 ? 4u : 0u) + (y2 > 0 ? 8u : 0u);
+    return (0x2E74u >> shift) & 3u;
+}
+
+// Roots of a t² − 2b t + c, each in the form that does not cancel; a line has t = c / (2b).
+void roots(double a, double b, double c, double& t1, double& t2) {
+    if (std::abs(a) <= 1e-12 * std::abs(b)) {
+        t1 = t2 = c / (2 * b);
+        return;
+    }
+    double d = std::sqrt(std::max(b * b - a * c, 0.0));
+    if (b >= 0) {
+        double q = b + d;
+        t1 = q != 0 ? c / q : 0, t2 = q / a;
+    } else {
+        double q = b - d;
+        t1 = q / a, t2 = c / q;
+    }
+}
+
+double fill(double w) { return std::min(std::abs(w), 1.0); }
+
+}  // namespace
+
+struct SlugModel::Ray {
+    double w = 0;
+    double nearest = std::numeric_limits<double>::infinity();
+    Vec2 slope{0.0};
+};
+
+SlugModel::SlugModel(const Outline& outline) {
+    for (const auto& k : outline.contours)
+        for (const auto& c : k.curves) {
+            curves_.push_back(c);
+            box_.add(c.p0), box_.add(c.p1), box_.add(c.p2);
+        }
+    if (curves_.empty()) return;
+    bins_ = kModelBins;
+    rows_.assign(bins_, {});
+    cols_.assign(bins_, {});
+    Vec2 size = glm::max(box_.size(), Vec2(1e-9));
+    auto bin = [&](double x, double lo, double len) {
+        return std::clamp(static_cast<int>(std::floor((x - lo) / len * bins_)), 0, bins_ - 1);
+    };
+    for (std::size_t i = 0; i < curves_.size(); ++i) {
+        const QuadCurve& c = curves_[i];
+        double y0 = std::min({c.p0.y, c.p1.y, c.p2.y}), y1 = std::max({c.p0.y, c.p1.y, c.p2.y});
+        double x0 = std::min({c.p0.x, c.p1.x, c.p2.x}), x1 = std::max({c.p0.x, c.p1.x, c.p2.x});
+        for (int b = bin(y0, box_.lo.y, size.y); b <= bin(y1, box_.lo.y, size.y); ++b) rows_[b].push_back(static_cast<int>(i));
+        for (int b = bin(x0, box_.lo.x, size.x); b <= bin(x1, box_.lo.x, size.x); ++b) cols_[b].push_back(static_cast<int>(i));
+    }
+}
+
+void SlugModel::castRay(Vec2 p, double ppe, double offsetEm, bool vertical, bool wa, Ray& r) const {
+    // In the ray's frame the sample is at the origin and the ray runs along +x.
+    Vec2 o = vertical ? Vec2(p.y, p.x + offsetEm) : Vec2(p.x, p.y + offsetEm);
+    double lo = vertical ? box_.lo.x : box_.lo.y, len = std::max(vertical ? box_.size().x : box_.size().y, 1e-9);
+    double across = o.y;
+    if (across < lo || across > lo + len) return;  // outside every curve's control points
+    int b = std::clamp(static_cast<int>(std::floor((across - lo) / len * bins_)), 0, bins_ - 1);
+    for (int i : (vertical ? cols_ : rows_)[b]) {
+        const QuadCurve& c = curves_[i];
+        Vec2 p0 = (vertical ? Vec2(c.p0.y, c.p0.x) : c.p0) - o;
+        Vec2 p1 = (vertical ? Vec2(c.p1.y, c.p1.x) : c.p1) - o;
+        Vec2 p2 = (vertical ? Vec2(c.p2.y, c.p2.x) : c.p2) - o;
+        unsigned code = rootCode(p0.y, p1.y, p2.y);
+        if (code == 0) continue;
+        double ay = p0.y - 2 * p1.y + p2.y, by = p0.y - p1.y, ax = p0.x - 2 * p1.x + p2.x, bx = p0.x - p1.x;
+        double t[2];
+        roots(ay, by, p0.y, t[0], t[1]);
+        for (int j = 0; j < 2; ++j) {
+            bool counts = j == 0 ? (code & 1u) != 0 : code > 1;
+            if (!counts) continue;
+            double x = ((ax * t[j] - 2 * bx) * t[j] + p0.x) * ppe;  // crossing, px along the ray
+            double cover = std::clamp(x + 0.5, 0.0, 1.0);
+            r.w += j == 0 ? -cover : cover;
+            if (wa && std::abs(x) < r.nearest) {
+                r.nearest = std::abs(x);
+                Vec2 s(ax * t[j] - bx, ay * t[j] - by);
+                r.slope = vertical ? Vec2(s.y, s.x) : s;
+            }
+        }
+    }
+}
+
+double SlugModel::coverage(Vec2 p, double pxPerEm, SlugAa aa) const {
+    if (curves_.empty()) return 0;
+    const double ppe = pxPerEm;
+    if (aa == SlugAa::Ss) {
+        double sum = 0;
+        for (double off : {0.0, -0.25, 0.25}) {
+            Ray rx, ry;
+            castRay(p, ppe, off / ppe, false, false, rx);
+            castRay(p, ppe, off / ppe, true, false, ry);
+            sum += fill(rx.w) + fill(ry.w);
+        }
+        return sum / 6.0;
+    }
+    bool wa = aa == SlugAa::Wa;
+    Ray rx, ry;
+    castRay(p, ppe, 0, false, wa, rx);
+    castRay(p, ppe, 0, true, wa, ry);
+    if (!wa) return 0.5 * (fill(rx.w) + fill(ry.w));
+    // Eq. 4.4 corrected: the horizontal ray is exact for a vertical edge (|C'y| large).
+    Vec2 s = glm::abs(rx.nearest <= ry.nearest ? rx.slope : ry.slope);
+    double sum = s.x + s.y;
+    double wx = sum > 0 ? s.y / sum : 0.5;
+    return wx * fill(rx.w) + (1 - wx) * fill(ry.w);
+}
+
+// [SECTION] Error mask
+
+ErrorMask measureSdfError(const Outline& outline, const HybridField& field, const ErrorMaskOptions& options) {
+    auto start = std::chrono::steady_clock::now();
+    ErrorMask mask;
+    mask.grid = field.grid;
+    mask.grid.channels = 1;
+    const FieldGrid& g = mask.grid;
+    const std::size_t texels = static_cast<std::size_t>(g.width) * g.height;
+    mask.marked.assign(texels, 0);
+    if (g.width == 0 || outline.empty()) return mask;
+    // Slug as the GPU sees it: control points rounded to the curve texture's precision.
+    Outline quantised;
+    for (auto& k : quantiseOutline(outline, options.slugPrecision)) quantised.contours.push_back({std::move(k)});
+    SlugModel slug(quantised);
+    const Vec2 extentEm = Vec2(g.width, g.height) / g.res;
+    std::vector<double> sdfSq(texels, 0.0), slugSq(texels, 0.0);
+    std::vector<int> count(texels, 0);
+    for (double scale : options.scales)
+        for (double phase : {0.0, 0.5}) {
+            // Pixel centres on texel centres (phase 0 at 1×) and on texel corners (phase ½).
+            const double S = scale * g.res;
+            Vec2 pen(-g.originEm.x * S + phase, (g.originEm.y + extentEm.y) * S + phase);
+            int W = static_cast<int>(std::ceil(extentEm.x * S)) + 1, H = static_cast<int>(std::ceil(extentEm.y * S)) + 1;
+            CoverageImage ref(W, H);
+            rasterizeReference(outline, placeGlyph(pen, S), S, ref);
+            for (int j = 0; j < H; ++j)
+                for (int i = 0; i < W; ++i) {
+                    Vec2 p((i + 0.5 - pen.x) / S, (pen.y - (j + 0.5)) / S);
+                    Vec2 t = (p - g.originEm) * g.res;
+                    if (t.x < 0 || t.y < 0 || t.x >= g.width || t.y >= g.height) continue;
+                    std::size_t k = static_cast<std::size_t>(t.y) * g.width + static_cast<std::size_t>(t.x);
+                    ++count[k];
+                    ++mask.samples;
+                    double r = ref.at(i, j), cs = sdfModelCoverage(field, p, S, options.smoothStep);
+                    // Far from any edge both are exactly empty or full: Slug has nothing to win.
+                    if ((r == 0 || r == 1) && cs == r) continue;
+                    double es = 255.0 * (cs - r), el = 255.0 * (slug.coverage(p, S, options.slugAa) - r);
+                    sdfSq[k] += es * es;
+                    slugSq[k] += el * el;
+                }
+        }
+    for (std::size_t k = 0; k < texels; ++k) {
+        if (count[k] == 0) continue;
+        double es = std::sqrt(sdfSq[k] / count[k]), el = std::sqrt(slugSq[k] / count[k]);
+        if (es - el > options.maxErrorGrey) mask.marked[k] = 1, ++mask.markedTexels;
+    }
+    mask.buildMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+    return mask;
+}
+
+std::vector<uint8_t> errorSelector(const ErrorMask& mask) {
+    std::vector<Vec2> seeds;
+    for (int v = 0; v < mask.grid.height; ++v)
+        for (int u = 0; u < mask.grid.width; ++u)
+            if (mask.marked[static_cast<std::size_t>(v) * mask.grid.width + u]) seeds.push_back(mask.grid.texelCenterEm(u, v));
+    return seedSelector(mask.grid, seeds, kErrorReachTexels);
+}
+
+}  // namespace gs
