@@ -22,7 +22,12 @@ const char* kHelp = R"(glyphscope — inspect and measure GPU font rendering met
                        [--glyphs ascii|caps|STRING] [--set key=value]... --json OUT.json
   glyphscope bench     --font F [--methods LIST|all] [--sizes ...] [--frames N] [--warmup N]
                        [--repeats R] [--set key=value]... --json OUT.json
-  glyphscope stability --font F [--methods LIST|all] --json OUT.json
+  glyphscope stability --font F [--methods LIST|all] [--sizes 12,24,48,96,192] [--set key=value]...
+                       [--tests shimmer,rotation,tilt,scale,magnify,torture] [--quick]
+                       [--target rgba32f|rgba8] [--magnify-em PX] --json OUT.json
+  glyphscope chart     IN.json... --out OUT.png    one font's bench (+ quality, stability): time vs error
+  glyphscope table     IN.json... [--format md|csv] [--tables perf,ratio,rmse,stability]
+                       [--thesis PATH] [--out FILE]  the thesis-style tables, ours beside the thesis's
   glyphscope methods   [--json]                      the methods and the parameter registry
   glyphscope --help | --version
 
@@ -52,5 +57,7 @@ int main(int argc, char** argv) {
     if (cmd == "bench") return runBench(rest, line);
     if (cmd == "stability") return runStability(rest, line);
     if (cmd == "methods") return runMethods(rest);
+    if (cmd == "chart") return runChart(rest, line);
+    if (cmd == "table") return runTable(rest, line);
     return fail(kExitUsage, "unknown command '" + cmd + "' (see glyphscope --help).");
 }

@@ -10,6 +10,10 @@ int runQuality(const std::vector<std::string>& args, const std::string& commandL
 int runBench(const std::vector<std::string>& args, const std::string& commandLine);
 int runStability(const std::vector<std::string>& args, const std::string& commandLine);
 int runMethods(const std::vector<std::string>& args);
+/// `chart` and `table` read JSON reports back (app/chart_command.cpp, app/table_command.cpp);
+/// only the full glyphscope binary has them (chart writes PNG).
+int runChart(const std::vector<std::string>& args, const std::string& commandLine);
+int runTable(const std::vector<std::string>& args, const std::string& commandLine);
 
 /// Prints "glyphscope: <message>" on one line of stderr and returns `code`.
 int fail(int code, const std::string& message);
