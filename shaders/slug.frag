@@ -6,7 +6,7 @@ flat in vec4 vBand;
 #include "output.glsl"
 
 #ifdef SLUG_DEBUG
-uniform int uDebug;  // 1: cost heat map, 2: band index
+uniform int uDebug;  // 1: cost heat map, 2: band index, 3: probe (raw coverage, NaN flag, cost) for tests
 
 // Black → blue → green → yellow → red → white over 0, 4, 8, 16, 32, 64+ curves.
 vec3 slugHeat(int n) {
@@ -24,6 +24,10 @@ void main() {
 #ifdef SLUG_DEBUG
     if (uDebug == 1) {
         fragColor = vec4(mix(slugHeat(slugCost), vec3(1.0), 0.25 * clamp(coverage, 0.0, 1.0)), 1.0);
+        return;
+    }
+    if (uDebug == 3) {
+        fragColor = vec4(coverage, (slugNan || isnan(coverage)) ? 1.0 : 0.0, float(slugCost), 1.0);
         return;
     }
     if (uDebug == 2) {

@@ -16,6 +16,7 @@ struct SlugGlyph {
 };
 
 int slugCost = 0;             // curves evaluated by the last slugCoverage (SLUG_DEBUG)
+bool slugNan = false;         // a counted root was not finite (SLUG_DEBUG): clamp and min would hide it
 ivec2 slugBand = ivec2(0);    // (vertical band, horizontal band) of the last sample
 
 // Texel i of a 4096-wide texture, row-major.
@@ -74,6 +75,10 @@ void slugCurve(vec2 p0, vec2 p1, vec2 p2, float ppe, vec3 offsets, int rays, boo
         float cover = 0.0;
         if ((code & 1u) != 0u) cover -= clamp(x.x + 0.5, 0.0, 1.0);
         if (code > 1u) cover += clamp(x.y + 0.5, 0.0, 1.0);
+#ifdef SLUG_DEBUG
+        if (((code & 1u) != 0u && (isnan(x.x) || isinf(x.x))) || (code > 1u && (isnan(x.y) || isinf(x.y))))
+            slugNan = true;
+#endif
         r.w[k] += cover;
 #ifdef SLUG_AA_WA
         // C'(t)/2 = (a t − b) per axis; kept for the crossing nearest to the sample.
@@ -131,6 +136,7 @@ float slugCoverage(vec2 em, vec2 emPerPixel, SlugGlyph g) {
     vec2 band = clamp(floor(em * g.bandTransform.xy + g.bandTransform.zw), vec2(0.0), vec2(g.bandCount.yx - 1));
     slugBand = ivec2(band);
     slugCost = 0;
+    slugNan = false;
     int hHeader = g.bandStart + slugBand.y;
     int vHeader = g.bandStart + g.bandCount.x + slugBand.x;
 #ifdef SLUG_AA_SS

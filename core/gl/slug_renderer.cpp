@@ -160,14 +160,15 @@ Result<void> SlugRenderer::setScene(const Scene& scene) {
 
 void SlugRenderer::draw(const DrawParams& p) {
     if (vertexCount_ == 0) return;
-    bool debug = p.debug == DebugView::Cost || p.debug == DebugView::Bands;
+    bool debug = probe_ || p.debug == DebugView::Cost || p.debug == DebugView::Bands;
     GLuint prog = debug ? debugProgram_.get() : program_.get();
     glUseProgram(prog);
     glUniformMatrix4fv(glGetUniformLocation(prog, "uTransform"), 1, GL_FALSE, &p.transform[0][0]);
     glUniform2f(glGetUniformLocation(prog, "uViewport"), p.viewportPx.x, p.viewportPx.y);
     glUniform1f(glGetUniformLocation(prog, "uSizePx"), sizePx_);
     glUniform4fv(glGetUniformLocation(prog, "uColor"), 1, &p.color[0]);
-    if (debug) glUniform1i(glGetUniformLocation(prog, "uDebug"), p.debug == DebugView::Cost ? 1 : 2);
+    if (debug)
+        glUniform1i(glGetUniformLocation(prog, "uDebug"), probe_ ? 3 : p.debug == DebugView::Cost ? 1 : 2);
     textures_.bind(prog);
     glBindVertexArray(vao_.get());
     glDrawArrays(GL_TRIANGLES, 0, vertexCount_);

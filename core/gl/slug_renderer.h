@@ -40,6 +40,9 @@ public:
     }
     /// The data of the last scene (glyph order: ascending glyph index), for overlays and reports.
     const SlugData& data() const { return data_; }
+    /// Tests: draw() writes (raw coverage, 1 where a root was NaN or infinite, curves evaluated, 1)
+    /// unblended, for a float target.
+    void setProbe(bool on) { probe_ = on; }
 
 private:
     SlugSettings settings_;
@@ -50,6 +53,7 @@ private:
     VertexArray vao_;
     int vertexCount_ = 0;
     float sizePx_ = 1;
+    bool probe_ = false;
     MethodStats stats_;
 };
 

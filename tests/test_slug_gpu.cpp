@@ -1,0 +1,517 @@
+// Slug on the GPU (Mesa llvmpipe through EGL): quality against the exact reference on the three
+// fonts, robustness on torture outlines where ray casting classically fails, 16- vs 32-bit
+// curve textures at an em of 20,000 px, dilation under rotation and perspective, debug views.
+#include <epoxy/gl.h>
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <map>
+#include <set>
+
+#include "curve_math.h"
+#include "gpu_test_env.h"
+#include "offscreen_render.h"
+#include "quality_runner.h"
+#include "reference_rasterizer.h"
+#include "scene_reference.h"
+#include "slug_renderer.h"
+#include "test_helpers.h"
+
+using namespace gs;
+
+namespace {
+
+// [SECTION] fixture and helpers
+
+class SlugGpu : public ::testing::Test {
+protected:
+    void SetUp() override { GS_REQUIRE_GPU(); }
+};
+
+const char* aaName(SlugAa aa) { return aa == SlugAa::Avg ? "avg" : aa == SlugAa::Ss ? "ss" : "wa"; }
+
+std::unique_ptr<SlugRenderer> makeSlug(SlugAa aa, int precision = 16, bool evenOdd = false) {
+    Settings s;
+    s.slug.aa = aa;
+    s.slug.precision = precision;
+    s.slug.evenOdd = evenOdd;
+    auto r = SlugRenderer::create(s);
+    if (!r.ok()) {
+        ADD_FAILURE() << r.error();
+        return nullptr;
+    }
+    return std::unique_ptr<SlugRenderer>(static_cast<SlugRenderer*>(r.value().release()));
+}
+
+constexpr uint32_t kShape = 1;  // the glyph index of shapeFont's one glyph (0 is .notdef)
+
+std::shared_ptr<Font> shapeFont(const std::string& name, Outline o) {
+    Glyph g;
+    g.name = name;
+    g.outline = std::move(o);
+    g.advanceEm = 1;
+    return Font::synthetic(name, {g}, {'A'});
+}
+
+GreyImage renderGrey(MethodRenderer& r, int w, int h, const glm::mat4& transform) {
+    static OffscreenTarget target;
+    RenderRequest req;
+    req.width = w;
+    req.height = h;
+    req.transform = transform;
+    auto rgba = renderRgba(r, target, req);
+    EXPECT_TRUE(rgba.ok()) << (rgba.ok() ? "" : rgba.error());
+    return rgba.ok() ? greyFromRgba(rgba.value(), w, h) : GreyImage(w, h);
+}
+
+// The probe output of SlugRenderer (coverage, NaN flag, curves, 1) in an RGBA32F target, top row first.
+struct Probe {
+    int w = 0, h = 0;
+    std::vector<float> rgba;
+    float nan(int x, int y) const { return rgba[(static_cast<std::size_t>(y) * w + x) * 4 + 1]; }
+    float cost(int x, int y) const { return rgba[(static_cast<std::size_t>(y) * w + x) * 4 + 2]; }
+};
+
+Probe renderProbe(SlugRenderer& r, int w, int h, const glm::mat4& transform) {
+    Probe p;
+    p.w = w;
+    p.h = h;
+    Texture color = makeTexture(GL_TEXTURE_2D);
+    glTextureStorage2D(color.get(), 1, GL_RGBA32F, w, h);
+    GLuint fbo = 0;
+    glCreateFramebuffers(1, &fbo);
+    Framebuffer owner(fbo);
+    glNamedFramebufferTexture(fbo, GL_COLOR_ATTACHMENT0, color.get(), 0);
+    glBindFramebuffer(GL_FRAMEBUFFER, fbo);
+    glViewport(0, 0, w, h);
+    glDisable(GL_BLEND);
+    glClearColor(0, 0, 0, 0);
+    glClear(GL_COLOR_BUFFER_BIT);
+    DrawParams params;
+    params.transform = transform;
+    params.viewportPx = glm::vec2(w, h);
+    r.setProbe(true);
+    r.draw(params);
+    r.setProbe(false);
+    std::vector<float> raw(static_cast<std::size_t>(w) * h * 4);
+    glReadPixels(0, 0, w, h, GL_RGBA, GL_FLOAT, raw.data());
+    glBindFramebuffer(GL_FRAMEBUFFER, 0);
+    p.rgba.resize(raw.size());
+    for (int y = 0; y < h; ++y)
+        std::copy_n(&raw[static_cast<std::size_t>(h - 1 - y) * w * 4], w * 4, &p.rgba[static_cast<std::size_t>(y) * w * 4]);
+    return p;
+}
+
+// The outline's curves in image px for a glyph at `pen`, `sizePx` per em (an affine map keeps quadratics).
+std::vector<QuadCurve> curvesPx(const Outline& o, Vec2 pen, double sizePx) {
+    std::vector<QuadCurve> out;
+    auto m = [&](Vec2 p) { return Vec2(pen.x + sizePx * p.x, pen.y - sizePx * p.y); };
+    for (const auto& k : o.contours)
+        for (const auto& c : k.curves) out.push_back({m(c.p0), m(c.p1), m(c.p2)});
+    return out;
+}
+
+double distancePx(const std::vector<QuadCurve>& curves, Vec2 p) {
+    double d = INFINITY;
+    for (const auto& c : curves) d = std::min(d, distanceToCurve(c, p).distance);
+    return d;
+}
+
+Contour contour(std::initializer_list<QuadCurve> curves) { return Contour{std::vector<QuadCurve>(curves)}; }
+
+// [SECTION] torture outlines (em units, within [0, 1]²; features on multiples of 1/32 em, so at
+// 32 px per em and quarter-pixel pen offsets they fall exactly on pixel rows, columns and centres)
+
+Outline tangentsOnRows() {
+    Outline o;
+    // A lens: its top arc has a horizontal tangent mid-curve (a double root) at y = 0.5.
+    o.contours.push_back(contour({{{0.0625, 0.3125}, {0.5, 0.6875}, {0.9375, 0.3125}},
+                                  {{0.9375, 0.3125}, {0.5, -0.0625}, {0.0625, 0.3125}}}));
+    // A circle of 8 arcs: horizontal and vertical tangents at the arcs' shared end points.
+    o.contours.push_back(test::circle({0.5, 0.75}, 0.1875).contours[0]);
+    return o;
+}
+
+Outline endPointsOnRows() {
+    Outline o;
+    o.contours.push_back(test::polygon({{0.5, 0.03125}, {0.875, 0.25}, {0.5, 0.46875}, {0.125, 0.25}}));
+    // A crown: local minima and maxima of y at shared end points.
+    o.contours.push_back(test::polygon({{0.125, 0.53125}, {0.875, 0.53125}, {0.875, 0.96875}, {0.6875, 0.75},
+                                        {0.5, 0.96875}, {0.3125, 0.75}, {0.125, 0.96875}}));
+    return o;
+}
+
+Outline coincidentPoints() {
+    Outline o;
+    // Control points on an end point (lines with uneven speed) and repeated corners.
+    Contour k;
+    Vec2 a{0.125, 0.125}, b{0.875, 0.125}, c{0.875, 0.5}, d{0.125, 0.5};
+    k.curves = {{a, a, b}, {b, b, b}, {b, c, c}, {c, c, c}, {c, c, d}, {d, d, a}};
+    o.contours.push_back(k);
+    // A curve whose control point coincides with both ends' neighbour: a cusp-like tip.
+    Vec2 e{0.25, 0.625}, f{0.75, 0.625}, g{0.5, 0.9375};
+    o.contours.push_back(contour({{e, f, f}, {f, g, g}, {g, g, e}}));
+    return o;
+}
+
+Outline collinearPoints() {
+    Outline o;
+    // A triangle whose slanted side is a quadratic with its control point on the line beyond the
+    // end (the curve overshoots and doubles back), and a side with the control point off-centre.
+    Vec2 a{0.125, 0.125}, b{0.75, 0.75}, c{0.125, 0.75};
+    o.contours.push_back(contour({{a, {0.875, 0.875}, b}, {b, {0.25, 0.75}, c}, {c, {0.125, 0.5}, a}}));
+    // A horizontal quadratic with collinear points (y equal everywhere) closing a box.
+    Vec2 d{0.5, 0.125}, e{0.875, 0.125}, f{0.875, 0.4375}, g{0.5, 0.4375};
+    o.contours.push_back(contour({{d, {1.0, 0.125}, e}, {e, {0.875, 0.25}, f}, {f, {0.6, 0.4375}, g}, {g, g, d}}));
+    return o;
+}
+
+Outline zeroLengthCurves() {
+    Outline o;
+    Vec2 a{0.1875, 0.1875}, b{0.8125, 0.1875}, c{0.8125, 0.8125}, d{0.1875, 0.8125};
+    o.contours.push_back(contour({{a, a, a}, test::line(a, b), {b, b, b}, {b, b, b}, test::line(b, c),
+                                  test::line(c, d), {d, d, d}, test::line(d, a)}));
+    return o;
+}
+
+Outline overlappingContours() {
+    Outline o = test::square(0.125, 0.125, 0.5);
+    o.contours.push_back(test::square(0.375, 0.375, 0.5).contours[0]);  // overlaps the first
+    o.contours.push_back(test::square(0.125, 0.125, 0.5).contours[0]);  // repeats it exactly
+    return o;
+}
+
+Outline hairlines() {
+    Outline o;
+    o.contours.push_back(test::polygon({{0.25, 0.0625}, {0.254, 0.0625}, {0.254, 0.9375}, {0.25, 0.9375}}));
+    o.contours.push_back(test::polygon({{0.375, 0.5}, {0.9375, 0.5}, {0.9375, 0.5037}, {0.375, 0.5037}}));
+    o.contours.push_back(test::polygon({{0.375, 0.0625}, {0.9375, 0.4}, {0.9375, 0.405}, {0.375, 0.0675}}));
+    return o;
+}
+
+Outline spike() {
+    // A 1° spike pointing right, its tip on a row; and one pointing up, tip on a column.
+    double h = 0.75 * std::tan(0.5 * M_PI / 180);
+    Outline o;
+    o.contours.push_back(test::polygon({{0.0625, 0.25 - h}, {0.8125, 0.25}, {0.0625, 0.25 + h}}));
+    o.contours.push_back(test::polygon({{0.5 - h, 0.3125}, {0.5 + h, 0.3125}, {0.5, 1.0}}));
+    return o;
+}
+
+struct Torture {
+    const char* name;
+    Outline outline;
+};
+
+std::vector<Torture> tortureShapes() {
+    return {{"tangent-on-row", tangentsOnRows()}, {"end-point-on-row", endPointsOnRows()},
+            {"coincident-points", coincidentPoints()}, {"collinear-points", collinearPoints()},
+            {"zero-length", zeroLengthCurves()}, {"overlapping", overlappingContours()},
+            {"hairline", hairlines()}, {"spike-1deg", spike()}};
+}
+
+}  // namespace
+
+// [SECTION] quality on the fonts
+
+namespace {
+
+struct QualityCase {
+    const char* font;
+    const char* glyphs;
+    double bound[3][5];  // [avg, ss, wa][12, 24, 48, 96, 192 px]: mean RMSE, grey levels
+};
+
+}  // namespace
+
+TEST_F(SlugGpu, QualityOnThreeFontsAgainstTheReference) {
+    const double sizes[5] = {12, 24, 48, 96, 192};
+    // Bounds: our measurements on these subsets (curvy, harder than the full sets) plus 10%.
+    // The full Open Sans set against the thesis's Table 7.4 is the CLI's `quality` run.
+    const QualityCase cases[] = {
+        {"OpenSans-Regular.ttf", "aBgkmQRS&@",
+         {{12.5, 11.0, 8.4, 6.9, 4.8}, {5.8, 4.25, 3.5, 2.7, 2.15}, {7.0, 4.85, 3.65, 2.6, 1.95}}},
+        {"Blankenburg_UNZ1A.ttf", "aBgkmQRS&@",
+         {{15.5, 11.4, 8.7, 7.1, 4.75}, {5.8, 3.85, 3.7, 2.7, 2.3}, {7.85, 4.95, 3.65, 2.75, 2.0}}},
+        {"EBGaramond-Initials.ttf", "ADGQ",
+         {{27.5, 26.0, 19.9, 14.5, 10.5}, {9.25, 10.0, 8.0, 5.65, 4.3}, {21.0, 16.9, 12.0, 7.9, 5.5}}},
+    };
+    for (const auto& c : cases) {
+        auto font = test::loadFont(c.font);
+        ASSERT_TRUE(font) << c.font;
+        GlyphSet set = protocolGlyphs(*font, c.glyphs);
+        ASSERT_GE(set.glyphs.size(), 4u) << c.font;
+        ReferenceCache refs;
+        OffscreenTarget target;
+        double mean[3][5];
+        for (int m = 0; m < 3; ++m) {
+            auto r = makeSlug(static_cast<SlugAa>(m));
+            ASSERT_TRUE(r);
+            for (int s = 0; s < 5; ++s) {
+                auto run = runQuality(*r, font, set, sizes[s], refs, target);
+                ASSERT_TRUE(run.ok()) << run.error();
+                mean[m][s] = run.value().rmse.mean;
+                EXPECT_LE(mean[m][s], c.bound[m][s]) << c.font << " " << aaName(static_cast<SlugAa>(m)) << " "
+                                                     << sizes[s] << " px";
+                int speckles = 0;
+                for (const auto& g : run.value().glyphs) speckles += g.error.speckles;
+                EXPECT_EQ(speckles, 0) << c.font << " " << sizes[s] << " px";
+            }
+        }
+        std::printf("%-24s RMSE    12      24      48      96     192 px\n", c.font);
+        for (int m = 0; m < 3; ++m)
+            std::printf("  %-4s %8.2f%8.2f%8.2f%8.2f%8.2f\n", aaName(static_cast<SlugAa>(m)), mean[m][0], mean[m][1],
+                        mean[m][2], mean[m][3], mean[m][4]);
+        // Super-sampling and weighting beat the plain average where pixels are large (12–48 px).
+        for (int s = 0; s < 3; ++s) {
+            EXPECT_LT(mean[1][s], mean[0][s]) << c.font << " " << sizes[s] << " px";
+            EXPECT_LT(mean[2][s], mean[0][s]) << c.font << " " << sizes[s] << " px";
+        }
+    }
+}
+
+// [SECTION] robustness
+
+TEST_F(SlugGpu, TortureOutlinesHaveNoSpecklesStreaksOrNans) {
+    // Each shape at three sizes, at 4 × 4 quarter-pixel pen offsets (one image per size), in
+    // every AA mode. Pixels farther than one pixel from the outline must equal the exact
+    // reference within one grey level; the worst error next to the outline is reported.
+    const double sizes[] = {17, 32, 61.5};
+    std::map<std::string, double> worstNear[3];
+    std::unique_ptr<SlugRenderer> renderers[3] = {makeSlug(SlugAa::Avg), makeSlug(SlugAa::Ss), makeSlug(SlugAa::Wa)};
+    for (const auto& r : renderers) ASSERT_TRUE(r);
+    for (const auto& shape : tortureShapes()) {
+        auto font = shapeFont(shape.name, shape.outline);
+        const Outline& outline = font->glyph(kShape).value()->outline;
+        for (double size : sizes) {
+            int cell = static_cast<int>(std::ceil(size)) + 10;
+            Scene scene{font, {}, size};
+            std::vector<Vec2> pens;
+            for (int j = 0; j < 4; ++j)
+                for (int i = 0; i < 4; ++i) {
+                    Vec2 pen(i * cell + 5 + 0.25 * i, j * cell + 5 + size + 0.25 * j);
+                    pens.push_back(pen);
+                    scene.glyphs.push_back({kShape, pen});
+                }
+            int w = 4 * cell, h = 4 * cell;
+            std::vector<CoverageImage> refs;
+            std::vector<double> dist(static_cast<std::size_t>(w) * h, INFINITY);  // px to the nearest copy
+            for (Vec2 pen : pens) {
+                CoverageImage ref(w, h);
+                rasterizeReference(outline, placeGlyph(pen, size), size, ref);
+                refs.push_back(std::move(ref));
+            }
+            for (std::size_t k = 0; k < pens.size(); ++k) {
+                auto curves = curvesPx(outline, pens[k], size);
+                int x0 = static_cast<int>(k % 4) * cell, y0 = static_cast<int>(k / 4) * cell;
+                for (int y = y0; y < y0 + cell; ++y)
+                    for (int x = x0; x < x0 + cell; ++x)
+                        dist[static_cast<std::size_t>(y) * w + x] = distancePx(curves, {x + 0.5, y + 0.5});
+            }
+            for (int m = 0; m < 3; ++m) {
+                auto& r = renderers[m];
+                ASSERT_TRUE(r->setScene(scene).ok());
+                GreyImage img = renderGrey(*r, w, h, imageTransform(w, h));
+                Probe probe = renderProbe(*r, w, h, imageTransform(w, h));
+                int far = 0, nans = 0;
+                double nearMax = 0, ink = 0, inkRef = 0;
+                for (std::size_t k = 0; k < pens.size(); ++k) {
+                    int x0 = static_cast<int>(k % 4) * cell, y0 = static_cast<int>(k / 4) * cell;
+                    for (int y = y0; y < y0 + cell; ++y)
+                        for (int x = x0; x < x0 + cell; ++x) {
+                            double ref = 255.0 * (1.0 - refs[k].at(x, y));
+                            double err = std::abs(img.at(x, y) - ref);
+                            ink += 255 - img.at(x, y);
+                            inkRef += 255 - ref;
+                            nans += probe.nan(x, y) > 0.5f;
+                            if (dist[static_cast<std::size_t>(y) * w + x] > 1.0) {
+                                if (err > 1.0) {
+                                    if (far < 3)
+                                        ADD_FAILURE() << shape.name << " " << size << " px " << aaName(SlugAa(m))
+                                                      << ": pixel (" << x << ", " << y << ") off by " << err;
+                                    ++far;
+                                }
+                            } else {
+                                nearMax = std::max(nearMax, err);
+                            }
+                        }
+                }
+                // The shapes are drawn (the test would pass on nothing). Ink is only roughly right:
+                // the two rays overestimate sub-pixel features and doubly wound edges.
+                EXPECT_GT(inkRef, 255.0 * 16 * 2) << shape.name;
+                EXPECT_GT(ink, 0.5 * inkRef) << shape.name << " " << size << " px " << aaName(SlugAa(m));
+                EXPECT_LT(ink, 2.0 * inkRef) << shape.name << " " << size << " px " << aaName(SlugAa(m));
+                EXPECT_EQ(far, 0) << shape.name << " " << size << " px " << aaName(SlugAa(m));
+                EXPECT_EQ(nans, 0) << shape.name << " " << size << " px " << aaName(SlugAa(m));
+                worstNear[m][shape.name] = std::max(worstNear[m][shape.name], nearMax);
+            }
+        }
+    }
+    std::printf("worst error within 1 px of the outline, grey levels (sizes 17, 32, 61.5 px):\n");
+    std::printf("  %-18s %6s %6s %6s\n", "shape", "avg", "ss", "wa");
+    for (const auto& [name, v] : worstNear[0])
+        std::printf("  %-18s %6.0f %6.0f %6.0f\n", name.c_str(), v, worstNear[1][name], worstNear[2][name]);
+    // Measured: avg up to 127 (a 1° spike: one ray runs along it), ss 62, wa 113 (hairlines);
+    // a doubly wound edge (a contour repeated) counts its crossing twice: 191 / 116 / 191.
+    const double bound[3] = {135, 70, 120}, boundDoubled[3] = {200, 125, 200};
+    for (int m = 0; m < 3; ++m)
+        for (const auto& [name, v] : worstNear[m])
+            EXPECT_LE(v, name == "overlapping" ? boundDoubled[m] : bound[m]) << name << " " << aaName(SlugAa(m));
+}
+
+TEST_F(SlugGpu, SixteenBitCurvesFailAtAnEmOfTwentyThousandPixels) {
+    // Coordinates that half floats cannot hold: near 1 em their step is 2^-11 em, so a point
+    // moves by up to 2^-12 em = 4.9 px at 20,000 px per em (0.5 px from 2,048 px per em on).
+    // float32 moves it by 2^-25 em = 0.0006 px.
+    Outline o;
+    o.contours.push_back(test::polygon({{0.1234567, 0.1357913}, {0.9876543, 0.2468024}, {0.5555555, 0.9753197}}));
+    auto font = shapeFont("precision", o);
+    const double size = 20000;
+    const Vec2 focus(0.9876543, 0.2468024);  // a corner near 1 em: the largest half-float steps
+    const int w = 96, h = 96;
+    Vec2 pen(w / 2 - size * focus.x + 0.37, h / 2 + size * focus.y + 0.61);
+    CoverageImage ref(w, h);
+    rasterizeReference(o, placeGlyph(pen, size), size, ref);
+    auto curves = curvesPx(o, pen, size);
+    double moved16 = 0;
+    for (const auto& c : o.contours[0].curves)
+        moved16 = std::max({moved16, std::abs(quantiseSlug(c.p0.x, 16) - c.p0.x) * size,
+                            std::abs(quantiseSlug(c.p0.y, 16) - c.p0.y) * size});
+    for (int precision : {16, 32}) {
+        auto r = makeSlug(SlugAa::Wa, precision);
+        ASSERT_TRUE(r);
+        ASSERT_TRUE(r->setScene({font, {{kShape, pen}}, size}).ok());
+        GreyImage img = renderGrey(*r, w, h, imageTransform(w, h));
+        double worstDist = 0, sum2 = 0;
+        for (int y = 0; y < h; ++y)
+            for (int x = 0; x < w; ++x) {
+                double err = std::abs(img.at(x, y) - 255.0 * (1.0 - ref.at(x, y)));
+                sum2 += err * err;
+                if (err > 127.5) worstDist = std::max(worstDist, distancePx(curves, {x + 0.5, y + 0.5}));
+            }
+        double rmse = std::sqrt(sum2 / (w * h));
+        std::printf("precision %d at %.0f px/em: RMSE %.2f, wrong pixels up to %.2f px from the outline "
+                    "(half-float step here moves points by up to %.2f px)\n",
+                    precision, size, rmse, worstDist, moved16);
+        if (precision == 32) {
+            EXPECT_LE(worstDist, 1.0);
+            EXPECT_LT(rmse, 3.0);
+        } else {
+            EXPECT_GT(worstDist, 1.0) << "16-bit should visibly fail here";
+            EXPECT_LE(worstDist, moved16 + 1.0);
+        }
+    }
+    EXPECT_GT(moved16, 1.0);
+    EXPECT_LE(moved16, std::ldexp(1.0, -12) * size + 1e-9);
+}
+
+// [SECTION] dilation and world space
+
+TEST_F(SlugGpu, DilationCoversEveryTouchedPixelUnderRotationAndPerspective) {
+    // A square filling its own box, against the same square inside a bigger box (an extra
+    // triangle off screen): with enough dilation both images are the same everywhere.
+    Outline tight = test::square(0.2, 0.2, 0.6);
+    Outline loose = tight;
+    loose.contours.push_back(test::polygon({{-2.5, -2.5}, {-2.4, -2.5}, {-2.4, -2.4}}));
+    auto fa = shapeFont("tight", tight), fb = shapeFont("loose", loose);
+    const int w = 160, h = 160;
+    const double size = 64;
+    Vec2 pen(48.3, 111.7);
+    struct View {
+        const char* name;
+        glm::mat4 m;
+    } views[] = {{"identity", imageTransform(w, h)},
+                 {"rotated 30", imageTransform(w, h, 30)},
+                 {"rotated 7", imageTransform(w, h, 7)},
+                 {"perspective", cameraTransform(w, h, 40, 35, 1.2)},
+                 {"perspective steep", cameraTransform(w, h, -20, 65, 1.0)}};
+    for (SlugAa aa : {SlugAa::Avg, SlugAa::Wa}) {
+        auto ra = makeSlug(aa), rb = makeSlug(aa);
+        ASSERT_TRUE(ra && rb);
+        ASSERT_TRUE(ra->setScene({fa, {{kShape, pen}}, size}).ok());
+        ASSERT_TRUE(rb->setScene({fb, {{kShape, pen}}, size}).ok());
+        for (const auto& v : views) {
+            GreyImage a = renderGrey(*ra, w, h, v.m), b = renderGrey(*rb, w, h, v.m);
+            // The extra triangle may show in steep views: skip pixels within 3 px of its ink.
+            CoverageImage extra(w, h);
+            rasterizeScene(*fb, {{kShape, pen}}, size, layoutToImage(v.m, w, h), 3.0, extra);
+            CoverageImage square(w, h);
+            rasterizeScene(*fa, {{kShape, pen}}, size, layoutToImage(v.m, w, h), 3.0, square);
+            auto nearExtra = [&](int x, int y) {
+                for (int j = std::max(0, y - 3); j <= std::min(h - 1, y + 3); ++j)
+                    for (int i = std::max(0, x - 3); i <= std::min(w - 1, x + 3); ++i)
+                        if (std::abs(extra.at(i, j) - square.at(i, j)) > 1e-9) return true;
+                return false;
+            };
+            int differ = 0, ink = 0;
+            for (int y = 0; y < h; ++y)
+                for (int x = 0; x < w; ++x) {
+                    if (nearExtra(x, y)) continue;
+                    differ += std::abs(int(a.at(x, y)) - int(b.at(x, y))) > 1;
+                    ink += b.at(x, y) < 255;
+                }
+            EXPECT_EQ(differ, 0) << v.name << " " << aaName(aa);
+            EXPECT_GT(ink, 400) << v.name;
+            // And against the exact reference of the transformed scene.
+            const CoverageImage& ref = square;
+            double sum2 = 0;
+            for (int y = 0; y < h; ++y)
+                for (int x = 0; x < w; ++x) {
+                    double e = a.at(x, y) - 255.0 * (1.0 - ref.at(x, y));
+                    sum2 += e * e;
+                }
+            EXPECT_LT(std::sqrt(sum2 / (w * h)), 6.0) << v.name << " " << aaName(aa);
+        }
+    }
+}
+
+// [SECTION] fill rules and debug views
+
+TEST_F(SlugGpu, EvenOddEmptiesDoublyWoundRegions) {
+    Outline o = test::square(0.125, 0.125, 0.75);
+    o.contours.push_back(test::square(0.375, 0.375, 0.25).contours[0]);  // same direction: winding 2
+    auto font = shapeFont("nested", o);
+    const int w = 48, h = 48;
+    for (bool evenOdd : {false, true}) {
+        auto r = makeSlug(SlugAa::Avg, 16, evenOdd);
+        ASSERT_TRUE(r);
+        ASSERT_TRUE(r->setScene({font, {{kShape, Vec2(4, 44)}}, 40}).ok());
+        GreyImage img = renderGrey(*r, w, h, imageTransform(w, h));
+        EXPECT_EQ(img.at(24, 24), evenOdd ? 255 : 0);  // the centre: inside both squares
+        EXPECT_EQ(img.at(12, 24), 0);                   // inside the outer square only
+        EXPECT_EQ(img.at(1, 1), 255);
+    }
+}
+
+TEST_F(SlugGpu, CostAndBandViewsColourThePixels) {
+    auto font = test::loadFont("OpenSans-Regular.ttf");
+    ASSERT_TRUE(font);
+    auto r = makeSlug(SlugAa::Avg);
+    ASSERT_TRUE(r);
+    EXPECT_TRUE(r->supports(DebugView::Cost));
+    EXPECT_TRUE(r->supports(DebugView::Bands));
+    EXPECT_FALSE(r->supports(DebugView::Regions));
+    ASSERT_TRUE(r->setScene({font, {{font->glyphIndex('@'), {4, 60}}}, 64}).ok());
+    const int w = 80, h = 80;
+    Probe p = renderProbe(*r, w, h, imageTransform(w, h));
+    float maxCost = 0;
+    for (int y = 0; y < h; ++y)
+        for (int x = 0; x < w; ++x) maxCost = std::max(maxCost, p.cost(x, y));
+    EXPECT_GE(maxCost, 4.0f);
+    EXPECT_LE(maxCost, static_cast<float>(r->data().glyphs[0].hMaxCurves + r->data().glyphs[0].vMaxCurves));
+    static OffscreenTarget target;
+    for (DebugView view : {DebugView::Cost, DebugView::Bands}) {
+        RenderRequest req;
+        req.width = w;
+        req.height = h;
+        req.transform = imageTransform(w, h);
+        req.debug = view;
+        auto rgba = renderRgba(*r, target, req);
+        ASSERT_TRUE(rgba.ok());
+        std::set<uint32_t> colours;
+        for (std::size_t i = 0; i < rgba.value().size(); i += 4)
+            colours.insert(rgba.value()[i] | rgba.value()[i + 1] << 8 | rgba.value()[i + 2] << 16);
+        EXPECT_GT(colours.size(), 8u);
+    }
+}
