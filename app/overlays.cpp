@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <filesystem>
 
+#include "hybrid_renderer.h"
 #include "quality_metrics.h"
 #include "scene_reference.h"
 
@@ -69,6 +70,8 @@ Result<OutputImage> renderWithOverlays(OverlayContext& c, const std::vector<Over
     if (needError) req.fg = {0, 0, 0, 1}, req.bg = {1, 1, 1, 1};
     auto rgba = renderRgba(c.renderer, c.target, req);
     if (!rgba.ok()) return makeError(rgba.error());
+    if (req.debug == DebugView::Regions && c.renderer.id().rfind("hybrid-", 0) == 0)
+        out.notes.push_back(describeRegions(countHybridRegions(rgba.value(), W, H)));
     bool rgbOut = colour || !overlays.empty();
     if (!rgbOut) {
         out.channels = 1;

@@ -4,6 +4,9 @@
 
 #include <random>
 
+#include "hybrid_regions_error.h"
+#include "hybrid_regions_field.h"
+#include "sdf_generator.h"
 #include "test_helpers.h"
 
 namespace gs {
@@ -176,6 +179,102 @@ TEST(HybridRegions, SelectorIsAboveHalfWithinTheRadius) {
     EXPECT_NEAR(at(10, 10), 0.5 + 2.0 / (2 * kSelectorRangeTexels), 1.0 / 255);
     auto none = seedSelector(g, {}, 2.0);
     for (auto v : none) EXPECT_EQ(v, 0);
+}
+
+// [SECTION] the hybrids' 16-bit field and the error-driven region
+
+TEST(HybridRegions, SixteenBitFieldDecodesToTheTrueDistance) {
+    Outline sq = test::square(0.25, 0.25, 0.5);
+    HybridField f = generateHybridSdf(sq, 64, 4);
+    ASSERT_EQ(f.grid.channels, 1);
+    for (int v = 0; v < f.grid.height; ++v)
+        for (int u = 0; u < f.grid.width; ++u) {
+            Vec2 p = f.grid.texelCenterEm(u, v);
+            double d = std::clamp(signedDistance(sq, p) * 64, -4.0, 4.0);
+            double decoded = (f.value(u, v) - 0.5) * 8;
+            ASSERT_NEAR(decoded, d, 8.0 / 65535) << u << ", " << v;
+        }
+    appendSelectors(f, {std::vector<uint8_t>(f.texels.size(), 255)});
+    EXPECT_EQ(f.grid.channels, 2);
+    EXPECT_EQ(f.value(3, 3, 1), 1.0);
+}
+
+// The CPU model of the SDF shader on an axis-aligned edge at 4× magnification: bilinear
+// interpolation of a linear distance is exact, so the linear step gives the box coverage.
+TEST(HybridRegions, SdfModelIsExactOnAnAxisAlignedEdge) {
+    Outline sq = test::square(0.25, 0.25, 0.5);
+    HybridField f = generateHybridSdf(sq, 64, 4);
+    const double S = 256;
+    for (double x : {0.25 - 0.4 / S, 0.25 - 0.1 / S, 0.25 + 0.2 / S, 0.25 + 0.45 / S}) {
+        double expected = std::clamp(0.5 + (x - 0.25) * S, 0.0, 1.0);
+        EXPECT_NEAR(sdfModelCoverage(f, {x, 0.5}, S, false), expected, 0.5 / 255) << x;
+    }
+}
+
+// The CPU model of Slug: on a vertical edge the horizontal ray is exact and WA weights it fully;
+// the average mixes in the vertical ray, which sees the glyph's full height (coverage 1).
+TEST(HybridRegions, SlugModelFollowsTheRayRules) {
+    SlugModel m(test::square(0, 0, 1));
+    const double S = 100;
+    Vec2 p(0.3 / S, 0.5);  // 0.3 px inside the left edge, far from the corners
+    EXPECT_NEAR(m.coverage(p, S, SlugAa::Wa), 0.8, 1e-9);
+    EXPECT_NEAR(m.coverage(p, S, SlugAa::Avg), 0.9, 1e-9);
+    EXPECT_NEAR(m.coverage({0.5, 0.5}, S, SlugAa::Wa), 1.0, 1e-12);
+    EXPECT_NEAR(m.coverage({1.5, 0.5}, S, SlugAa::Wa), 0.0, 1e-12);
+    // A 45° edge: WA gives both rays half the weight; each ray reads √2 times the distance.
+    Outline diamond;
+    diamond.contours.push_back(test::polygon({{0.5, 0}, {1, 0.5}, {0.5, 1}, {0, 0.5}}));
+    SlugModel d(diamond);
+    Vec2 q = Vec2(0.75, 0.25) + Vec2(1, -1) * (0.1 / S / std::sqrt(2.0));  // 0.1 px outside the lower-right edge
+    EXPECT_NEAR(d.coverage(q, S, SlugAa::Wa), 0.5 - 0.1 * std::sqrt(2.0), 1e-6);
+}
+
+// A square's error region at 4×: only around its four corners (the SDF rounds them), nothing
+// along the straight edges, where the 16-bit SDF is exact.
+TEST(HybridRegions, ErrorMaskMarksCornersNotStraightEdges) {
+    Outline sq = test::square(0.25, 0.25, 0.5);
+    HybridField f = generateHybridSdf(sq, 64, 4);
+    auto corners = detectCorners(sq, 170);
+    ErrorMaskOptions o;
+    o.scales = {4};
+    ErrorMask m = measureSdfError(sq, f, o);
+    EXPECT_GT(m.samples, 0);
+    ASSERT_GT(m.markedTexels, 0);
+    std::vector<int> perCorner(4, 0);
+    for (int v = 0; v < m.grid.height; ++v)
+        for (int u = 0; u < m.grid.width; ++u) {
+            if (!m.marked[static_cast<std::size_t>(v) * m.grid.width + u]) continue;
+            Vec2 c = m.grid.texelCenterEm(u, v);
+            double best = 1e9;
+            int which = 0;
+            for (int k = 0; k < 4; ++k) {
+                double d = glm::length(c - corners[k].position) * 64;
+                if (d < best) best = d, which = k;
+            }
+            EXPECT_LT(best, 3.0) << "marked texel " << u << ", " << v << " is " << best << " texels from a corner";
+            ++perCorner[which];
+        }
+    for (int n : perCorner) EXPECT_GT(n, 0);
+    // The selector sends exactly the marked cells to Slug (value above 1/2 at their centres only).
+    auto sel = errorSelector(m);
+    for (std::size_t i = 0; i < sel.size(); ++i) EXPECT_EQ(sel[i] > 127, m.marked[i] == 1) << i;
+    // Same square without corners to fix, a circle: far fewer marks for a larger outline.
+    Outline disc = test::circle({0.5, 0.5}, 0.3);
+    ErrorMask dm = measureSdfError(disc, generateHybridSdf(disc, 64, 4), o);
+    EXPECT_LT(dm.markedTexels, m.markedTexels);
+}
+
+// A stem half a texel wide: the SDF cannot hold it (thesis 8.2.1), so the rule marks its length.
+TEST(HybridRegions, ErrorMaskMarksAThinStem) {
+    Outline stem = test::square(0, 0, 1);
+    stem.contours[0] = test::polygon({{0.5, 0.2}, {0.5 + 0.5 / 64, 0.2}, {0.5 + 0.5 / 64, 0.8}, {0.5, 0.8}});
+    HybridField f = generateHybridSdf(stem, 64, 4);
+    ErrorMaskOptions o;
+    o.scales = {2};
+    ErrorMask m = measureSdfError(stem, f, o);
+    // The stem is 0.6 em = 38 texels long: most of its rows must be marked.
+    EXPECT_GT(m.markedTexels, 30);
+    EXPECT_EQ(detectCorners(stem, 170).size(), 4u);  // the corner rule would only take its ends
 }
 
 }  // namespace

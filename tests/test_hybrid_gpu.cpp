@@ -1,0 +1,160 @@
+// The SDF/Slug hybrids on the GPU (Mesa llvmpipe through EGL): each against the exact reference
+// with RMSE bounds, the region view's Slug fraction (zero for a glyph without corners, above
+// zero with them), the stencil pass covering the corner triangles' area, and the tiles covering
+// each glyph's quad exactly once.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+
+#include "gpu_test_env.h"
+#include "hybrid_regions.h"
+#include "hybrid_renderer.h"
+#include "offscreen_render.h"
+#include "quality_runner.h"
+#include "test_helpers.h"
+
+using namespace gs;
+
+namespace {
+
+class HybridGpu : public ::testing::Test {
+protected:
+    void SetUp() override { GS_REQUIRE_GPU(); }
+};
+
+const char* kHybrids[] = {"hybrid-stencil", "hybrid-tiles", "hybrid-combined", "hybrid-error"};
+
+std::unique_ptr<MethodRenderer> make(const std::string& id, const Settings& s = Settings{}) {
+    auto r = createRenderer(id, s);
+    if (!r.ok()) {
+        ADD_FAILURE() << r.error();
+        return nullptr;
+    }
+    return std::move(r.value());
+}
+
+// One glyph at `sizePx`, pen at an integer position, rendered in the region view.
+RegionCounts regionsOf(MethodRenderer& r, const std::shared_ptr<const Font>& font, char32_t cp, double sizePx) {
+    static OffscreenTarget target;
+    int w = static_cast<int>(1.5 * sizePx) + 16, h = static_cast<int>(1.5 * sizePx) + 16;
+    Scene scene{font, {{font->glyphIndex(cp), Vec2(8, 8 + sizePx)}}, sizePx};
+    auto ok = r.setScene(scene);
+    EXPECT_TRUE(ok.ok()) << (ok.ok() ? "" : ok.error());
+    RenderRequest req;
+    req.width = w;
+    req.height = h;
+    req.transform = imageTransform(w, h);
+    req.debug = DebugView::Regions;
+    auto rgba = renderRgba(r, target, req);
+    EXPECT_TRUE(rgba.ok()) << (rgba.ok() ? "" : rgba.error());
+    return rgba.ok() ? countHybridRegions(rgba.value(), w, h) : RegionCounts{};
+}
+
+}  // namespace
+
+// Mean RMSE (grey levels) on a corner-rich subset of Open Sans. Measured on llvmpipe: the hybrids
+// at 48 px 1.64–1.96 and at 192 px 0.95–1.09, where the 8-bit SDF alone is at 4.04; the bounds
+// (2.5 and 1.35) leave ~25% for driver differences, and at 192 px each must beat that SDF by 2.5×.
+TEST_F(HybridGpu, EachHybridMatchesTheReference) {
+    auto font = test::loadFont("OpenSans-Regular.ttf");
+    ASSERT_TRUE(font);
+    GlyphSet set = protocolGlyphs(*font, "AHOgkw3");
+    ASSERT_EQ(set.glyphs.size(), 7u);
+    ReferenceCache refs;
+    OffscreenTarget target;
+    auto sdf = make("sdf");
+    ASSERT_TRUE(sdf);
+    auto sdf192 = runQuality(*sdf, font, set, 192, refs, target);
+    ASSERT_TRUE(sdf192.ok()) << sdf192.error();
+    for (const char* id : kHybrids) {
+        auto r = make(id);
+        ASSERT_TRUE(r);
+        for (double size : {48.0, 192.0}) {
+            auto run = runQuality(*r, font, set, size, refs, target);
+            ASSERT_TRUE(run.ok()) << id << ": " << run.error();
+            double bound = size == 48 ? 2.5 : 1.35;
+            EXPECT_LT(run.value().rmse.mean, bound) << id << " at " << size << " px";
+            EXPECT_LT(run.value().rmse.max, 2 * bound) << id << " at " << size << " px";
+            std::printf("%s %.0f px: mean %.3f max %.3f (sdf at 192 px: %.3f)\n", id, size, run.value().rmse.mean,
+                        run.value().rmse.max, sdf192.value().rmse.mean);
+            if (size == 192) {
+                EXPECT_LT(2.5 * run.value().rmse.mean, sdf192.value().rmse.mean) << id;
+            }
+        }
+        EXPECT_EQ(r->stats().drawCalls, std::string(id) == "hybrid-stencil" || std::string(id) == "hybrid-tiles" ? 2 : 1);
+    }
+}
+
+// 'O' has no joint sharper than 170° in Open Sans (tests/test_corner_detection.cpp); 'H' has 12.
+TEST_F(HybridGpu, SlugRegionOnlyWhereTheRuleAsksForIt) {
+    auto font = test::loadFont("OpenSans-Regular.ttf");
+    ASSERT_TRUE(font);
+    for (const char* id : kHybrids) {
+        auto r = make(id);
+        ASSERT_TRUE(r);
+        ASSERT_TRUE(r->supports(DebugView::Regions));
+        RegionCounts o = regionsOf(*r, font, U'O', 96), h = regionsOf(*r, font, U'H', 96);
+        std::printf("%s: Slug fraction 'O' %.4f, 'H' %.4f\n", id, o.slugFraction(), h.slugFraction());
+        EXPECT_GT(o.sdfPixels, 1000) << id;
+        EXPECT_GT(h.slugFraction(), 0.0) << id;
+        EXPECT_GT(h.slugInk, 0) << id;
+        EXPECT_LT(h.slugFraction(), 0.25) << id << ": the Slug region should be a small part of 'H'";
+        if (std::string(id) != "hybrid-error") {
+            EXPECT_EQ(o.slugPixels, 0) << id << ": 'O' has no corners";
+        } else {
+            // The error rule may send curve pixels to Slug, but not many on a smooth, thick letter.
+            EXPECT_LT(o.slugFraction(), 0.05) << id;
+        }
+    }
+}
+
+// Thesis 5.2: the Slug pass marks exactly the pixels whose centres lie in the corner triangles.
+TEST_F(HybridGpu, StencilSlugPixelsMatchTheTriangleArea) {
+    auto font = test::loadFont("OpenSans-Regular.ttf");
+    ASSERT_TRUE(font);
+    auto r = make("hybrid-stencil");
+    ASSERT_TRUE(r);
+    const double size = 192;
+    RegionCounts c = regionsOf(*r, font, U'H', size);
+    auto glyph = font->glyph(font->glyphIndex(U'H'));
+    ASSERT_TRUE(glyph.ok());
+    HybridSettings hs;
+    StencilRegions regions = buildStencilRegions(detectCorners(glyph.value()->outline, hs.thetaMaxDeg), hs,
+                                                 kStencilMarginTexels);
+    double areaPx = 0;
+    for (const auto& t : regions.triangles) areaPx += polygonArea(Polygon(t.begin(), t.end())) * size * size;
+    ASSERT_GT(areaPx, 100);
+    EXPECT_NEAR(static_cast<double>(c.slugPixels), areaPx, 0.15 * areaPx);
+}
+
+// Thesis 5.3: the SDF and Slug tiles together cover each glyph's quad once — as many pixels as
+// the single quad of combined shading, with no pixel drawn by both.
+TEST_F(HybridGpu, TilesCoverTheQuadExactlyOnce) {
+    auto font = test::loadFont("OpenSans-Regular.ttf");
+    ASSERT_TRUE(font);
+    auto tiles = make("hybrid-tiles"), combined = make("hybrid-combined");
+    ASSERT_TRUE(tiles && combined);
+    for (double size : {24.0, 96.0}) {
+        RegionCounts t = regionsOf(*tiles, font, U'k', size), c = regionsOf(*combined, font, U'k', size);
+        EXPECT_EQ(t.slugPixels + t.sdfPixels, c.slugPixels + c.sdfPixels) << size << " px";
+        EXPECT_GT(t.slugPixels, 0);
+    }
+}
+
+// The corner-only rule against the error-driven one on a glyph with many corners: the error rule
+// draws fewer Slug pixels on Open Sans 'k' at 96 px and is at least as accurate (issue 5).
+TEST_F(HybridGpu, ErrorRuleDrawsLessSlugThanCornerRule) {
+    auto font = test::loadFont("OpenSans-Regular.ttf");
+    ASSERT_TRUE(font);
+    auto combined = make("hybrid-combined"), error = make("hybrid-error");
+    ASSERT_TRUE(combined && error);
+    RegionCounts c = regionsOf(*combined, font, U'k', 96), e = regionsOf(*error, font, U'k', 96);
+    EXPECT_LT(e.slugPixels, c.slugPixels);
+    GlyphSet set = protocolGlyphs(*font, "k");
+    ReferenceCache refs;
+    OffscreenTarget target;
+    auto rc = runQuality(*combined, font, set, 96, refs, target), re = runQuality(*error, font, set, 96, refs, target);
+    ASSERT_TRUE(rc.ok() && re.ok());
+    EXPECT_LE(re.value().rmse.mean, rc.value().rmse.mean * 1.05);
+}
