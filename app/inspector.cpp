@@ -85,6 +85,7 @@ int runInspectorWindow(const std::vector<std::string>& argv, const std::string& 
         glfwSetWindowUserPointer(window, &app);
         glfwSetDropCallback(window, onDrop);
         if (!loadNote.empty()) app.note(loadNote);
+        if (run.fit) app.requestFit();
         int frame = 0, settledFrames = 0;
         const int maxFrames = run.frames + 2000;
         while (!glfwWindowShouldClose(window)) {

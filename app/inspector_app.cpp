@@ -115,7 +115,7 @@ void InspectorApp::openFont(const std::string& path) {
 bool InspectorApp::busy() const {
     for (int i = 0; i < state_.paneCount; ++i)
         if (panes_[i].status.building) return true;
-    return !pendingFont_.empty();
+    return !pendingFont_.empty() || fitPending_;
 }
 
 PaneFrame InspectorApp::paneFrame(int i, const std::shared_ptr<const Font>& font) const {
@@ -163,6 +163,7 @@ void InspectorApp::handleRequests(const ui::UiRequests& req) {
         state_.view = fresh;
         ui_.zoomTarget = 0;
     }
+    if (req.fitView) fitPending_ = true;
     if (req.copyCommand) {
         glfwSetClipboardString(window_, status_.command.c_str());
         note("copied: " + status_.command);
@@ -198,6 +199,22 @@ void InspectorApp::updatePanes() {
     status_.loupe = ui::LoupeData{};
 }
 
+void InspectorApp::fitView() {
+    const cli::TextScene* ts = panes_[state_.activePane].textScene();
+    if (!ts) return;  // not laid out yet: try again next frame
+    fitPending_ = false;
+    const Box& ink = ts->layout.inkPx;
+    if (ink.empty()) return;
+    double w = rects_[0].width() * fbScale_, h = rects_[0].height() * fbScale_;
+    Vec2 size = ink.size(), centre = 0.5 * (ink.lo + ink.hi);
+    double zoom = std::min(0.9 * w / std::max(1e-6, size.x), 0.8 * h / std::max(1e-6, size.y));
+    zoom = std::clamp(zoom, ui::minZoom(state_), ui::maxZoom(state_));
+    state_.view.zoom = zoom;
+    state_.view.panX = w / 2 - zoom * centre.x;
+    state_.view.panY = h / 2 - zoom * centre.y;
+    ui_.zoomTarget = 0;
+}
+
 void InspectorApp::refreshStatus() {
     status_.fontName = std::filesystem::path(state_.doc.fontPath).filename().string();
     for (int i = 0; i < ui::kMaxPanes; ++i) {
@@ -226,9 +243,11 @@ void InspectorApp::frame() {
     if (!io.WantCaptureKeyboard) {
         if (ImGui::IsKeyPressed(GLFW_KEY_F12, false)) req.screenshot = true;
         if (ImGui::IsKeyPressed(GLFW_KEY_R, false)) req.resetView = true;
+        if (ImGui::IsKeyPressed(GLFW_KEY_F, false)) req.fitView = true;
     }
     handleRequests(req);
     updatePanes();
+    if (fitPending_) fitView();
     // The loupe samples after the panes drew this frame.
     if (state_.loupe.enabled) {
         int pane = state_.loupe.pinned ? state_.activePane : ptr.pane;

@@ -34,6 +34,8 @@ public:
     Result<void> saveWindowScreenshot(const std::string& path, int fbWidth, int fbHeight);
     /// A dropped file: opened as the font.
     void dropFile(const std::string& path) { pendingFont_ = path; }
+    /// Fits the text into the panes once it is laid out.
+    void requestFit() { fitPending_ = true; }
     /// A one-line note for stderr and the window (startup warnings).
     void note(const std::string& line);
 
@@ -52,6 +54,7 @@ private:
     void updatePanes();
     void handleRequests(const ui::UiRequests& req);
     void refreshStatus();
+    void fitView();
     nlohmann::json screenshotJson(const std::string& image) const;
     PaneFrame paneFrame(int pane, const std::shared_ptr<const Font>& font) const;
 
@@ -64,6 +67,7 @@ private:
     std::array<ui::PaneRect, ui::kMaxPanes> rects_{};
     std::map<std::string, std::shared_ptr<const Font>> fonts_;  // by path|face|tolerance
     std::string pendingFont_;
+    bool fitPending_ = false;
     float fbScale_ = 1;
     DeviceInfo device_;
 };

@@ -11,7 +11,7 @@ const std::set<std::string> kValued = {"--font",   "--face",   "--method", "--co
                                        "--size",   "--fg",     "--bg",     "--camera",  "--rotate",    "--overlay",
                                        "--zoom",   "--pan",    "--window", "--screenshot", "--frames", "--ui-script",
                                        "--loupe",  "--panel-width"};
-const std::set<std::string> kFlags = {"--reset", "--no-save"};
+const std::set<std::string> kFlags = {"--reset", "--no-save", "--fit"};
 
 }  // namespace
 
@@ -20,7 +20,7 @@ const char* inspectorHelp() {
   --font F --face N --text S --size PX --fg RGB --bg RGB
   --method M | --compare M1,M2[,M3,M4]       one pane, or 2 or 4 panes with a locked camera
   --set [PANE:]key=value ...                 a parameter (every pane, or pane 1-4)
-  --zoom Z --pan X,Y --rotate DEG | --camera YAW,PITCH,DIST
+  --zoom Z --pan X,Y | --fit --rotate DEG | --camera YAW,PITCH,DIST
   --overlay error,points,wireframe,field,regions,cost,bands
   --loupe X,Y                                show the loupe pinned at pane-1 pixel X,Y
   --window WxH --panel-width PX
@@ -38,6 +38,7 @@ Result<void> applyInspectorArgs(const cli::Args& a, ui::InspectorState& s, RunOp
     using cli::parseDouble;
     run.reset = a.flags.count("--reset") > 0;
     run.noSave = a.flags.count("--no-save") > 0;
+    run.fit = a.flags.count("--fit") > 0;
     if (!a.positional.empty()) return makeError("unexpected argument '" + a.positional.front() + "' (see glyphscope --help).");
     if (a.has("--font")) {
         std::error_code ec;

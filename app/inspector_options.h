@@ -15,6 +15,7 @@ struct RunOptions {
     std::string script;          // --ui-script steps
     bool reset = false;          // ignore the saved state
     bool noSave = false;         // do not save the state on exit
+    bool fit = false;            // fit the text into the panes at start
 };
 
 /// The options the inspector accepts, parsed; usage errors name the option.

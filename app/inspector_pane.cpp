@@ -18,6 +18,9 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
+// How often an unchanged pane is drawn again to refresh its draw time.
+constexpr double kRetimeMs = 250;
+
 double msSince(Clock::time_point t) { return std::chrono::duration<double, std::milli>(Clock::now() - t).count(); }
 
 // Colours go through 8 bits, so the view matches the `--fg/--bg rrggbb` of its command.
@@ -195,16 +198,21 @@ void PaneView::render(const PaneFrame& f) {
     const ui::OverlayState& o = s.overlays;
     bool cpu = o.error || o.points || o.wireframe || (o.field && status.hasField);
     status.errorRmse = -1;
-    if (!cpu || !renderer_ || !scene_) {
-        compositeKey_.clear();
-        drawDirect(f);
-        return;
-    }
     char head[160];
     std::snprintf(head, sizeof head, "%d|%dx%d|%d%d%d%d%d|%.4f,%.4f,%.4f|%.4f,%.4f,%.4f", generation_, f.width, f.height,
                   o.error, o.points, o.wireframe, o.field, static_cast<int>(o.debug), s.doc.fg[0], s.doc.fg[1],
                   s.doc.fg[2], s.doc.bg[0], s.doc.bg[1], s.doc.bg[2]);
-    std::string key = head + matrixKey(f.transform);
+    std::string key = head + matrixKey(f.transform) + (renderer_ ? "" : "none");
+    if (!cpu || !renderer_ || !scene_) {
+        compositeKey_.clear();
+        // An unchanged picture is redrawn only to keep the draw time current, a few times a second.
+        if (key == directKey_ && msSince(lastDirect_) < kRetimeMs) return;
+        directKey_ = key;
+        lastDirect_ = Clock::now();
+        drawDirect(f);
+        return;
+    }
+    directKey_.clear();
     if (key == compositeKey_) {
         status.errorRmse = lastRmse_;
         return;

@@ -3,6 +3,7 @@
 // the draw with timing, the overlay composite and the loupe's samples.
 // A failed build or draw keeps the last good renderer and reports why.
 #pragma once
+#include <chrono>
 #include <memory>
 #include <optional>
 #include <string>
@@ -55,6 +56,8 @@ private:
     std::string sceneKey_;
     int generation_ = 0;          // bumps when the renderer or its scene changes
     std::string compositeKey_;    // what the uploaded overlay image shows
+    std::string directKey_;       // what the last direct draw showed
+    std::chrono::steady_clock::time_point lastDirect_;
     std::string cleanKey_;        // what cleanGrey_ shows (the loupe's rendered coverage)
     GreyImage cleanGrey_;
     OffscreenTarget scratch_;

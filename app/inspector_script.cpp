@@ -3,6 +3,7 @@
 #include <GLFW/glfw3.h>
 #include <imgui.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <cstdlib>
 #include <map>
@@ -65,24 +66,25 @@ Result<UiScript> UiScript::parse(const std::string& text) {
     return s;
 }
 
-bool UiScript::locate(const std::string& t, const ui::UiContext& ui, float viewX, float viewY, float& x, float& y) {
+UiScript::Where UiScript::locate(const std::string& t, const ui::UiContext& ui, float viewX, float viewY, float& x,
+                                 float& y) {
     float a = 0, b = 0;
     if (t.rfind("view:", 0) == 0 && std::sscanf(t.c_str() + 5, "%f,%f", &a, &b) == 2) {
         x = viewX + a, y = viewY + b;
-        return true;
+        return Where::Found;
     }
     char tail = 0;
     if (std::sscanf(t.c_str(), "%f,%f%c", &a, &b, &tail) == 2) {
         x = a, y = b;
-        return true;
+        return Where::Found;
     }
     auto it = ui.items.find(t);
-    if (it == ui.items.end()) return false;
+    if (it == ui.items.end()) return Where::Missing;
     x = 0.5f * (it->second[0] + it->second[2]);
     y = 0.5f * (it->second[1] + it->second[3]);
-    // A widget scrolled out of the window cannot be clicked.
+    // A widget scrolled out of the window cannot be clicked: the caller scrolls to it.
     ImVec2 d = ImGui::GetIO().DisplaySize;
-    return x >= 0 && y >= 0 && x < d.x && y < d.y;
+    return x >= 0 && y >= 0 && x < d.x && y < d.y ? Where::Found : Where::Offscreen;
 }
 
 void UiScript::expand(const Step& s, const ui::UiContext& ui, float viewX, float viewY) {
@@ -113,7 +115,24 @@ void UiScript::expand(const Step& s, const ui::UiContext& ui, float viewX, float
         return;
     }
     float x = 0, y = 0;
-    if (!locate(s.target, ui, viewX, viewY, x, y)) {
+    Where where = locate(s.target, ui, viewX, viewY, x, y);
+    if (where == Where::Offscreen && scrolls_ < 60) {
+        // Like a person would: turn the wheel over the panel until the widget shows, then retry.
+        ImVec2 d = ImGui::GetIO().DisplaySize;
+        Input w = idle;
+        w.x = std::clamp(x, 4.0f, d.x - 4), w.y = std::clamp(y, 4.0f, d.y - 4);
+        w.wheel = y >= d.y ? -1.0f : 1.0f;
+        x_ = w.x, y_ = w.y;
+        queue_.push_back(w);
+        Input after = w;
+        after.wheel = 0;
+        queue_.push_back(after);
+        steps_.push_front(s);
+        ++scrolls_;
+        return;
+    }
+    scrolls_ = 0;
+    if (where != Where::Found) {
         error_ = "--ui-script: no widget '" + s.target + "' on screen for '" + s.op + "' (not drawn, or scrolled out of the window).";
         std::fprintf(stderr, "glyphscope: %s\n", error_.c_str());
         queue_.push_back(idle);

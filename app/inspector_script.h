@@ -4,7 +4,8 @@
 //
 // Steps, separated by ';':  click ID | ctrlclick ID | rclick ID | move ID | wheel ID N |
 //   drag ID DX,DY | type TEXT | key enter|escape|tab|f12|r|backspace | wait N | shot FILE
-// where ID is a marked widget id, "view:X,Y" (pane-1 px) or "X,Y" (window px).
+// where ID is a marked widget id, "view:X,Y" (pane-1 px) or "X,Y" (window px). A widget
+// scrolled out of the window is brought in with the mouse wheel first.
 #pragma once
 #include <deque>
 #include <string>
@@ -41,13 +42,15 @@ private:
         int key = -1;
         std::string shot;
     };
+    enum class Where { Found, Offscreen, Missing };
     void expand(const Step& s, const ui::UiContext& ui, float viewX, float viewY);
-    bool locate(const std::string& target, const ui::UiContext& ui, float viewX, float viewY, float& x, float& y);
+    Where locate(const std::string& target, const ui::UiContext& ui, float viewX, float viewY, float& x, float& y);
 
     std::deque<Step> steps_;
     std::deque<Input> queue_;  // per-frame input of the step being played
     float x_ = -1, y_ = -1;
     std::string shot_, error_;
+    int scrolls_ = 0;  // wheel turns spent looking for the current step's widget
 };
 
 }  // namespace gs::inspector

@@ -256,7 +256,8 @@ TEST_F(InspectorWindow, ScriptChangesMethodAndParametersAndRebuilds) {
     std::string script =
         "wait 2; click method; click method=sdf; wait 3; shot " + path("sdf.png") +
         "; click param.0.sdf.step; click param.0.sdf.step=smooth; wait 3; "
-        "ctrlclick param.0.sdf.res; key backspace; type 24; key enter; wait 3";
+        "ctrlclick param.0.sdf.res; key backspace; type 24; key enter; wait 3; "
+        "wheel view:300,60 2; wait 40; drag view:300,200 -50,-20; wait 2";
     ASSERT_EQ(inspector(std::string(kWindow) + " --method atlas --ui-script '" + script + "' --screenshot " + shot), 0)
         << log();
     json before = loadJson(path("sdf.png") + ".json");
@@ -269,6 +270,11 @@ TEST_F(InspectorWindow, ScriptChangesMethodAndParametersAndRebuilds) {
     // atlas, then sdf, then smooth, then res 24: each change rebuilt the renderer.
     EXPECT_GE(after["panes_status"][0]["builds"].get<int>(), 4);
     EXPECT_GT(after["panes_status"][0]["builds"].get<int>(), before["panes_status"][0]["builds"].get<int>());
+    // Two wheel notches zoom 1.25² about the cursor (smoothly, so after some frames); a drag pans.
+    const json& view = after["view"];
+    EXPECT_NEAR(view["zoom"].get<double>(), 1.5625, 1e-3);
+    EXPECT_NEAR(view["pan"][0].get<double>(), 300 * (1 - 1.5625) - 50, 0.05);
+    EXPECT_NEAR(view["pan"][1].get<double>(), 60 * (1 - 1.5625) - 20, 0.05);
     // The rebuilt view is what `render` draws for the new state.
     const json& pane = after["panes_status"][0];
     EXPECT_NE(pane["render_command"].get<std::string>().find("--set sdf.res=24"), std::string::npos);

@@ -131,6 +131,7 @@ struct UiRequests {
     bool screenshot = false;
     bool copyCommand = false;
     bool resetView = false;
+    bool fitView = false;            // zoom and pan so the text fills the pane, centred
     std::string openFont;            // a path to load
 };
 

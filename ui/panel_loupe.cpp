@@ -38,7 +38,8 @@ void drawLoupePanel(InspectorState& s, UiContext& ui) {
 void drawLoupeWindow(InspectorState& s, const InspectorStatus& status, UiContext& ui) {
     if (!s.loupe.enabled) return;
     const LoupeData& d = status.loupe;
-    ImGui::SetNextWindowPos(ImVec2(s.panelWidth + 16, 16), ImGuiCond_FirstUseEver);
+    ImVec2 display = ImGui::GetIO().DisplaySize;
+    ImGui::SetNextWindowPos(ImVec2(display.x - 12, display.y - 12), ImGuiCond_FirstUseEver, ImVec2(1, 1));
     if (!ImGui::Begin("Loupe", &s.loupe.enabled, ImGuiWindowFlags_AlwaysAutoResize)) {
         ImGui::End();
         return;

@@ -25,6 +25,9 @@ void drawViewPanel(InspectorState& s, UiRequests& req, UiContext& ui) {
     ui.mark("pan");
     if (ImGui::Button("Reset view (R)")) req.resetView = true;
     ui.mark("reset");
+    ImGui::SameLine();
+    if (ImGui::Button("Fit text (F)")) req.fitView = true;
+    ui.mark("fit");
     ImGui::BeginDisabled(v.world);
     float rot = static_cast<float>(v.rotateDeg);
     ImGui::SetNextItemWidth(-110);
