@@ -85,23 +85,41 @@ struct Extent {
     double lo, hi;
 };
 
-// Curve lists of `n` bands along one axis. `lo(i)`/`hi(i)` are the curve's control-point range
-// on the band axis, `key(i)` the sort key (max on the ray axis), `skip(i)` a straight line
-// parallel to the rays (never crossed).
-std::vector<std::vector<int>> bandLists(const std::vector<Extent>& ext, const std::vector<double>& key,
-                                        const std::vector<bool>& skip, int n, float scale, float offset,
-                                        double growEm) {
-    std::vector<std::vector<int>> lists(static_cast<std::size_t>(n));
-    for (int b = 0; b < n; ++b) {
-        // Samples with floor(em · scale + offset) = b, before clamping; the end bands reach to infinity.
-        double lo = b == 0 ? -std::numeric_limits<double>::infinity() : (b - double(offset)) / double(scale);
-        double hi = b == n - 1 ? std::numeric_limits<double>::infinity() : (b + 1 - double(offset)) / double(scale);
-        lo -= growEm;
-        hi += growEm;
-        auto& list = lists[static_cast<std::size_t>(b)];
-        for (std::size_t i = 0; i < ext.size(); ++i)
-            if (!skip[i] && ext[i].hi >= lo && ext[i].lo <= hi) list.push_back(static_cast<int>(i));
-        std::stable_sort(list.begin(), list.end(), [&key](int a, int c) { return key[a] > key[c]; });
+// Curve lists of `n` bands along one axis. `ext[i]` is curve i's control-point range on the band
+// axis, `order` the curves sorted by descending key (max along the ray), `skip[i]` a straight
+// line parallel to the rays (never crossed). Band b holds the samples with
+// floor(em · scale + offset) = b (the end bands reach to infinity), grown by `growEm`.
+struct BandRanges {
+    int n;
+    float scale, offset;
+    double growEm;
+    double lo(int b) const {
+        return b == 0 ? -std::numeric_limits<double>::infinity() : (b - double(offset)) / double(scale) - growEm;
+    }
+    double hi(int b) const {
+        return b == n - 1 ? std::numeric_limits<double>::infinity() : (b + 1 - double(offset)) / double(scale) + growEm;
+    }
+    bool meets(const Extent& e, int b) const { return e.hi >= lo(b) && e.lo <= hi(b); }
+    // The bands a range meets: solved in closed form, then settled with the exact test above.
+    void span(const Extent& e, int& first, int& last) const {
+        first = std::clamp(static_cast<int>(std::ceil((e.lo - growEm) * scale + offset - 1.0)), 0, n - 1);
+        last = std::clamp(static_cast<int>(std::floor((e.hi + growEm) * scale + offset)), 0, n - 1);
+        while (first > 0 && meets(e, first - 1)) --first;
+        while (first < n - 1 && !meets(e, first)) ++first;
+        while (last < n - 1 && meets(e, last + 1)) ++last;
+        while (last > first && !meets(e, last)) --last;
+    }
+};
+
+std::vector<std::vector<int>> bandLists(const std::vector<Extent>& ext, const std::vector<int>& order,
+                                        const std::vector<bool>& skip, const BandRanges& r) {
+    std::vector<std::vector<int>> lists(static_cast<std::size_t>(r.n));
+    for (int i : order) {
+        if (skip[i]) continue;
+        int first, last;
+        r.span(ext[i], first, last);
+        for (int b = first; b <= last; ++b)
+            if (r.meets(ext[i], b)) lists[static_cast<std::size_t>(b)].push_back(i);
     }
     return lists;
 }
@@ -116,6 +134,7 @@ struct Axis {
     std::vector<Extent> ext;
     std::vector<double> key;
     std::vector<bool> skip;
+    std::vector<int> order;  // by descending key, ties by index
 };
 
 // Axis data for horizontal bands (band axis y, ray axis x) or vertical bands (swap).
@@ -129,25 +148,38 @@ Axis axisOf(const std::vector<QuadCurve>& curves, bool horizontal) {
         a.key.push_back(std::max({ray(c.p0), ray(c.p1), ray(c.p2)}));
         a.skip.push_back(y0 == y1 && y1 == y2);
     }
+    a.order.resize(curves.size());
+    for (std::size_t i = 0; i < a.order.size(); ++i) a.order[i] = static_cast<int>(i);
+    std::stable_sort(a.order.begin(), a.order.end(), [&a](int p, int q) { return a.key[p] > a.key[q]; });
     return a;
 }
 
 double growOf(double expandEm) { return kSlugBandOverlapEm + expandEm; }
 
-// Auto count: the fewest bands reaching the smallest largest-list within the entry budget.
+// Auto count: the fewest bands reaching the smallest largest-list within the entry budget
+// (only list sizes are needed: counted with a difference array per count).
 int autoBandCount(const Axis& a, double lo, double hi, double expandEm, double budget) {
     int relevant = 0;
     for (bool s : a.skip) relevant += !s;
     int best = 1;
-    std::size_t bestMax = std::numeric_limits<std::size_t>::max();
+    long bestMax = std::numeric_limits<long>::max();
+    std::vector<long> diff(kSlugMaxBands + 1);
     for (int n = 1; n <= kSlugMaxBands; ++n) {
-        float scale, offset;
-        bandTransform(lo, hi, n, scale, offset);
-        auto lists = bandLists(a.ext, a.key, a.skip, n, scale, offset, growOf(expandEm));
-        std::size_t total = 0, largest = 0;
-        for (const auto& l : lists) {
-            total += l.size();
-            largest = std::max(largest, l.size());
+        BandRanges r{n, 0, 0, growOf(expandEm)};
+        bandTransform(lo, hi, n, r.scale, r.offset);
+        std::fill(diff.begin(), diff.end(), 0);
+        for (std::size_t i = 0; i < a.ext.size(); ++i) {
+            if (a.skip[i]) continue;
+            int first, last;
+            r.span(a.ext[i], first, last);
+            ++diff[static_cast<std::size_t>(first)];
+            --diff[static_cast<std::size_t>(last) + 1];
+        }
+        long total = 0, largest = 0, running = 0;
+        for (int b = 0; b < n; ++b) {
+            running += diff[static_cast<std::size_t>(b)];
+            total += running;
+            largest = std::max(largest, running);
         }
         if (n > 1 && static_cast<double>(total) > budget * relevant + n) continue;
         if (largest < bestMax) {
@@ -160,14 +192,22 @@ int autoBandCount(const Axis& a, double lo, double hi, double expandEm, double b
 
 }  // namespace
 
+void chooseSlugBandCounts(const std::vector<QuadCurve>& curves, const Box& emBox, const SlugBandOptions& o,
+                          int& hbands, int& vbands) {
+    hbands = o.hbands > 0 ? std::min(o.hbands, kSlugMaxBands)
+                          : autoBandCount(axisOf(curves, true), emBox.lo.y, emBox.hi.y, o.expandEm, o.autoBudget);
+    vbands = o.vbands > 0 ? std::min(o.vbands, kSlugMaxBands)
+                          : autoBandCount(axisOf(curves, false), emBox.lo.x, emBox.hi.x, o.expandEm, o.autoBudget);
+}
+
 SlugGlyphBands buildGlyphBands(const std::vector<QuadCurve>& curves, const Box& emBox, int hbands, int vbands,
                                double expandEm, float& scaleX, float& scaleY, float& offsetX, float& offsetY) {
     SlugGlyphBands b;
     bandTransform(emBox.lo.y, emBox.hi.y, hbands, scaleY, offsetY);
     bandTransform(emBox.lo.x, emBox.hi.x, vbands, scaleX, offsetX);
     Axis h = axisOf(curves, true), v = axisOf(curves, false);
-    b.h = bandLists(h.ext, h.key, h.skip, hbands, scaleY, offsetY, growOf(expandEm));
-    b.v = bandLists(v.ext, v.key, v.skip, vbands, scaleX, offsetX, growOf(expandEm));
+    b.h = bandLists(h.ext, h.order, h.skip, {hbands, scaleY, offsetY, growOf(expandEm)});
+    b.v = bandLists(v.ext, v.order, v.skip, {vbands, scaleX, offsetX, growOf(expandEm)});
     return b;
 }
 
@@ -194,9 +234,8 @@ GlyphBuild buildGlyph(const Outline& outline, uint32_t id, const SlugBandOptions
     for (const auto& c : flat) box.add(curveBounds(c));
     g.info.emBox = box;
     g.info.empty = false;
-    int hb = o.hbands, vb = o.vbands;
-    if (hb == 0) hb = autoBandCount(axisOf(flat, true), box.lo.y, box.hi.y, o.expandEm, o.autoBudget);
-    if (vb == 0) vb = autoBandCount(axisOf(flat, false), box.lo.x, box.hi.x, o.expandEm, o.autoBudget);
+    int hb = 0, vb = 0;
+    chooseSlugBandCounts(flat, box, o, hb, vb);
     g.info.hbands = hb;
     g.info.vbands = vb;
     g.bands = buildGlyphBands(flat, box, hb, vb, o.expandEm, g.info.bandScaleX, g.info.bandScaleY,

@@ -81,6 +81,11 @@ struct SlugGlyphBands {
 SlugGlyphBands buildGlyphBands(const std::vector<QuadCurve>& curves, const Box& emBox, int hbands, int vbands,
                                double expandEm, float& scaleX, float& scaleY, float& offsetX, float& offsetY);
 
+/// Band counts for quantised curves over `emBox`: the options' fixed counts, or for a count of
+/// 0 (auto) the fewest bands that reach the smallest largest-list within the entry budget.
+void chooseSlugBandCounts(const std::vector<QuadCurve>& curves, const Box& emBox, const SlugBandOptions& options,
+                          int& hbands, int& vbands);
+
 /// The curves of `outline` as the texture stores them: quantised, contours closed exactly,
 /// degenerate (single-point) curves dropped.
 std::vector<std::vector<QuadCurve>> quantiseOutline(const Outline& outline, int precision);

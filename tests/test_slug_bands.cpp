@@ -262,3 +262,41 @@ TEST(SlugBands, EmptyGlyphHasNoQuad) {
     EXPECT_GE(d.value().curveRows, 1);
     EXPECT_GE(d.value().bandRows, 1);
 }
+
+TEST(SlugBands, ListsHoldExactlyTheCurvesMeetingTheGrownBand) {
+    // Brute force: band b spans [(b − offset)/scale, (b + 1 − offset)/scale] (the end bands to
+    // infinity) grown by the overlap and the ss expansion; a curve belongs iff its control-point
+    // range meets it and it is not a straight line along the ray.
+    auto font = test::loadFont("Blankenburg_UNZ1A.ttf");
+    ASSERT_TRUE(font);
+    for (char32_t ch : std::u32string(U"gQ&")) {
+        std::vector<QuadCurve> flat;
+        for (const auto& k : quantiseOutline(font->glyph(font->glyphIndex(ch)).value()->outline, 16))
+            flat.insert(flat.end(), k.begin(), k.end());
+        Box box;
+        for (const auto& c : flat) box.add(curveBounds(c));
+        for (int n : {1, 5, 16, 32})
+            for (double expand : {0.0, 0.5 / 12}) {
+                float sx, sy, ox, oy;
+                SlugGlyphBands b = buildGlyphBands(flat, box, n, n, expand, sx, sy, ox, oy);
+                for (int vertical = 0; vertical < 2; ++vertical)
+                    for (int band = 0; band < n; ++band) {
+                        float scale = vertical ? sx : sy, offset = vertical ? ox : oy;
+                        double grow = kSlugBandOverlapEm + expand;
+                        double lo = band == 0 ? -INFINITY : (band - double(offset)) / scale - grow;
+                        double hi = band == n - 1 ? INFINITY : (band + 1 - double(offset)) / scale + grow;
+                        std::set<int> want;
+                        for (std::size_t i = 0; i < flat.size(); ++i) {
+                            const QuadCurve& c = flat[i];
+                            auto a = [vertical](Vec2 p) { return vertical ? p.x : p.y; };
+                            double cmin = std::min({a(c.p0), a(c.p1), a(c.p2)}), cmax = std::max({a(c.p0), a(c.p1), a(c.p2)});
+                            if (cmin == cmax) continue;
+                            if (cmax >= lo && cmin <= hi) want.insert(static_cast<int>(i));
+                        }
+                        const auto& list = vertical ? b.v[band] : b.h[band];
+                        EXPECT_EQ(std::set<int>(list.begin(), list.end()), want) << "band " << band << " of " << n;
+                        EXPECT_EQ(list.size(), want.size());
+                    }
+            }
+    }
+}

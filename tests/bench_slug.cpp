@@ -1,0 +1,107 @@
+// CPU cost of Slug's band builder per glyph (quantise, choose band counts, build sorted lists)
+// and of the whole texture build, on the three fonts, with the default and auto band counts.
+// Counters: curves per band (mean and max over every band of the protocol glyph set).
+#include <benchmark/benchmark.h>
+
+#include <string>
+
+#include "quality_protocol.h"
+#include "slug_bands.h"
+
+namespace {
+
+using namespace gs;
+
+std::string fontPath(const char* name) {
+    std::string here = __FILE__;  // …/tests/bench_slug.cpp
+    return here.substr(0, here.rfind("/tests/")) + "/fonts/" + name;
+}
+
+const char* const kFonts[] = {"OpenSans-Regular.ttf", "Blankenburg_UNZ1A.ttf", "EBGaramond-Initials.ttf"};
+
+struct Loaded {
+    std::shared_ptr<Font> font;
+    std::vector<uint32_t> glyphs;
+    std::vector<const Outline*> outlines;
+};
+
+const Loaded& loaded(int fontIndex) {
+    static Loaded cache[3];
+    Loaded& l = cache[fontIndex];
+    if (!l.font) {
+        auto f = Font::load(fontPath(kFonts[fontIndex]));
+        if (!f.ok()) return l;
+        l.font = f.value();
+        for (const auto& g : protocolGlyphs(*l.font, "").glyphs) {
+            l.glyphs.push_back(g.glyph);
+            l.outlines.push_back(&l.font->glyph(g.glyph).value()->outline);
+        }
+    }
+    return l;
+}
+
+// Per glyph: the work of one glyph in buildSlugData, without texture packing.
+void BM_SlugBandsPerGlyph(benchmark::State& state) {
+    const Loaded& l = loaded(static_cast<int>(state.range(0)));
+    if (!l.font) {
+        state.SkipWithError("font not found");
+        return;
+    }
+    SlugBandOptions o;
+    o.hbands = o.vbands = static_cast<int>(state.range(1));
+    double lists = 0, entries = 0;
+    int largest = 0;
+    for (auto _ : state) {
+        lists = entries = 0;
+        largest = 0;
+        for (const Outline* outline : l.outlines) {
+            std::vector<QuadCurve> flat;
+            for (const auto& c : quantiseOutline(*outline, 16)) flat.insert(flat.end(), c.begin(), c.end());
+            Box box;
+            for (const auto& c : flat) box.add(curveBounds(c));
+            int hb = 0, vb = 0;
+            chooseSlugBandCounts(flat, box, o, hb, vb);
+            float sx, sy, ox, oy;
+            SlugGlyphBands b = buildGlyphBands(flat, box, hb, vb, 0.0, sx, sy, ox, oy);
+            for (const auto* side : {&b.h, &b.v})
+                for (const auto& list : *side) {
+                    lists += 1;
+                    entries += static_cast<double>(list.size());
+                    largest = std::max(largest, static_cast<int>(list.size()));
+                }
+            benchmark::DoNotOptimize(b);
+        }
+    }
+    state.SetItemsProcessed(state.iterations() * static_cast<int64_t>(l.outlines.size()));
+    state.counters["curves_per_band_mean"] = lists > 0 ? entries / lists : 0;
+    state.counters["curves_per_band_max"] = largest;
+    state.SetLabel(std::string(kFonts[state.range(0)]) + (state.range(1) == 0 ? " auto" : " 16"));
+}
+BENCHMARK(BM_SlugBandsPerGlyph)
+    ->ArgsProduct({{0, 1, 2}, {16, 0}})
+    ->Unit(benchmark::kMicrosecond);
+
+// The whole build for the protocol set (in parallel over glyphs), textures included.
+void BM_SlugBuildData(benchmark::State& state) {
+    const Loaded& l = loaded(static_cast<int>(state.range(0)));
+    if (!l.font) {
+        state.SkipWithError("font not found");
+        return;
+    }
+    SlugBandOptions o;
+    o.hbands = o.vbands = static_cast<int>(state.range(1));
+    std::size_t bytes = 0;
+    for (auto _ : state) {
+        auto d = buildSlugData(l.outlines, l.glyphs, o, kFonts[state.range(0)]);
+        bytes = d.ok() ? d.value().gpuBytes() : 0;
+        benchmark::DoNotOptimize(d);
+    }
+    state.SetItemsProcessed(state.iterations() * static_cast<int64_t>(l.outlines.size()));
+    state.counters["gpu_bytes"] = static_cast<double>(bytes);
+    state.SetLabel(std::string(kFonts[state.range(0)]) + (state.range(1) == 0 ? " auto" : " 16"));
+}
+BENCHMARK(BM_SlugBuildData)
+    ->ArgsProduct({{0, 1, 2}, {16, 0}})
+    ->Unit(benchmark::kMillisecond);
+
+}  // namespace
