@@ -121,6 +121,7 @@ bool InspectorApp::busy() const {
 PaneFrame InspectorApp::paneFrame(int i, const std::shared_ptr<const Font>& font) const {
     PaneFrame f;
     f.state = &state_;
+    f.pane = i;
     f.font = font;
     f.width = std::max(1, static_cast<int>(std::lround(rects_[i].width() * fbScale_)));
     f.height = std::max(1, static_cast<int>(std::lround(rects_[i].height() * fbScale_)));
@@ -207,7 +208,9 @@ void InspectorApp::fitView() {
     if (ink.empty()) return;
     double w = rects_[0].width() * fbScale_, h = rects_[0].height() * fbScale_;
     Vec2 size = ink.size(), centre = 0.5 * (ink.lo + ink.hi);
-    double zoom = std::min(0.9 * w / std::max(1e-6, size.x), 0.8 * h / std::max(1e-6, size.y));
+    // Under the camera the near side grows: leave more room.
+    double room = state_.view.world ? 0.6 : 1.0;
+    double zoom = room * std::min(0.85 * w / std::max(1e-6, size.x), 0.8 * h / std::max(1e-6, size.y));
     zoom = std::clamp(zoom, ui::minZoom(state_), ui::maxZoom(state_));
     state_.view.zoom = zoom;
     state_.view.panX = w / 2 - zoom * centre.x;

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "corner_detection.h"
 #include "field_renderer.h"
 
 namespace gs::inspector {
@@ -125,6 +126,27 @@ void drawWireframe(std::vector<uint8_t>& rgb, int W, int H, const std::vector<st
             line(rgb, W, H, a, b, c);
             line(rgb, W, H, b, e, c);
             line(rgb, W, H, e, a, c);
+        }
+    }
+}
+
+// [SECTION] Corners
+
+void drawCorners(std::vector<uint8_t>& rgb, int W, int H, const Scene& scene, double thetaMaxDeg,
+                 const std::function<Vec2(Vec2)>& toImage) {
+    const uint8_t orange[3] = {255, 140, 0};
+    double s = scene.sizePx;
+    for (const auto& g : scene.glyphs) {
+        auto glyph = scene.font->glyph(g.glyph);
+        if (!glyph.ok()) continue;
+        for (const Corner& c : detectCorners(glyph.value()->outline, thetaMaxDeg)) {
+            Vec2 p = toImage(Vec2(g.penPx.x + c.position.x * s, g.penPx.y - c.position.y * s));
+            const int n = 16;
+            for (int i = 0; i < n; ++i) {
+                double a0 = 2 * M_PI * i / n, a1 = 2 * M_PI * (i + 1) / n;
+                line(rgb, W, H, p + 5.0 * Vec2(std::cos(a0), std::sin(a0)), p + 5.0 * Vec2(std::cos(a1), std::sin(a1)),
+                     orange);
+            }
         }
     }
 }

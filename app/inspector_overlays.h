@@ -25,6 +25,10 @@ std::vector<std::vector<Vec2>> captureDrawnTriangles(const std::function<void()>
 void drawWireframe(std::vector<uint8_t>& rgb, int width, int height, const std::vector<std::vector<Vec2>>& draws,
                    const std::function<Vec2(Vec2)>& toImage);
 
+/// Rings round every corner of the scene's outlines sharper than `thetaMaxDeg` (eq. 5.1).
+void drawCorners(std::vector<uint8_t>& rgb, int width, int height, const Scene& scene, double thetaMaxDeg,
+                 const std::function<Vec2(Vec2)>& toImage);
+
 /// Replaces pixels over each glyph's distance field by its nearest texel (grey for SDF,
 /// RGB for MSDF); false when the renderer has no fields.
 bool drawFieldTexels(std::vector<uint8_t>& rgb, int width, int height, const MethodRenderer& renderer,

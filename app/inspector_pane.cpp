@@ -191,16 +191,17 @@ void PaneView::drawDirect(const PaneFrame& f) {
 
 void PaneView::render(const PaneFrame& f) {
     const ui::InspectorState& s = *f.state;
+    paneIndex_ = f.pane;
     status.width = f.width;
     status.height = f.height;
     target.resize(f.width, f.height);
     if (renderer_) ensureScene(builtFont_, s.doc.text, s.doc.sizePx, f.width, f.height);
     const ui::OverlayState& o = s.overlays;
-    bool cpu = o.error || o.points || o.wireframe || (o.field && status.hasField);
+    bool cpu = o.error || o.points || o.corners || o.wireframe || (o.field && status.hasField);
     status.errorRmse = -1;
     char head[160];
-    std::snprintf(head, sizeof head, "%d|%dx%d|%d%d%d%d%d|%.4f,%.4f,%.4f|%.4f,%.4f,%.4f", generation_, f.width, f.height,
-                  o.error, o.points, o.wireframe, o.field, static_cast<int>(o.debug), s.doc.fg[0], s.doc.fg[1],
+    std::snprintf(head, sizeof head, "%d|%dx%d|%d%d%d%d%d%d|%.4f,%.4f,%.4f|%.4f,%.4f,%.4f", generation_, f.width,
+                  f.height, o.error, o.points, o.corners, o.wireframe, o.field, static_cast<int>(o.debug), s.doc.fg[0], s.doc.fg[1],
                   s.doc.fg[2], s.doc.bg[0], s.doc.bg[1], s.doc.bg[2]);
     std::string key = head + matrixKey(f.transform) + (renderer_ ? "" : "none");
     if (!cpu || !renderer_ || !scene_) {
@@ -245,6 +246,11 @@ void PaneView::render(const PaneFrame& f) {
     for (const auto& note : image.value().notes) std::sscanf(note.c_str(), "error overlay: RMSE %lf", &lastRmse_);
     status.errorRmse = lastRmse_;
     if (o.field) drawFieldTexels(rgb, f.width, f.height, *renderer_, scene_->scene, f.transform);
+    if (o.corners) {
+        const ui::PaneState& pane = s.panes[paneIndex_];
+        double theta = pane.method == "msdf" ? pane.settings.msdf.angleDeg : pane.settings.hybrid.thetaMaxDeg;
+        drawCorners(rgb, f.width, f.height, scene_->scene, theta, layoutToImage(f.transform, f.width, f.height));
+    }
     if (o.wireframe) drawWireframe(rgb, f.width, f.height, draws, layoutToImage(f.transform, f.width, f.height));
     target.upload(rgb, 3);
 }

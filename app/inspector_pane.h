@@ -18,6 +18,7 @@ namespace gs::inspector {
 /// Everything a pane's image depends on, for one frame.
 struct PaneFrame {
     const ui::InspectorState* state = nullptr;
+    int pane = 0;                // which of state->panes
     std::shared_ptr<const Font> font;
     int width = 0, height = 0;   // pane px
     glm::mat4 transform{1.0f};   // layout px → clip
@@ -64,6 +65,7 @@ private:
     std::string loupeKey_;
     ui::LoupeData loupe_;
     double lastRmse_ = -1;
+    int paneIndex_ = 0;
     GLuint timerQuery_ = 0;
     bool timerPending_ = false;
 };

@@ -37,7 +37,7 @@ json stateToJson(const ui::InspectorState& s) {
     j["view"] = {{"zoom", v.zoom},         {"pan", {v.panX, v.panY}}, {"rotate_deg", v.rotateDeg}, {"world", v.world},
                  {"yaw_deg", v.yawDeg},    {"pitch_deg", v.pitchDeg}, {"distance", v.distance}};
     const ui::OverlayState& o = s.overlays;
-    j["overlays"] = {{"error", o.error},         {"points", o.points}, {"wireframe", o.wireframe},
+    j["overlays"] = {{"error", o.error},         {"points", o.points}, {"corners", o.corners}, {"wireframe", o.wireframe},
                      {"field", o.field},         {"debug", debugViewName(o.debug)}};
     j["loupe"] = {{"enabled", s.loupe.enabled}, {"radius", s.loupe.radius}, {"pinned", s.loupe.pinned},
                   {"pin", {s.loupe.pinX, s.loupe.pinY}}};
@@ -91,6 +91,7 @@ void stateFromJson(const json& j, ui::InspectorState& s, std::vector<std::string
         const json& o = j["overlays"];
         get(o, "error", s.overlays.error);
         get(o, "points", s.overlays.points);
+        get(o, "corners", s.overlays.corners);
         get(o, "wireframe", s.overlays.wireframe);
         get(o, "field", s.overlays.field);
         std::string d = "none";

@@ -64,6 +64,8 @@ protected:
     void SetUp() override {
         const char* d = std::getenv("DISPLAY");
         if (!d || !*d) GTEST_SKIP() << "no DISPLAY: the inspector window tests need an X server (test.sh runs ctest under xvfb-run).";
+        if (!fs::exists(std::string(GS_BINARY_DIR) + "/glyphscope"))
+            GTEST_SKIP() << "this build has no inspector (GLYPHSCOPE_INSPECTOR=OFF).";
         dir_ = fs::temp_directory_path() / ("gs_inspector_" + std::to_string(::getpid()) + "_" +
                                             ::testing::UnitTest::GetInstance()->current_test_info()->name());
         fs::remove_all(dir_);
@@ -286,7 +288,8 @@ TEST_F(InspectorWindow, OverlaysPutTheirPixelsOnTheView) {
     // Each overlay is switched on through its checkbox; its colours appear only with it.
     std::string s = "wait 2; shot " + path("plain.png") + "; click overlay.error; wait 2; shot " + path("error.png") +
                     "; click overlay.error; click overlay.points; wait 2; shot " + path("points.png") +
-                    "; click overlay.points; click overlay.wireframe; wait 2; shot " + path("wire.png") +
+                    "; click overlay.points; click overlay.corners; wait 2; shot " + path("corners.png") +
+                    "; click overlay.corners; click overlay.wireframe; wait 2; shot " + path("wire.png") +
                     "; click overlay.wireframe; click overlay.field; wait 2; shot " + path("field.png") +
                     "; click overlay.field; wait 2";
     ASSERT_EQ(inspector(std::string(kWindow) + " --method sdf --size 64 --ui-script '" + s + "' --screenshot " +
@@ -311,6 +314,9 @@ TEST_F(InspectorWindow, OverlaysPutTheirPixelsOnTheView) {
     json je = loadJson(path("error.png") + ".json");
     EXPECT_GT(je["panes_status"][0]["error_rmse"].get<double>(), 0.0);
     EXPECT_GT(countPixels(loadPng(path("points.png")), pane, green), 200) << "on-curve points";
+    auto orange = [](const uint8_t* p) { return p[0] == 255 && p[1] == 140 && p[2] == 0; };
+    EXPECT_EQ(countPixels(plain, pane, orange), 0);
+    EXPECT_GT(countPixels(loadPng(path("corners.png")), pane, orange), 300) << "corners";
     EXPECT_GT(countPixels(loadPng(path("wire.png")), pane, cyan), 500) << "wireframe";
     EXPECT_GT(countPixels(loadPng(path("field.png")), pane, fieldGrey), plainGrey + 2000) << "field texels";
     json end = loadJson(path("end.png") + ".json");

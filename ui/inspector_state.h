@@ -43,6 +43,7 @@ struct PaneState {
 struct OverlayState {
     bool error = false;              // signed error against the exact reference
     bool points = false;             // control and on-curve points
+    bool corners = false;            // corners detected at the method's threshold (eq. 5.1)
     bool wireframe = false;          // the triangles the renderer drew (quads, tiles, corner triangles)
     bool field = false;              // the SDF/MSDF texels themselves, nearest-sampled
     DebugView debug = DebugView::None;

@@ -38,8 +38,11 @@ void drawLoupePanel(InspectorState& s, UiContext& ui) {
 void drawLoupeWindow(InspectorState& s, const InspectorStatus& status, UiContext& ui) {
     if (!s.loupe.enabled) return;
     const LoupeData& d = status.loupe;
+    // First placed in the bottom-right corner; its size is known only once drawn, so estimate it.
     ImVec2 display = ImGui::GetIO().DisplaySize;
-    ImGui::SetNextWindowPos(ImVec2(display.x - 12, display.y - 12), ImGuiCond_FirstUseEver, ImVec2(1, 1));
+    float estW = 3 * 160 + 40, estH = 160 + 120;
+    ImGui::SetNextWindowPos(ImVec2(std::max(0.0f, display.x - estW - 12), std::max(0.0f, display.y - estH - 12)),
+                            ImGuiCond_FirstUseEver);
     if (!ImGui::Begin("Loupe", &s.loupe.enabled, ImGuiWindowFlags_AlwaysAutoResize)) {
         ImGui::End();
         return;

@@ -38,6 +38,10 @@ bool drawOverlaysPanel(InspectorState& s, const InspectorStatus& status, UiConte
     }
     changed |= ImGui::Checkbox("control (red) and on-curve (green) points", &o.points);
     ui.mark("overlay.points");
+    changed |= ImGui::Checkbox("detected corners (orange)", &o.corners);
+    ui.mark("overlay.corners");
+    if (ImGui::IsItemHovered())
+        ImGui::SetTooltip("joints sharper than the pane's threshold: msdf.angle for msdf, hybrid.theta_max otherwise");
     changed |= ImGui::Checkbox("drawn triangles (quads, tiles, corner triangles)", &o.wireframe);
     ui.mark("overlay.wireframe");
     const PaneStatus& active = status.panes[s.activePane];
