@@ -35,10 +35,11 @@ std::unique_ptr<MethodRenderer> make(const std::string& id, const Settings& s = 
 }
 
 // One glyph at `sizePx`, pen at an integer position, rendered in the region view.
-RegionCounts regionsOf(MethodRenderer& r, const std::shared_ptr<const Font>& font, char32_t cp, double sizePx) {
+RegionCounts regionsOf(MethodRenderer& r, const std::shared_ptr<const Font>& font, char32_t cp, double sizePx,
+                       Vec2 pen = {8, 8}) {
     static OffscreenTarget target;
     int w = static_cast<int>(1.5 * sizePx) + 16, h = static_cast<int>(1.5 * sizePx) + 16;
-    Scene scene{font, {{font->glyphIndex(cp), Vec2(8, 8 + sizePx)}}, sizePx};
+    Scene scene{font, {{font->glyphIndex(cp), pen + Vec2(0, sizePx)}}, sizePx};
     auto ok = r.setScene(scene);
     EXPECT_TRUE(ok.ok()) << (ok.ok() ? "" : ok.error());
     RenderRequest req;
@@ -128,16 +129,26 @@ TEST_F(HybridGpu, StencilSlugPixelsMatchTheTriangleArea) {
     EXPECT_NEAR(static_cast<double>(c.slugPixels), areaPx, 0.15 * areaPx);
 }
 
-// Thesis 5.3: the SDF and Slug tiles together cover each glyph's quad once — as many pixels as
-// the single quad of combined shading, with no pixel drawn by both.
+// Thesis 5.3: the SDF and Slug tiles together cover the glyph's field quad once: as many pixels
+// as have their centres in it (the pen is off the half-pixel lattice, so no centre is on an edge).
 TEST_F(HybridGpu, TilesCoverTheQuadExactlyOnce) {
     auto font = test::loadFont("OpenSans-Regular.ttf");
     ASSERT_TRUE(font);
-    auto tiles = make("hybrid-tiles"), combined = make("hybrid-combined");
-    ASSERT_TRUE(tiles && combined);
-    for (double size : {24.0, 96.0}) {
-        RegionCounts t = regionsOf(*tiles, font, U'k', size), c = regionsOf(*combined, font, U'k', size);
-        EXPECT_EQ(t.slugPixels + t.sdfPixels, c.slugPixels + c.sdfPixels) << size << " px";
+    auto tiles = make("hybrid-tiles");
+    ASSERT_TRUE(tiles);
+    auto* hybrid = static_cast<HybridRenderer*>(tiles.get());
+    const Vec2 pen(8.3, 8.3);
+    for (double size : {24.0, 100.0}) {
+        RegionCounts t = regionsOf(*tiles, font, U'k', size, pen);
+        const HybridRenderer::GlyphData* d = hybrid->glyph(font->glyphIndex(U'k'));
+        ASSERT_TRUE(d);
+        const FieldGrid& g = d->field.grid;
+        // Layout px of the quad (y down) and the pixel centres inside it.
+        double x0 = pen.x + g.originEm.x * size, x1 = x0 + g.width / g.res * size;
+        double yBase = pen.y + size;
+        double y1 = yBase - g.originEm.y * size, y0 = y1 - g.height / g.res * size;
+        auto centres = [](double a, double b) { return static_cast<long>(std::ceil(b - 0.5) - std::ceil(a - 0.5)); };
+        EXPECT_EQ(t.slugPixels + t.sdfPixels, centres(x0, x1) * centres(y0, y1)) << size << " px";
         EXPECT_GT(t.slugPixels, 0);
     }
 }

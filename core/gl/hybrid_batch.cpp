@@ -29,8 +29,12 @@ void HybridBatch::addTriangle(const HybridPlacement& p, Vec2 a, Vec2 b, Vec2 c) 
     vertices_.insert(vertices_.end(), {p.vertex(a), p.vertex(b), p.vertex(c)});
 }
 
-void HybridBatch::addBox(const HybridPlacement& p, Vec2 lo, Vec2 hi) {
+void HybridBatch::addBox(const HybridPlacement& p, Vec2 lo, Vec2 hi, bool dilate) {
     HybridVertex a = p.vertex(lo), b = p.vertex({hi.x, lo.y}), c = p.vertex(hi), d = p.vertex({lo.x, hi.y});
+    if (dilate) {
+        // 1 + the corner (bit 0 right, bit 1 top); 0 means no dilation.
+        a.glyph[3] = 1, b.glyph[3] = 2, c.glyph[3] = 4, d.glyph[3] = 3;
+    }
     vertices_.insert(vertices_.end(), {a, b, c, a, c, d});
 }
 

@@ -13,7 +13,7 @@ struct HybridVertex {
     float x, y;      // layout px, y down (attribute 0)
     float u, v;      // field atlas texels (attribute 1)
     float ex, ey;    // em, y up (attribute 2)
-    float glyph[4];  // Slug band start, horizontal bands, vertical bands, 0 (attribute 3)
+    float glyph[4];  // Slug band start, horizontal bands, vertical bands, dilation corner (attribute 3)
     float band[4];   // Slug band transform (attribute 4)
 };
 
@@ -32,8 +32,9 @@ struct HybridPlacement {
 class HybridBatch {
 public:
     void addTriangle(const HybridPlacement& p, Vec2 a, Vec2 b, Vec2 c);
-    /// An em box as two triangles.
-    void addBox(const HybridPlacement& p, Vec2 lo, Vec2 hi);
+    /// An em box as two triangles; `dilate`: hybrid.vert moves its edges out by half a pixel on
+    /// screen (shaders/slug_dilate.glsl), for a box that is the glyph's exact bounds.
+    void addBox(const HybridPlacement& p, Vec2 lo, Vec2 hi, bool dilate = false);
     void clear() { vertices_.clear(); }
     void upload();
     void draw() const;

@@ -107,6 +107,7 @@ HybridRenderer::GlyphData HybridRenderer::build(const Outline& outline) const {
     GlyphData d;
     // The hybrids' SDF: thesis 5's 64 per em, the SDF's default spread, 16 bits (hybrid_regions_field.h).
     d.field = generateHybridSdf(outline, h.sdfRes, kHybridSpreadTexels);
+    d.emBox = outline.bounds();
     d.corners = detectCorners(outline, h.thetaMaxDeg);
     switch (mode_) {
         case HybridMode::Stencil:
@@ -238,10 +239,9 @@ Result<void> HybridRenderer::setScene(const Scene& scene) {
         p.atlasTexel = Vec2(it->second.x, it->second.y);
         auto si = slugInfo.find(inst.glyph);
         p.slug = si == slugInfo.end() ? nullptr : si->second;
-        const Vec2 lo = fg.originEm, hi = fg.originEm + Vec2(fg.width, fg.height) / fg.res;
         switch (mode_) {
             case HybridMode::Stencil:
-                sdfBatch_.addBox(p, lo, hi);
+                sdfBatch_.addBox(p, d.emBox.lo, d.emBox.hi, true);
                 if (p.slug)
                     for (const Triangle& t : stencil[inst.glyph].triangles) slugBatch_.addTriangle(p, t[0], t[1], t[2]);
                 break;
@@ -253,12 +253,13 @@ Result<void> HybridRenderer::setScene(const Scene& scene) {
                 break;
             }
             case HybridMode::Combined:
-            case HybridMode::Error: slugBatch_.addBox(p, lo, hi); break;
+            case HybridMode::Error: slugBatch_.addBox(p, d.emBox.lo, d.emBox.hi, true); break;
         }
         ++drawn;
     }
     sdfBatch_.upload();
     slugBatch_.upload();
+    sizePx_ = static_cast<float>(s);
     stats_.glyphCount = drawn;
     stats_.drawCalls = mode_ == HybridMode::Stencil || mode_ == HybridMode::Tiles ? 2 : 1;
     stats_.gpuBytes = pixels.size() * sizeof(uint16_t) + slugTextures_.gpuBytes() + sdfBatch_.gpuBytes() + slugBatch_.gpuBytes();
@@ -271,6 +272,9 @@ Result<void> HybridRenderer::setScene(const Scene& scene) {
 void HybridRenderer::useProgram(GLuint prog, const DrawParams& p, bool slug) const {
     glUseProgram(prog);
     glUniformMatrix4fv(glGetUniformLocation(prog, "uTransform"), 1, GL_FALSE, &p.transform[0][0]);
+    glUniform2f(glGetUniformLocation(prog, "uViewport"), p.viewportPx.x, p.viewportPx.y);
+    glUniform1f(glGetUniformLocation(prog, "uSizePx"), sizePx_);
+    glUniform1f(glGetUniformLocation(prog, "uFieldRes"), static_cast<float>(settings_.hybrid.sdfRes));
     glUniform4fv(glGetUniformLocation(prog, "uColor"), 1, &p.color[0]);
     glUniform2f(glGetUniformLocation(prog, "uAtlasSize"), static_cast<float>(atlasW_), static_cast<float>(atlasH_));
     glUniform1f(glGetUniformLocation(prog, "uSpread"), static_cast<float>(kHybridSpreadTexels));

@@ -50,6 +50,7 @@ public:
     /// Per glyph of the current scene: its corners and whether any of it is drawn with Slug.
     struct GlyphData {
         HybridField field;            // SDF in channel 0, selectors after it (combined, error)
+        Box emBox;                    // exact outline bounds: the quad of stencil, combined, error
         std::vector<Corner> corners;
         bool anySlug = false;
         int markedTexels = 0;         // error: texels marked at any scale
@@ -66,6 +67,7 @@ private:
     SlugTextures slugTextures_;
     SlugData slugData_;
     HybridBatch sdfBatch_, slugBatch_;  // combined and error draw everything from slugBatch_
+    float sizePx_ = 1;
     MethodStats stats_;
 
     GlyphData build(const Outline& outline) const;
