@@ -86,6 +86,7 @@ int runInspectorWindow(const std::vector<std::string>& argv, const std::string& 
         glfwSetDropCallback(window, onDrop);
         if (!loadNote.empty()) app.note(loadNote);
         if (run.fit) app.requestFit();
+        if (!run.shotsDir.empty()) app.setShotsDir(run.shotsDir);
         int frame = 0, settledFrames = 0;
         const int maxFrames = run.frames + 2000;
         while (!glfwWindowShouldClose(window)) {

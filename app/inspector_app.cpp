@@ -170,7 +170,7 @@ void InspectorApp::handleRequests(const ui::UiRequests& req) {
         note("copied: " + status_.command);
     }
     if (req.screenshot) {
-        auto r = saveViewScreenshot(std::string(GS_SOURCE_DIR) + "/screenshots");
+        auto r = saveViewScreenshot(shotsDir_);
         if (r.ok()) {
             status_.lastScreenshot = r.value();
             note("saved " + r.value());
@@ -293,6 +293,8 @@ nlohmann::json InspectorApp::screenshotJson(const std::string& image) const {
     j["timer"] = device_.software ? "cpu-finish" : "gl-timer-query";
     j["font_error"] = status_.fontError;
     j["render_command"] = status_.command;
+    j["message"] = status_.message;
+    j["last_screenshot"] = status_.lastScreenshot;
     j["panes_status"] = nlohmann::json::array();
     for (int i = 0; i < state_.paneCount; ++i) {
         const ui::PaneStatus& p = panes_[i].status;

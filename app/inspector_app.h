@@ -36,6 +36,7 @@ public:
     void dropFile(const std::string& path) { pendingFont_ = path; }
     /// Fits the text into the panes once it is laid out.
     void requestFit() { fitPending_ = true; }
+    void setShotsDir(const std::string& dir) { shotsDir_ = dir; }
     /// A one-line note for stderr and the window (startup warnings).
     void note(const std::string& line);
 
@@ -68,6 +69,7 @@ private:
     std::map<std::string, std::shared_ptr<const Font>> fonts_;  // by path|face|tolerance
     std::string pendingFont_;
     bool fitPending_ = false;
+    std::string shotsDir_ = std::string(GS_SOURCE_DIR) + "/screenshots";
     float fbScale_ = 1;
     DeviceInfo device_;
 };

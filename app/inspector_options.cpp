@@ -10,7 +10,7 @@ namespace {
 const std::set<std::string> kValued = {"--font",   "--face",   "--method", "--compare", "--set",       "--text",
                                        "--size",   "--fg",     "--bg",     "--camera",  "--rotate",    "--overlay",
                                        "--zoom",   "--pan",    "--window", "--screenshot", "--frames", "--ui-script",
-                                       "--loupe",  "--panel-width"};
+                                       "--loupe",  "--panel-width", "--shots-dir"};
 const std::set<std::string> kFlags = {"--reset", "--no-save", "--fit"};
 
 }  // namespace
@@ -25,6 +25,7 @@ const char* inspectorHelp() {
   --loupe X,Y                                show the loupe pinned at pane-1 pixel X,Y
   --window WxH --panel-width PX
   --screenshot FILE [--frames N]             save the window as PNG (+ FILE.json) and exit
+  --shots-dir DIR                            where the button and F12 save (default screenshots/)
   --ui-script "click ID; type TEXT; key enter; wait N; shot FILE; ..."
   --reset (ignore the saved state)  --no-save (do not save it on exit)
 )";
@@ -171,6 +172,7 @@ Result<void> applyInspectorArgs(const cli::Args& a, ui::InspectorState& s, RunOp
         run.frames = n.value();
     }
     if (a.has("--ui-script")) run.script = a.get("--ui-script");
+    if (a.has("--shots-dir")) run.shotsDir = a.get("--shots-dir");
     return {};
 }
 

@@ -13,6 +13,7 @@ struct RunOptions {
     std::string screenshot;      // save the window here and exit
     int frames = 3;              // ... after this many frames (and once every build is done)
     std::string script;          // --ui-script steps
+    std::string shotsDir;        // where the button and F12 save (default: screenshots/)
     bool reset = false;          // ignore the saved state
     bool noSave = false;         // do not save the state on exit
     bool fit = false;            // fit the text into the panes at start

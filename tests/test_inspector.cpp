@@ -259,8 +259,12 @@ TEST_F(InspectorWindow, ScriptChangesMethodAndParametersAndRebuilds) {
         "wait 2; click method; click method=sdf; wait 3; shot " + path("sdf.png") +
         "; click param.0.sdf.step; click param.0.sdf.step=smooth; wait 3; "
         "ctrlclick param.0.sdf.res; key backspace; type 24; key enter; wait 3; "
-        "wheel view:300,60 2; wait 40; drag view:300,200 -50,-20; wait 2";
-    ASSERT_EQ(inspector(std::string(kWindow) + " --method atlas --ui-script '" + script + "' --screenshot " + shot), 0)
+        "wheel view:300,60 2; wait 40; drag view:300,200 -50,-20; wait 2; "
+        "key f12; wait 1; click copycommand; wait 1";
+    fs::create_directories(path("shots"));
+    ASSERT_EQ(inspector(std::string(kWindow) + " --method atlas --shots-dir " + path("shots") + " --ui-script '" + script +
+                        "' --screenshot " + shot),
+              0)
         << log();
     json before = loadJson(path("sdf.png") + ".json");
     json after = loadJson(shot + ".json");
@@ -277,6 +281,15 @@ TEST_F(InspectorWindow, ScriptChangesMethodAndParametersAndRebuilds) {
     EXPECT_NEAR(view["zoom"].get<double>(), 1.5625, 1e-3);
     EXPECT_NEAR(view["pan"][0].get<double>(), 300 * (1 - 1.5625) - 50, 0.05);
     EXPECT_NEAR(view["pan"][1].get<double>(), 60 * (1 - 1.5625) - 20, 0.05);
+    // F12 saved the view (the pane alone) with a JSON of every setting; the button copied the command.
+    std::string saved = after["last_screenshot"];
+    EXPECT_EQ(fs::path(saved).parent_path(), fs::path(path("shots")));
+    Image savedView = loadPng(saved);
+    EXPECT_EQ(savedView.width, after["panes_status"][0]["rect"]["width"].get<int>());
+    json savedJson = loadJson(fs::path(saved).replace_extension(".json").string());
+    EXPECT_EQ(savedJson["panes"][0]["params"]["sdf.res"], "24");
+    EXPECT_EQ(savedJson["image"], "view");
+    EXPECT_EQ(after["message"].get<std::string>().rfind("copied: glyphscope render", 0), 0u) << after["message"];
     // The rebuilt view is what `render` draws for the new state.
     const json& pane = after["panes_status"][0];
     EXPECT_NE(pane["render_command"].get<std::string>().find("--set sdf.res=24"), std::string::npos);
