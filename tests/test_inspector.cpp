@@ -5,6 +5,9 @@
 // which sets ImGui's mouse and keyboard input each frame. Without DISPLAY these tests skip.
 #include <gtest/gtest.h>
 
+#include <sys/wait.h>
+#include <unistd.h>
+
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
