@@ -12,7 +12,7 @@
 
 namespace {
 
-struct Run {
+struct CmdResult {
     int code;
     std::string err, out;
 };
@@ -23,7 +23,7 @@ std::string tmpPath(const std::string& name) {
     return (dir / name).string();
 }
 
-Run run(const std::string& binary, const std::string& args, const std::string& env = "") {
+CmdResult run(const std::string& binary, const std::string& args, const std::string& env = "") {
     std::string errFile = tmpPath("stderr.txt"), outFile = tmpPath("stdout.txt");
     std::string cmd = env + " " + std::string(GS_BINARY_DIR) + "/" + binary + " " + args + " >" + outFile + " 2>" + errFile;
     int status = std::system(cmd.c_str());
@@ -57,7 +57,7 @@ TEST(Cli, BadFontFilesAreRuntimeErrorsOnOneLine) {
     std::string notFont = tmpPath("not-a-font.ttf");
     std::ofstream(notFont) << "hello, this is not a font\n";
     for (const std::string& path : {truncated, notFont, tmpPath(""), tmpPath("missing.ttf")}) {
-        Run r = run("glyphscope", "render --font " + path + " --method sdf --out " + tmpPath("x.png"));
+        CmdResult r = run("glyphscope", "render --font " + path + " --method sdf --out " + tmpPath("x.png"));
         EXPECT_EQ(r.code, 1) << path << ": " << r.err;
         EXPECT_EQ(lines(r.err), 1) << r.err;
         EXPECT_NE(r.err.find("glyphscope: "), std::string::npos);
@@ -84,7 +84,7 @@ TEST(Cli, UsageErrorsExitTwoAndNameTheParameter) {
         {"frobnicate", "frobnicate"},
     };
     for (const auto& c : cases) {
-        Run r = run("glyphscope", c.args);
+        CmdResult r = run("glyphscope", c.args);
         EXPECT_EQ(r.code, 2) << c.args << ": " << r.err;
         EXPECT_EQ(lines(r.err), 1) << c.args << ": " << r.err;
         EXPECT_NE(r.err.find(c.mention), std::string::npos) << c.args << ": " << r.err;
@@ -93,7 +93,7 @@ TEST(Cli, UsageErrorsExitTwoAndNameTheParameter) {
 
 TEST(Cli, MissingCharacterIsNotdefWithOneWarning) {
     std::string out = tmpPath("notdef.png");
-    Run r = run("glyphscope", "render --font " + font("EBGaramond-Initials.ttf") + " --method sdf --text 'AzzD' --out " + out);
+    CmdResult r = run("glyphscope", "render --font " + font("EBGaramond-Initials.ttf") + " --method sdf --text 'AzzD' --out " + out);
     EXPECT_EQ(r.code, 0) << r.err;
     EXPECT_EQ(lines(r.err), 1) << r.err;  // 'z' named once, though it appears twice
     EXPECT_NE(r.err.find("'z'"), std::string::npos) << r.err;
@@ -102,7 +102,7 @@ TEST(Cli, MissingCharacterIsNotdefWithOneWarning) {
 
 TEST(Cli, NoContextIsARuntimeError) {
     // No EGL vendor library: the context cannot be made; a clear line and exit 1.
-    Run r = run("glyphscope", "render --font " + font("OpenSans-Regular.ttf") + " --method sdf --out " + tmpPath("x.png"),
+    CmdResult r = run("glyphscope", "render --font " + font("OpenSans-Regular.ttf") + " --method sdf --out " + tmpPath("x.png"),
                 "__EGL_VENDOR_LIBRARY_FILENAMES=/nonexistent.json");
     EXPECT_EQ(r.code, 1) << r.err;
     EXPECT_EQ(lines(r.err), 1) << r.err;
@@ -111,7 +111,7 @@ TEST(Cli, NoContextIsARuntimeError) {
 
 TEST(Cli, QualityJsonHasTheDesignShape) {
     std::string out = tmpPath("q.json");
-    Run r = run("glyphscope-bench", "quality --font " + font("OpenSans-Regular.ttf") +
+    CmdResult r = run("glyphscope-bench", "quality --font " + font("OpenSans-Regular.ttf") +
                                         " --methods atlas,sdf --sizes 24 --glyphs ab --set sdf.res=32,64 --json " + out);
     ASSERT_EQ(r.code, 0) << r.err;
     auto j = nlohmann::json::parse(std::ifstream(out));
@@ -138,10 +138,10 @@ TEST(Cli, QualityJsonHasTheDesignShape) {
 
 TEST(Cli, HelpVersionAndMethods) {
     EXPECT_EQ(run("glyphscope", "--version").code, 0);
-    Run h = run("glyphscope", "--help");
+    CmdResult h = run("glyphscope", "--help");
     EXPECT_EQ(h.code, 0);
     EXPECT_NE(h.out.find("quality"), std::string::npos);
-    Run m = run("glyphscope-bench", "methods --json");
+    CmdResult m = run("glyphscope-bench", "methods --json");
     ASSERT_EQ(m.code, 0);
     auto j = nlohmann::json::parse(m.out);
     EXPECT_GE(j["methods"].size(), 2u);
