@@ -7,6 +7,7 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <sstream>
+#include <unistd.h>
 
 #include "test_helpers.h"
 
@@ -18,7 +19,8 @@ struct CmdResult {
 };
 
 std::string tmpPath(const std::string& name) {
-    auto dir = std::filesystem::temp_directory_path() / "glyphscope-tests";
+    // One folder per test process: ctest runs tests in parallel.
+    auto dir = std::filesystem::temp_directory_path() / ("glyphscope-tests-" + std::to_string(getpid()));
     std::filesystem::create_directories(dir);
     return (dir / name).string();
 }
