@@ -9,6 +9,7 @@ if(NOT CMAKE_BUILD_TYPE)
 endif()
 option(GLYPHSCOPE_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(GLYPHSCOPE_INSPECTOR "Build the inspector and the image commands (GLFW, ImGui, OpenImageIO)" ON)
+option(GLYPHSCOPE_FUZZ "Build the libFuzzer target gs_fuzz_font (clang only, tests/fuzz)" OFF)
 
 add_compile_options(-Wall -Wextra -Wpedantic -Wshadow=local)
 if(GLYPHSCOPE_SANITIZE)
@@ -40,6 +41,9 @@ target_include_directories(gs_core PUBLIC core)
 target_link_libraries(gs_core PUBLIC Freetype::Freetype glm::glm)
 find_package(Threads REQUIRED)
 target_link_libraries(gs_core PUBLIC Threads::Threads)
+if(GLYPHSCOPE_FUZZ)
+  add_subdirectory(tests/fuzz)
+endif()
 
 # core/gl: EGL context, programs, textures, one renderer per method.
 file(GLOB GS_GL_SOURCES CONFIGURE_DEPENDS core/gl/*.cpp)

@@ -159,6 +159,8 @@ std::shared_ptr<Font> Font::synthetic(const std::string& name, std::vector<Glyph
         uint32_t index = static_cast<uint32_t>(i + 1);
         glyphs[i].index = index;
         if (glyphs[i].name.empty()) glyphs[i].name = "synthetic " + std::to_string(index);
+        auto valid = glyphs[i].outline.validate(name + ", glyph '" + glyphs[i].name + "'");
+        if (!valid.ok()) font->invalid_[index] = valid.error();
         font->glyphs_[index] = std::make_unique<Glyph>(std::move(glyphs[i]));
         if (i < codepoints.size()) font->syntheticCmap_[codepoints[i]] = index;
     }
@@ -178,6 +180,7 @@ uint32_t Font::glyphIndex(uint32_t codepoint) const {
 Result<const Glyph*> Font::glyph(uint32_t index) const {
     std::lock_guard lock(mutex_);
     auto it = glyphs_.find(index);
+    if (auto bad = invalid_.find(index); bad != invalid_.end()) return makeError(bad->second);
     if (it != glyphs_.end()) return static_cast<const Glyph*>(it->second.get());
     if (!impl_) return makeError(fileName_ + ": glyph index " + std::to_string(index) + " is out of range.");
     FT_Face f = impl_->face;

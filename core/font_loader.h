@@ -34,6 +34,7 @@ public:
     static Result<std::shared_ptr<Font>> load(const std::string& path, int face = 0,
                                               double cubicToleranceEm = 0.001);
     /// A font of given outlines (tests, torture shapes): glyph i answers code point `codepoints[i]`.
+    /// Each outline is validated here; glyph() returns the error for one that fails.
     static std::shared_ptr<Font> synthetic(const std::string& name, std::vector<Glyph> glyphs,
                                            std::vector<uint32_t> codepoints, double ascenderEm = 0.8,
                                            double descenderEm = -0.2);
@@ -72,6 +73,7 @@ private:
     mutable std::mutex mutex_;
     mutable std::map<uint32_t, std::unique_ptr<Glyph>> glyphs_;
     std::map<uint32_t, uint32_t> syntheticCmap_;  // code point → glyph, synthetic fonts only
+    std::map<uint32_t, std::string> invalid_;     // synthetic glyphs Outline::validate refused
 };
 
 }  // namespace gs

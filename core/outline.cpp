@@ -62,6 +62,12 @@ Result<void> Outline::validate(const std::string& where) const {
             for (Vec2 p : {c.p0, c.p1, c.p2})
                 if (!std::isfinite(p.x) || !std::isfinite(p.y))
                     return makeError(where + ": contour " + std::to_string(ci) + " has a non-finite point.");
+            for (Vec2 p : {c.p0, c.p1, c.p2})
+                if (std::abs(p.x) > kMaxOutlineEm || std::abs(p.y) > kMaxOutlineEm)
+                    return makeError(where + ": contour " + std::to_string(ci) + " reaches " +
+                                     std::to_string(static_cast<long long>(std::max(std::abs(p.x), std::abs(p.y)))) +
+                                     " em from the origin; glyphs must stay within ±" +
+                                     std::to_string(static_cast<int>(kMaxOutlineEm)) + " em.");
             const QuadCurve& next = curves[(i + 1) % curves.size()];
             if (glm::length(c.p2 - next.p0) > 1e-9)
                 return makeError(where + ": contour " + std::to_string(ci) + " is not closed.");

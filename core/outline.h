@@ -40,6 +40,10 @@ struct Contour {
     std::vector<QuadCurve> curves;
 };
 
+/// Outlines must stay within ±kMaxOutlineEm of the glyph origin (Outline::validate). Real fonts
+/// stay within a few em; a glyph this large still fits a 16384-texel texture at 64 texels per em.
+constexpr double kMaxOutlineEm = 64.0;
+
 struct Outline {
     std::vector<Contour> contours;
 
@@ -47,7 +51,8 @@ struct Outline {
     std::size_t curveCount() const;
     /// Exact bounds of the curves (extrema of each quadratic, not its control polygon).
     Box bounds() const;
-    /// Checks closure, finiteness and non-emptiness of each contour; the message names `glyphName`.
+    /// Checks closure, finiteness, the ±kMaxOutlineEm extent and non-emptiness of each contour;
+    /// the message starts with `where` (font and glyph).
     Result<void> validate(const std::string& where) const;
     /// Signed area (positive = counter-clockwise in y-up space).
     double signedArea() const;
