@@ -223,6 +223,7 @@ const std::vector<MethodInfo>& methodList() {
     static const std::vector<MethodInfo> m = {
         {"atlas", "1.4.1", "pre-rasterized coverage bitmaps in an atlas, bilinear"},
         {"sdf", "3, 3.3", "single-channel signed distance field atlas"},
+        {"msdf", "3.2", "multi-channel SDF (Chlumsky): edge colouring + median, overlap-safe, error-corrected"},
         {"slug", "4", "winding number from quadratic curves in the pixel shader, banded"},
         {"hybrid-stencil", "5.2", "Slug in corner triangles marked in the stencil buffer, SDF elsewhere"},
         {"hybrid-tiles", "5.3", "glyph cut into tiles, corner tiles drawn with Slug, merged by largest rectangle"},

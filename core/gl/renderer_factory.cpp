@@ -4,6 +4,7 @@
 #include "atlas_renderer.h"
 #include "field_renderer.h"
 #include "hybrid_renderer.h"
+#include "msdf_generator.h"
 #include "sdf_generator.h"
 #include "slug_renderer.h"
 
@@ -21,6 +22,11 @@ Result<std::unique_ptr<MethodRenderer>> createRenderer(const std::string& id, co
     if (id == "sdf") {
         SdfSettings sdf = s.sdf;
         return FieldRenderer::create({"sdf", "sdf.frag", step, [sdf](const Outline& o) { return generateSdf(o, sdf); }});
+    }
+    if (id == "msdf") {
+        MsdfSettings msdf = s.msdf;
+        if (msdf.mtsdf) step.push_back("MTSDF");
+        return FieldRenderer::create({"msdf", "msdf.frag", step, [msdf](const Outline& o) { return generateMsdf(o, msdf); }});
     }
     return makeError("Unknown method '" + id + "' (glyphscope methods lists them).");
 }

@@ -1,0 +1,183 @@
+#include "msdf_generator.h"
+
+#include <array>
+#include <chrono>
+#include <cmath>
+#include <unordered_map>
+
+#include "curve_math.h"
+#include "edge_coloring.h"
+#include "msdf_boundary.h"
+#include "msdf_distance.h"
+#include "msdf_error_correction.h"
+#include "sdf_generator.h"
+
+namespace gs {
+
+namespace {
+
+// Edges closer than this (texels) get different colours where the corners allow: across a
+// gap this narrow, bilinear filtering of a channel shared by both sides would thin it.
+constexpr double kProximityTexels = 2.5;
+
+// Nonzero fill at arbitrary points, one sorted list of ray crossings per distinct y: the
+// error correction samples many points on few rows.
+class RowWinding {
+public:
+    explicit RowWinding(const Outline& outline) {
+        for (const auto& contour : outline.contours)
+            for (const auto& c : contour.curves) {
+                std::array<QuadCurve, 2> parts;
+                int n = splitYMonotone(c, parts);
+                for (int i = 0; i < n; ++i)
+                    if (parts[i].p0.y != parts[i].p2.y) pieces_.push_back(parts[i]);
+            }
+    }
+
+    bool inside(Vec2 p) {
+        // Samples come row by row: the last few rows answer most lookups.
+        const Row* found = nullptr;
+        for (const auto& [y, r] : recent_)
+            if (r && y == p.y) found = r;
+        if (!found) {
+            auto it = rows_.find(p.y);
+            if (it == rows_.end()) it = rows_.emplace(p.y, row(p.y)).first;
+            found = &it->second;
+            recent_[next_] = {p.y, found};
+            next_ = (next_ + 1) % recent_.size();
+        }
+        const Row& r = *found;
+        // Winding of the ray towards +x: the crossings right of p.
+        auto at = std::upper_bound(r.x.begin(), r.x.end(), p.x);
+        return r.total - r.prefix[static_cast<std::size_t>(at - r.x.begin())] != 0;
+    }
+
+private:
+    struct Row {
+        std::vector<double> x;
+        std::vector<int> prefix;  // prefix[i] = sum of the directions of the first i crossings
+        int total = 0;
+    };
+
+    Row row(double y) const {
+        std::vector<std::pair<double, int>> xs;
+        for (const auto& c : pieces_) {
+            bool up = c.p2.y > c.p0.y;
+            double ylo = up ? c.p0.y : c.p2.y, yhi = up ? c.p2.y : c.p0.y;
+            if (y < ylo || y >= yhi) continue;  // half-open, as insideMask
+            double a = c.p0.y - 2.0 * c.p1.y + c.p2.y, b = 2.0 * (c.p1.y - c.p0.y), cc = c.p0.y - y;
+            std::array<double, 2> roots{};
+            int n = solveQuadratic(a, b, cc, roots);
+            double t = (y - c.p0.y) / (c.p2.y - c.p0.y), err = 1e300;
+            for (int i = 0; i < n; ++i) {
+                double ti = std::clamp(roots[i], 0.0, 1.0);
+                if (std::abs(ti - roots[i]) < err) err = std::abs(ti - roots[i]), t = ti;
+            }
+            xs.push_back({c.eval(t).x, up ? 1 : -1});
+        }
+        std::sort(xs.begin(), xs.end());
+        Row r;
+        r.prefix.push_back(0);
+        for (const auto& [x, dir] : xs) {
+            r.x.push_back(x);
+            r.total += dir;
+            r.prefix.push_back(r.total);
+        }
+        return r;
+    }
+
+    std::vector<QuadCurve> pieces_;
+    std::unordered_map<double, Row> rows_;  // node-based: pointers to rows stay valid
+    std::array<std::pair<double, const Row*>, 4> recent_{};
+    std::size_t next_ = 0;
+};
+
+// The channels of one point, em: a channel with no edge in reach holds the true distance.
+std::array<double, 3> channelValues(const ChannelDistances& q, double sign) {
+    std::array<double, 3> v{};
+    for (int c = 0; c < 3; ++c) v[c] = q.found[c] ? q.channel[c] : sign * q.trueDistance;
+    return v;
+}
+
+}  // namespace
+
+DistanceField generateMsdf(const Outline& outline, const MsdfSettings& settings, MsdfStats* stats) {
+    auto start = std::chrono::steady_clock::now();
+    const int C = settings.mtsdf ? 4 : 3;
+    DistanceField field;
+    field.grid = fieldGridFor(outline, settings.res, settings.spreadTexels, C);
+    const FieldGrid& g = field.grid;
+    const std::size_t n = static_cast<std::size_t>(g.width) * g.height;
+    field.texels.assign(n * C, encodeDistance(-g.spreadTexels, g.spreadTexels));
+    MsdfStats st;
+
+    // Edges of the visible boundary, coloured contour by contour.
+    std::vector<ColoredEdge> edges;
+    for (const auto& cc : colorEdges(filledBoundary(outline), settings.angleDeg, kProximityTexels / g.res)) {
+        st.corners += static_cast<int>(cc.corners.size());
+        edges.insert(edges.end(), cc.edges.begin(), cc.edges.end());
+    }
+    st.edges = static_cast<int>(edges.size());
+
+    if (!edges.empty()) {
+        // Edges farther than the spread are ignored: every value clamps there, and a channel
+        // with no edge in reach holds the true distance, which agrees with the texel's sign.
+        const double radiusEm = g.spreadTexels / g.res;
+        MsdfEdgeSet set(edges, g, radiusEm);
+        std::vector<int8_t> sign = insideMask(outline, g);
+        std::vector<uint8_t> trueBytes(n);
+        for (int v = 0; v < g.height; ++v)
+            for (int u = 0; u < g.width; ++u) {
+                std::size_t i = static_cast<std::size_t>(v) * g.width + u;
+                ChannelDistances q = set.query(g.texelCenterEm(u, v));
+                double s = sign[i];
+                double trueTexels = s * q.trueDistance * g.res;
+                std::array<double, 3> ch = channelValues(q, s);
+                double m = median3(ch[0], ch[1], ch[2]);
+                // The winding number is the truth; a median on the wrong side would draw a
+                // hole or a blot, so such a texel gets true distance.
+                if ((m > 0.0) != (s > 0.0) && m != 0.0) {
+                    ch = {s * q.trueDistance, s * q.trueDistance, s * q.trueDistance};
+                    ++st.signFixes;
+                }
+                trueBytes[i] = encodeDistance(trueTexels, g.spreadTexels);
+                for (int c = 0; c < 3; ++c) field.texels[i * C + c] = encodeDistance(ch[c] * g.res, g.spreadTexels);
+                if (C == 4) field.texels[i * C + 3] = trueBytes[i];
+            }
+        RowWinding winding(outline);
+        ExactFieldFn exact = [&](Vec2 p) {
+            double m = 0.0, d = 0.0, s = winding.inside(p) ? 1.0 : -1.0;
+            if (!set.median(p, m, d) || (m > 0.0) != (s > 0.0)) m = s * d;
+            return m * g.res;
+        };
+        FieldFitStats fit = fitMsdfTexels(field, trueBytes, exact, settings.correction, true);
+        st.correctedTexels = fit.correctedTexels;
+        st.refinedTexels = fit.refinedTexels;
+    }
+    field.buildMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+    if (stats) *stats = st;
+    return field;
+}
+
+double reconstructTexels(const DistanceField& field, Vec2 p, int channel) {
+    const FieldGrid& g = field.grid;
+    if (g.width == 0 || g.height == 0) return -g.spreadTexels;
+    // Texel coordinates with texel centres at integers, clamped to the edge like GL_CLAMP_TO_EDGE.
+    Vec2 tc = (p - g.originEm) * g.res - 0.5;
+    tc.x = std::clamp(tc.x, 0.0, g.width - 1.0);
+    tc.y = std::clamp(tc.y, 0.0, g.height - 1.0);
+    int u0 = std::min(static_cast<int>(tc.x), g.width - 1), v0 = std::min(static_cast<int>(tc.y), g.height - 1);
+    int u1 = std::min(u0 + 1, g.width - 1), v1 = std::min(v0 + 1, g.height - 1);
+    double fx = tc.x - u0, fy = tc.y - v0;
+    auto value = [&](int c) {
+        double a = field.at(u0, v0, c) * (1 - fx) + field.at(u1, v0, c) * fx;
+        double b = field.at(u0, v1, c) * (1 - fx) + field.at(u1, v1, c) * fx;
+        double enc = (a * (1 - fy) + b * fy) / 255.0;
+        return (enc - 0.5) * 2.0 * g.spreadTexels;
+    };
+    if (channel >= 0) return value(channel);
+    if (g.channels < 3) return value(0);
+    return median3(value(0), value(1), value(2));
+}
+
+}  // namespace gs

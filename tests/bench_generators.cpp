@@ -1,0 +1,80 @@
+// CPU cost per glyph of the SDF and MSDF generators (single-threaded) at 32, 64 and 128
+// samples per em on the three fonts, over each font's protocol glyph set. The counter
+// time_per_glyph is the figure to set beside msdfgen's (issue 3: MSDF 64 Open Sans 1,645 µs,
+// Blankenburg 1,359 µs, initials 323,000 µs; SDF 64 Open Sans 426 µs, measured here).
+#include <benchmark/benchmark.h>
+
+#include <string>
+
+#include "msdf_generator.h"
+#include "quality_protocol.h"
+#include "sdf_generator.h"
+
+namespace {
+
+using namespace gs;
+
+std::string fontPath(const char* name) {
+    std::string here = __FILE__;  // …/tests/bench_generators.cpp
+    return here.substr(0, here.rfind("/tests/")) + "/fonts/" + name;
+}
+
+const char* const kFonts[] = {"OpenSans-Regular.ttf", "Blankenburg_UNZ1A.ttf", "EBGaramond-Initials.ttf"};
+
+const std::vector<const Outline*>& outlines(int fontIndex) {
+    static std::shared_ptr<Font> fonts[3];
+    static std::vector<const Outline*> cache[3];
+    if (!fonts[fontIndex]) {
+        auto f = Font::load(fontPath(kFonts[fontIndex]));
+        if (!f.ok()) return cache[fontIndex];
+        fonts[fontIndex] = f.value();
+        for (const auto& g : protocolGlyphs(*f.value(), "").glyphs)
+            cache[fontIndex].push_back(&f.value()->glyph(g.glyph).value()->outline);
+    }
+    return cache[fontIndex];
+}
+
+template <class Generate>
+void runPerGlyph(benchmark::State& state, Generate generate) {
+    const auto& glyphs = outlines(static_cast<int>(state.range(0)));
+    if (glyphs.empty()) {
+        state.SkipWithError("font not found");
+        return;
+    }
+    const int res = static_cast<int>(state.range(1));
+    for (auto _ : state)
+        for (const Outline* o : glyphs) benchmark::DoNotOptimize(generate(*o, res).texels.data());
+    state.SetLabel(kFonts[state.range(0)]);
+    state.counters["glyphs"] = static_cast<double>(glyphs.size());
+    // Seconds per glyph (printed with an SI prefix: 1.2m = 1.2 ms).
+    state.counters["time_per_glyph"] = benchmark::Counter(static_cast<double>(glyphs.size()),
+                                                          benchmark::Counter::kIsIterationInvariantRate |
+                                                              benchmark::Counter::kInvert);
+}
+
+void BM_SdfPerGlyph(benchmark::State& state) {
+    runPerGlyph(state, [](const Outline& o, int res) {
+        SdfSettings s;
+        s.res = res;
+        return generateSdf(o, s);
+    });
+}
+
+void BM_MsdfPerGlyph(benchmark::State& state) {
+    runPerGlyph(state, [](const Outline& o, int res) {
+        MsdfSettings s;
+        s.res = res;
+        return generateMsdf(o, s);
+    });
+}
+
+void generatorArgs(benchmark::internal::Benchmark* b) {
+    for (int font = 0; font < 3; ++font)
+        for (int res : {32, 64, 128}) b->Args({font, res});
+    b->ArgNames({"font", "res"})->Unit(benchmark::kMillisecond);
+}
+
+}  // namespace
+
+BENCHMARK(BM_SdfPerGlyph)->Apply(generatorArgs);
+BENCHMARK(BM_MsdfPerGlyph)->Apply(generatorArgs);

@@ -1,0 +1,109 @@
+// MSDF renders on llvmpipe against the exact reference (DESIGN.md quality protocol), beside
+// the SDF at the same resolution, and the shader agreeing with the CPU reconstruction.
+#include <gtest/gtest.h>
+
+#include "gpu_test_env.h"
+#include "msdf_generator.h"
+#include "offscreen_render.h"
+#include "quality_runner.h"
+#include "test_helpers.h"
+
+using namespace gs;
+
+namespace {
+
+QualityRun measure(const std::string& method, const Settings& s, const std::string& font, double size,
+                   const std::string& glyphs) {
+    auto f = test::loadFont(font);
+    EXPECT_TRUE(f);
+    auto r = createRenderer(method, s);
+    EXPECT_TRUE(r.ok()) << r.error();
+    ReferenceCache refs;
+    OffscreenTarget target;
+    GlyphSet set = protocolGlyphs(*f, glyphs);
+    auto run = runQuality(*r.value(), f, set, size, refs, target);
+    EXPECT_TRUE(run.ok()) << run.error();
+    return run.value();
+}
+
+}  // namespace
+
+TEST(GpuMsdf, BeatsSdfAtLargeSizesOnOpenSans) {
+    GS_REQUIRE_GPU();
+    // On the whole ascii set (the issue's figures): MSDF 64 1.03 / 0.91 grey at 96 / 192 px
+    // against SDF 64 1.98 / 2.81, and msdfgen's 1.11 / 1.04. Here a subset with many corners,
+    // so it stays fast: measured MSDF 1.35 / 1.26, SDF 2.85 / 3.91.
+    for (double size : {96.0, 192.0}) {
+        double m = measure("msdf", Settings{}, "OpenSans-Regular.ttf", size, "HMWakgs&@").rmse.mean;
+        double s = measure("sdf", Settings{}, "OpenSans-Regular.ttf", size, "HMWakgs&@").rmse.mean;
+        EXPECT_LT(m, size == 96 ? 1.6 : 1.5) << size;
+        EXPECT_LT(m * 1.5, s) << size;
+    }
+}
+
+TEST(GpuMsdf, BlankenburgAndInitialsBelowSdf) {
+    GS_REQUIRE_GPU();
+    QualityRun m = measure("msdf", Settings{}, "Blankenburg_UNZ1A.ttf", 192, "ABRkx4*");
+    QualityRun s = measure("sdf", Settings{}, "Blankenburg_UNZ1A.ttf", 192, "ABRkx4*");
+    // Measured: MSDF 2.89, SDF 8.23 (hairlines, notches, many corners); initials 3.32 / 3.82.
+    EXPECT_LT(m.rmse.mean, 3.4);
+    EXPECT_LT(m.rmse.mean * 2, s.rmse.mean);
+    Settings hi;
+    hi.msdf.res = hi.sdf.res = 128;
+    QualityRun mi = measure("msdf", hi, "EBGaramond-Initials.ttf", 96, "GX");
+    QualityRun si = measure("sdf", hi, "EBGaramond-Initials.ttf", 96, "GX");
+    EXPECT_LT(mi.rmse.mean, si.rmse.mean);
+    for (const auto& g : mi.glyphs) EXPECT_EQ(g.error.speckles, 0) << static_cast<char>(g.glyph.codepoint);
+}
+
+TEST(GpuMsdf, ShaderMatchesTheCpuReconstruction) {
+    GS_REQUIRE_GPU();
+    // The shader filters in float from textureGather, so llvmpipe draws what the CPU
+    // reconstruction does; the only differences are float rounding at a pixel's 8-bit output.
+    auto font = test::loadFont("OpenSans-Regular.ttf");
+    ASSERT_TRUE(font);
+    const double size = 150;
+    auto r = createRenderer("msdf", Settings{});
+    ASSERT_TRUE(r.ok()) << r.error();
+    uint32_t glyph = font->glyphIndex('R');
+    Scene scene{font, {{glyph, {10.3, 170.6}}}, size};
+    ASSERT_TRUE(r.value()->setScene(scene).ok());
+    RenderRequest req;
+    req.width = 140;
+    req.height = 200;
+    req.transform = imageTransform(req.width, req.height);
+    OffscreenTarget target;
+    auto rgba = renderRgba(*r.value(), target, req);
+    ASSERT_TRUE(rgba.ok()) << rgba.error();
+    GreyImage gpu = greyFromRgba(rgba.value(), req.width, req.height);
+    DistanceField f = generateMsdf(font->glyph(glyph).value()->outline, MsdfSettings{});
+    int off = 0, worst = 0;
+    for (int y = 0; y < req.height; ++y)
+        for (int x = 0; x < req.width; ++x) {
+            Vec2 em((x + 0.5 - 10.3) / size, (170.6 - (y + 0.5)) / size);
+            double d = reconstructTexels(f, em) / (f.grid.res / size);
+            int cpu = coverageToGrey(std::clamp(d + 0.5, 0.0, 1.0));
+            int diff = std::abs(cpu - gpu.at(x, y));
+            worst = std::max(worst, diff);
+            off += diff > 2;
+        }
+    // Measured: at most 1 grey level apart.
+    EXPECT_LE(worst, 2);
+    EXPECT_EQ(off, 0);
+}
+
+TEST(GpuMsdf, MtsdfUsesTrueDistanceWhenMinified) {
+    GS_REQUIRE_GPU();
+    // Magnified, MTSDF draws the median as MSDF does; minified (24 px is 2.7 texels a
+    // pixel) the true distance in alpha takes over. Ascii set: MSDF 2.49 / 0.91 at 24 / 192
+    // px, MTSDF 1.98 / 0.91, SDF 2.01 / 2.81. On this subset: 3.67 → 3.07 at 24 px.
+    Settings mt;
+    mt.msdf.mtsdf = true;
+    const char* glyphs = "Ragk&";
+    double small = measure("msdf", Settings{}, "OpenSans-Regular.ttf", 24, glyphs).rmse.mean;
+    double smallMt = measure("msdf", mt, "OpenSans-Regular.ttf", 24, glyphs).rmse.mean;
+    double large = measure("msdf", Settings{}, "OpenSans-Regular.ttf", 192, glyphs).rmse.mean;
+    double largeMt = measure("msdf", mt, "OpenSans-Regular.ttf", 192, glyphs).rmse.mean;
+    EXPECT_LT(smallMt, small - 0.3);
+    EXPECT_NEAR(largeMt, large, 1e-9);
+}
