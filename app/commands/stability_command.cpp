@@ -24,6 +24,8 @@ nlohmann::json definitions() {
     return {
         {"rmse", "grey levels 0-255 over the whole image (the shot's image, or the glyph's protocol canvas), the "
                  "method's 8-bit value against the exact box-filtered reference of the same transform"},
+        {"reference", "exact nonzero area coverage of the transformed outline, glyph by glyph (summed, clamped to 1), "
+                      "flattened within 1e-4 px, or 1e-3 px for glyphs of more than 200 curves"},
         {"speckle", "a pixel off by more than half coverage (|error| > 127.5 grey levels)"},
         {"hole", kHoleDefinition},
         {"nan", "a pixel whose red channel the float (RGBA32F) target holds as NaN after blending; the shared "
@@ -125,16 +127,18 @@ int runStability(const std::vector<std::string>& argv, const std::string& comman
             if (std::find(allTests().begin(), allTests().end(), t) == allTests().end())
                 return fail(kExitUsage, "--tests: unknown test '" + t + "' (shimmer, rotation, tilt, scale, magnify, torture).");
     }
-    StabilityTargets targets;
     std::string target = a.get("--target", "rgba32f");
-    if (target == "rgba8") targets.format = TargetFormat::Rgba8;
-    else if (target != "rgba32f") return fail(kExitUsage, "--target: expected rgba32f or rgba8, not '" + target + "'.");
+    if (target != "rgba8" && target != "rgba32f")
+        return fail(kExitUsage, "--target: expected rgba32f or rgba8, not '" + target + "'.");
     auto variants = expandVariants(methods.value(), a.sets);
     if (!variants.ok()) return fail(kExitUsage, variants.error());
 
     auto session = Session::open(a.get("--font"), face.value(), variants.value().front().settings.font);
     if (!session.ok()) return fail(kExitRuntime, session.error());
     Session& s = *session.value();
+    // GL objects from here on: declared after the session, so they go before its context does.
+    StabilityTargets targets;
+    if (target == "rgba8") targets.format = TargetFormat::Rgba8;
     std::vector<MethodUnderTest> mut;
     for (const auto& v : variants.value()) {
         auto r = createRenderer(v.method, v.settings);

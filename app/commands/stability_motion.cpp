@@ -15,7 +15,8 @@ namespace gs::cli {
 namespace {
 
 constexpr double kMarginPx = 8;
-constexpr double kTextBudgetPx = 256;  // the motion text is the prefix of kMotionText that fits this
+constexpr double kTextBudgetPx = 256;     // the motion text is the prefix of kMotionText that fits this
+constexpr std::size_t kCurveBudget = 3000;  // ... and whose glyphs have at most this many curves in all
 
 constexpr const char32_t* kMotionText = U"Hamburgefonstiv";
 
@@ -27,7 +28,7 @@ bool hasOutline(const Font& font, char32_t c) {
 }
 
 /// The characters of kMotionText the font has, or (a font of capitals only) those of its protocol
-/// set; then the longest prefix (at least two characters) whose advances fit kTextBudgetPx.
+/// set; then the longest prefix (at least two characters) within kTextBudgetPx and kCurveBudget.
 std::u32string motionText(const Font& font, double sizePx) {
     std::u32string chars;
     for (const char32_t* p = kMotionText; *p; ++p)
@@ -39,11 +40,14 @@ std::u32string motionText(const Font& font, double sizePx) {
     }
     std::u32string out;
     double x = 0;
+    std::size_t curves = 0;
     for (char32_t c : chars) {
-        double adv = font.glyph(font.glyphIndex(c)).value()->advanceEm * sizePx;
-        if (out.size() >= 2 && x + adv > kTextBudgetPx) break;
+        const Glyph* g = font.glyph(font.glyphIndex(c)).value();
+        double adv = g->advanceEm * sizePx;
+        if (out.size() >= 2 && (x + adv > kTextBudgetPx || curves + g->outline.curveCount() > kCurveBudget)) break;
         out.push_back(c);
         x += adv;
+        curves += g->outline.curveCount();
     }
     return out;
 }

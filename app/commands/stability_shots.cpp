@@ -30,6 +30,35 @@ double estimateMaxScale(const glm::mat4& transform, int width, int height, const
     return 1.25 * best;
 }
 
+void rasterizeSceneByGlyph(const Scene& scene, const PointTransform& toImage, double maxScale, CoverageImage& image) {
+    std::fill(image.coverage.begin(), image.coverage.end(), 0.0);
+    const double S = scene.sizePx;
+    for (const auto& g : scene.glyphs) {
+        auto glyph = scene.font->glyph(g.glyph);
+        if (!glyph.ok() || glyph.value()->outline.empty()) continue;
+        const Outline& outline = glyph.value()->outline;
+        Vec2 pen = g.penPx;
+        auto place = [&](Vec2 p) { return toImage(Vec2(pen.x + S * p.x, pen.y - S * p.y)); };
+        // The image of the glyph's box bounds its ink (affine and projective maps keep it convex).
+        Box em = outline.bounds(), px;
+        for (Vec2 c : {em.lo, em.hi, Vec2(em.lo.x, em.hi.y), Vec2(em.hi.x, em.lo.y)}) px.add(place(c));
+        int x0 = std::max(0, static_cast<int>(std::floor(px.lo.x)) - 1);
+        int y0 = std::max(0, static_cast<int>(std::floor(px.lo.y)) - 1);
+        int x1 = std::min(image.width, static_cast<int>(std::ceil(px.hi.x)) + 1);
+        int y1 = std::min(image.height, static_cast<int>(std::ceil(px.hi.y)) + 1);
+        if (x1 <= x0 || y1 <= y0) continue;
+        Polygons polys;
+        Vec2 origin(x0, y0);
+        double tolerance = outline.curveCount() > kComplexGlyphCurves ? kComplexTolerancePx : kReferenceTolerancePx;
+        appendFlattened(outline, [&](Vec2 p) { return place(p) - origin; }, S * maxScale, tolerance, polys);
+        CoverageImage sub(x1 - x0, y1 - y0);
+        rasterizePolygons(polys, sub);
+        for (int y = 0; y < sub.height; ++y)
+            for (int x = 0; x < sub.width; ++x) image.at(x0 + x, y0 + y) += sub.at(x, y);
+    }
+    for (double& c : image.coverage) c = std::min(c, 1.0);
+}
+
 Result<std::vector<ShotResults>> measureShots(const ShotSet& set, std::vector<MethodUnderTest>& methods,
                                              StabilityTargets& targets) {
     // References first, once for all methods.
@@ -38,8 +67,7 @@ Result<std::vector<ShotResults>> measureShots(const ShotSet& set, std::vector<Me
         const Shot& s = set.shots[i];
         const Scene& scene = set.scenes[s.scene];
         refs[i] = CoverageImage(s.width, s.height);
-        rasterizeScene(*scene.font, placedOutlines(scene), scene.sizePx, layoutToImage(s.transform, s.width, s.height),
-                       s.maxScale, refs[i]);
+        rasterizeSceneByGlyph(scene, layoutToImage(s.transform, s.width, s.height), s.maxScale, refs[i]);
     });
     std::vector<ShotResults> out(methods.size());
     for (std::size_t m = 0; m < methods.size(); ++m) {

@@ -45,6 +45,18 @@ struct ShotResults {
 /// The glyphs of a scene as the reference rasterizer places them.
 std::vector<PlacedOutline> placedOutlines(const Scene& scene);
 
+/// Glyphs of more curves than this (decorative initials: ~900) are flattened within kComplexTolerancePx:
+/// the core rasterizer's cost grows with the square of the edges in a pixel row (0.75 s for one
+/// initial at 12 px per em at 1e-4 px, 0.09 s at 1e-3 px), and 1e-3 px moves a pixel by at most
+/// ~0.4 grey levels, well under the errors measured here.
+constexpr std::size_t kComplexGlyphCurves = 200;
+constexpr double kComplexTolerancePx = 1e-3;
+
+/// The exact reference of a scene, glyph by glyph: each glyph's coverage in its own box, summed and
+/// clamped to 1. Equal to the whole-scene nonzero coverage wherever glyphs' ink does not overlap, and
+/// far cheaper than rasterizeScene for complex glyphs (each row meets one glyph's edges at a time).
+void rasterizeSceneByGlyph(const Scene& scene, const PointTransform& layoutToImage, double maxScale, CoverageImage& image);
+
 /// The largest local scale of `transform` (layout px → image px) over a box of layout px, sampled
 /// on a grid, with a 25 % margin; at least 1.
 double estimateMaxScale(const glm::mat4& transform, int width, int height, const Box& layoutBox);
