@@ -1,6 +1,7 @@
 #include "stability_shots.h"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 
@@ -73,6 +74,7 @@ Result<std::vector<ShotResults>> measureShots(const ShotSet& set, std::vector<Me
     for (std::size_t m = 0; m < methods.size(); ++m) {
         MethodRenderer& r = *methods[m].renderer;
         ShotResults& res = out[m];
+        auto start = std::chrono::steady_clock::now();
         res.errors.resize(set.shots.size());
         for (std::size_t sc = 0; sc < set.scenes.size() && res.failure.empty(); ++sc) {
             bool used = std::any_of(set.shots.begin(), set.shots.end(), [&](const Shot& s) { return s.scene == static_cast<int>(sc); });
@@ -91,6 +93,7 @@ Result<std::vector<ShotResults>> measureShots(const ShotSet& set, std::vector<Me
                 res.errors[i] = compareStable(img.value(), refs[i]);
             }
         }
+        res.measureMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
     }
     return out;
 }
@@ -110,6 +113,7 @@ nlohmann::json resultBase(const MethodUnderTest& m, const std::string& test, con
     j["glyph_count"] = r.stats.glyphCount;
     j["build_ms"] = r.stats.buildMs;
     j["gpu_bytes"] = r.stats.gpuBytes;
+    j["measure_ms"] = r.measureMs;
     if (!r.failure.empty()) j["failure"] = r.failure;
     return j;
 }
@@ -125,10 +129,10 @@ void printProgress(const nlohmann::json& r, const std::string& what) {
     auto num = [&](const char* k) { return r.contains(k) && r[k].is_number() ? r[k].get<double>() : 0.0; };
     auto cnt = [&](const char* k) { return r.contains(k) && r[k].is_number() ? r[k].get<int>() : 0; };
     bool spread = r.contains("ink_spread");
-    std::fprintf(stderr, "%-22s %-9s %-18s rmse %7.3f (max %7.3f)  %s %6.4f  speckles %d holes %d nans %d\n",
+    std::fprintf(stderr, "%-22s %-9s %-18s rmse %7.3f (max %7.3f)  %s %6.4f  speckles %d holes %d nans %d  %.1f s\n",
                  label.c_str(), test.c_str(), what.c_str(), num("rmse_mean"), num("rmse_max"),
                  spread ? "ink spread" : "ink err max", spread ? num("ink_spread") : num("ink_error_max"), cnt("speckles"),
-                 cnt("holes"), cnt("nans"));
+                 cnt("holes"), cnt("nans"), num("measure_ms") / 1000.0);
 }
 
 nlohmann::json sampleJson(const PixelError& e, const nlohmann::json& tag) {

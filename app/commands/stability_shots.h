@@ -40,6 +40,7 @@ struct ShotResults {
     std::vector<PixelError> errors;  // one per shot, in order
     std::string failure;             // non-empty: setScene failed (the method is unavailable here)
     MethodStats stats;               // of the last scene built
+    double measureMs = 0;            // wall time of this method's builds, draws and comparisons
 };
 
 /// The glyphs of a scene as the reference rasterizer places them.

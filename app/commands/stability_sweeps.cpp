@@ -34,13 +34,21 @@ void addCanvasShot(ShotSet& set, const std::shared_ptr<const Font>& font, uint32
     set.shots.push_back(s);
 }
 
-/// The scale sweep's glyphs: the first of "HOag", then capitals a font of capitals has.
+/// The scale sweep's glyphs: the first four (quick: two) of "HOag", then capitals for a font of
+/// capitals, within kScaleCurveBudget curves (at least two glyphs): up to 2000 px per em a
+/// decorative initial's ~900 curves cost minutes per method on a software renderer.
+constexpr std::size_t kScaleCurveBudget = 2000;
+
 std::vector<ProtocolGlyph> scaleGlyphs(const Font& font, bool quick) {
     std::vector<ProtocolGlyph> out;
-    std::size_t want = quick ? 2 : 4;
+    std::size_t want = quick ? 2 : 4, curves = 0;
     GlyphSet set = protocolGlyphs(font, "HOagAGQo");
-    for (const auto& g : set.glyphs)
-        if (out.size() < want) out.push_back(g);
+    for (const auto& g : set.glyphs) {
+        std::size_t n = font.glyph(g.glyph).value()->outline.curveCount();
+        if (out.size() >= want || (out.size() >= 2 && curves + n > kScaleCurveBudget)) break;
+        out.push_back(g);
+        curves += n;
+    }
     if (out.empty()) {
         GlyphSet fallback = protocolGlyphs(font, "");
         for (const auto& g : fallback.glyphs)
@@ -114,6 +122,7 @@ Result<void> testScale(StabilityRun& run) {
             }
             if (!last[m].failure.empty()) continue;
             last[m].stats = r.stats;
+            last[m].measureMs += r.measureMs;
             nlohmann::json s = aggregateJson(r.errors, false);
             nlohmann::json sample = {{"size_px", size},           {"rmse", s["rmse_mean"]},   {"rmse_max", s["rmse_max"]},
                                      {"max_abs", s["max_abs"]},   {"speckles", s["speckles"]}, {"holes", s["holes"]},
