@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <map>
 
 #include "scene_reference.h"
 #include "text_layout.h"
@@ -222,19 +223,19 @@ void drawPanel(Canvas& cv, const TextPainter& text, double x0, double y0, double
         return;
     }
     auto at = [&](const ChartPoint& p) { return Vec2(xa.map(p.timeRatio), ya.map(p.error)); };
-    // The front over all sizes: the points no other point beats on both axes, joined left to right.
-    std::vector<ChartPoint> all;
-    for (const auto& s : series) all.insert(all.end(), s.points.begin(), s.points.end());
-    std::sort(all.begin(), all.end(), [](const ChartPoint& a, const ChartPoint& b) {
-        return a.timeRatio < b.timeRatio || (a.timeRatio == b.timeRatio && a.error < b.error);
-    });
-    std::vector<ChartPoint> front;
-    for (const auto& p : all)
-        if (front.empty() || p.error < front.back().error) front.push_back(p);
-    for (std::size_t i = 1; i < front.size(); ++i) cv.dashed(at(front[i - 1]), at(front[i]), 1.5, grey);
+    // Each size's Pareto front (the points no method at that size beats on both axes), joined left
+    // to right: sizes are different work, so one front across them would compare unlike things.
+    auto pareto = paretoAtSize(series);
+    std::map<double, std::vector<ChartPoint>> fronts;
+    for (std::size_t si = 0; si < series.size(); ++si)
+        for (std::size_t i = 0; i < series[si].points.size(); ++i)
+            if (pareto[si][i]) fronts[series[si].points[i].sizePx].push_back(series[si].points[i]);
+    for (auto& [size, front] : fronts) {
+        std::sort(front.begin(), front.end(), [](const ChartPoint& a, const ChartPoint& b) { return a.timeRatio < b.timeRatio; });
+        for (std::size_t i = 1; i < front.size(); ++i) cv.dashed(at(front[i - 1]), at(front[i]), 1.5, grey);
+    }
     for (const auto& s : series)
         for (std::size_t i = 1; i < s.points.size(); ++i) cv.line(at(s.points[i - 1]), at(s.points[i]), 2, chartColour(s.colour));
-    auto pareto = paretoAtSize(series);
     for (std::size_t si = 0; si < series.size(); ++si)
         for (std::size_t i = 0; i < series[si].points.size(); ++i) {
             const ChartPoint& p = series[si].points[i];
@@ -283,7 +284,7 @@ void drawLegend(Canvas& cv, const TextPainter& text, double x0, double y0, const
     text.draw(cv, "Pareto-optimal at its size", Vec2(x0 + 38, y), 13, black, Align::Left);
     y += 22;
     cv.dashed(Vec2(x0, y - 5), Vec2(x0 + 28, y - 5), 1.5, grey);
-    text.draw(cv, "Pareto front over all sizes", Vec2(x0 + 38, y), 13, black, Align::Left);
+    text.draw(cv, "Pareto front of each size", Vec2(x0 + 38, y), 13, black, Align::Left);
 }
 
 }  // namespace
