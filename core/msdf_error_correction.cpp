@@ -50,10 +50,18 @@ public:
         val_.resize(static_cast<std::size_t>(W_) * H_ * 3);
         for (std::size_t i = 0; i < true_.size(); ++i)
             for (int c = 0; c < 3; ++c) val_[i * 3 + c] = decode(f_.texels[i * C_ + c]);
-        cells_.resize(static_cast<std::size_t>(W_ - 1) * (H_ - 1));
+        // Cells (u, v) for u in [−1, W − 1], v in [−1, H − 1]: the ring outside the field is
+        // never active, so neighbours need no bounds checks.
+        cells_.resize(static_cast<std::size_t>(W_ + 1) * (H_ + 1));
         fallback_.assign(true_.size(), 0);
+        std::vector<double> median(true_.size()), nearest(true_.size());
+        for (std::size_t i = 0; i < true_.size(); ++i) {
+            const double* c = &val_[i * 3];
+            median[i] = median3(c[0], c[1], c[2]);
+            nearest[i] = std::min({std::abs(c[0]), std::abs(c[1]), std::abs(c[2])});
+        }
         for (int v = 0; v + 1 < H_; ++v)
-            for (int u = 0; u + 1 < W_; ++u) cells_[cell(u, v)].active = nearZero(u, v);
+            for (int u = 0; u + 1 < W_; ++u) cells_[cell(u, v)].active = nearZero(u, v, median, nearest);
     }
 
     int correct() {
@@ -79,9 +87,11 @@ public:
             for (std::size_t i : todo) {
                 const int u = static_cast<int>(i % W_), v = static_cast<int>(i / W_);
                 if (regionError(u - 1, v - 1, u, v) < kRefineFloor) continue;
-                // One step against the gradient; a texel the error does not depend on stays.
-                double grad = gradient(u, v);
-                if (std::abs(grad) < 1e-9 || !tryStep(u, v, grad > 0.0 ? -1 : 1)) continue;
+                // One step against the gradient, tried only where the error, as a parabola
+                // in the shift, falls over one step: |g| δ > c δ² / 2.
+                double grad, curvature;
+                gradient(u, v, grad, curvature);
+                if (std::abs(grad) <= 0.5 * curvature * codeStep_ || !tryStep(u, v, grad > 0.0 ? -1 : 1)) continue;
                 moved[i] = 1;
                 for (int dv = -1; dv <= 1; ++dv)
                     for (int du = -1; du <= 1; ++du) {
@@ -108,32 +118,31 @@ private:
     };
 
     std::size_t texel(int u, int v) const { return static_cast<std::size_t>(v) * W_ + u; }
-    std::size_t cell(int u, int v) const { return static_cast<std::size_t>(v) * (W_ - 1) + u; }
-    bool inGrid(int u, int v) const { return u >= 0 && v >= 0 && u + 1 < W_ && v + 1 < H_; }
+    std::size_t cell(int u, int v) const { return static_cast<std::size_t>(v + 1) * (W_ + 1) + (u + 1); }
     double decode(uint8_t b) const { return (b / 255.0 - 0.5) * 2.0 * g_.spreadTexels; }
     const double* channels(int u, int v) const { return &val_[texel(u, v) * 3]; }
 
     // Whether a cell can draw anything near an edge: a texel median near zero, medians of
     // both signs, or channels that cross (no one channel is the median at all four texels)
-    // with one of them near zero.
-    bool nearZero(int u, int v) const {
+    // with one of them near zero. `median` and `nearest` (the channel nearest zero, absolute)
+    // are per texel.
+    bool nearZero(int u, int v, const std::vector<double>& median, const std::vector<double>& nearest) const {
+        const std::size_t idx[4] = {texel(u, v), texel(u + 1, v), texel(u, v + 1), texel(u + 1, v + 1)};
         bool pos = false, neg = false, nearMedian = false, nearChannel = false;
-        const double* c[4];
-        for (int k = 0; k < 4; ++k) {
-            c[k] = channels(u + (k & 1), v + (k >> 1));
-            double m = median3(c[k][0], c[k][1], c[k][2]);
-            (m > 0.0 ? pos : neg) = true;
-            nearMedian = nearMedian || std::abs(m) < kActiveTexels;
-            for (int ch = 0; ch < 3; ++ch) nearChannel = nearChannel || std::abs(c[k][ch]) < kActiveTexels;
+        for (std::size_t i : idx) {
+            (median[i] > 0.0 ? pos : neg) = true;
+            nearMedian = nearMedian || std::abs(median[i]) < kActiveTexels;
+            nearChannel = nearChannel || nearest[i] < kActiveTexels;
         }
         if (nearMedian || (pos && neg)) return true;
         if (!nearChannel) return false;
         for (int mid = 0; mid < 3; ++mid) {
             int a = (mid + 1) % 3, b = (mid + 2) % 3;
             bool up = true, down = true;
-            for (int k = 0; k < 4; ++k) {
-                up = up && c[k][a] >= c[k][mid] && c[k][mid] >= c[k][b];
-                down = down && c[k][b] >= c[k][mid] && c[k][mid] >= c[k][a];
+            for (std::size_t i : idx) {
+                const double* c = &val_[i * 3];
+                up = up && c[a] >= c[mid] && c[mid] >= c[b];
+                down = down && c[b] >= c[mid] && c[mid] >= c[a];
             }
             if (up || down) return false;  // the filtered median is the filtered medians
         }
@@ -143,7 +152,7 @@ private:
     bool touchesActive(int u, int v) const {
         for (int dv = -1; dv <= 0; ++dv)
             for (int du = -1; du <= 0; ++du)
-                if (inGrid(u + du, v + dv) && cells_[cell(u + du, v + dv)].active) return true;
+                if (cells_[cell(u + du, v + dv)].active) return true;
         return false;
     }
 
@@ -170,7 +179,7 @@ private:
     }
 
     double cellError(int u, int v) {
-        if (!inGrid(u, v) || !cells_[cell(u, v)].active) return 0.0;
+        if (!cells_[cell(u, v)].active) return 0.0;
         return measured(u, v).error;
     }
 
@@ -189,27 +198,31 @@ private:
         return e;
     }
 
-    // d(error)/d(step) of moving every channel of texel (u, v): a uniform shift moves each
-    // filtered channel, hence the median, by the texel's bilinear weight.
-    double gradient(int u, int v) {
-        double grad = 0.0;
+    // d(error)/d(shift) of moving every channel of texel (u, v) by a distance, and the
+    // curvature of the error in that shift: a uniform shift moves each filtered channel,
+    // hence the median, by the texel's bilinear weight.
+    void gradient(int u, int v, double& grad, double& curvature) {
+        grad = curvature = 0.0;
         for (int dv = -1; dv <= 0; ++dv)
             for (int du = -1; du <= 0; ++du) {
                 int cu = u + du, cv = v + dv;
-                if (!inGrid(cu, cv) || !cells_[cell(cu, cv)].active) continue;
+                if (!cells_[cell(cu, cv)].active) continue;
                 const Cell& c = measured(cu, cv);
                 const int corner = (du == 0 ? 0 : 1) + (dv == 0 ? 0 : 2);
-                for (int s = 0; s < kSamples * kSamples; ++s)
-                    if (std::abs(c.r[s]) < kWindowTexels) grad += 2.0 * (c.r[s] - c.ref[s]) * kWeights.w[s][corner];
+                for (int s = 0; s < kSamples * kSamples; ++s) {
+                    if (std::abs(c.r[s]) >= kWindowTexels) continue;
+                    double w = kWeights.w[s][corner];
+                    grad += 2.0 * (c.r[s] - c.ref[s]) * w;
+                    curvature += 2.0 * w * w;
+                }
             }
-        return grad;
     }
 
     // The cells using texel (u, v) are out of date.
     void touch(int u, int v) {
         for (int dv = -1; dv <= 0; ++dv)
             for (int du = -1; du <= 0; ++du)
-                if (inGrid(u + du, v + dv)) cells_[cell(u + du, v + dv)].valid = false;
+                cells_[cell(u + du, v + dv)].valid = false;
     }
 
     void setTexel(std::size_t i, const uint8_t bytes[3]) {
@@ -230,13 +243,13 @@ private:
         out.clear();
         for (int v = v0; v <= v1; ++v)
             for (int u = u0; u <= u1; ++u)
-                if (inGrid(u, v)) out.push_back(cells_[cell(u, v)]);
+                out.push_back(cells_[cell(u, v)]);
     }
     void restoreCells(int u0, int v0, int u1, int v1, const std::vector<Cell>& in) {
         std::size_t k = 0;
         for (int v = v0; v <= v1; ++v)
             for (int u = u0; u <= u1; ++u)
-                if (inGrid(u, v)) cells_[cell(u, v)] = in[k++];
+                cells_[cell(u, v)] = in[k++];
     }
 
     // Tries true distance in each texel of the cell alone and in all four; keeps the best
@@ -302,6 +315,7 @@ private:
     const int W_, H_, C_;
     const std::vector<uint8_t>& true_;
     const ExactFieldFn& exact_;
+    const double codeStep_ = 2.0 * g_.spreadTexels / 255.0;  // texels between 8-bit codes
     std::vector<double> val_;       // decoded channels, 3 a texel
     std::vector<Cell> cells_;
     std::vector<Cell> scratch_;
