@@ -1,4 +1,4 @@
-// [SECTION] index: tangents and corners, teardrop splitting, proximity of edges, colouring.
+// [SECTION] index: tangents and corners, short contours, proximity of edges, colouring.
 #include "edge_coloring.h"
 
 #include <algorithm>
@@ -51,11 +51,13 @@ bool isCorner(Vec2 inDir, Vec2 outDir, double angleDeg) {
 
 namespace {
 
-// [SECTION] teardrop splitting
+// [SECTION] short contours
 
-// A contour with a single corner needs at least three edges: the two beside the corner must
-// differ and a free one between them lets them meet the rest of the shape independently.
-std::vector<QuadCurve> splitTeardrop(std::vector<QuadCurve> e) {
+// A contour of one or two edges is split until it has three: a teardrop's two edges beside
+// its corner must differ and a free one between them lets each meet the rest of the shape
+// independently; a one- or two-arc circle gets edges that can take different colours where
+// it runs close to other contours.
+std::vector<QuadCurve> splitShortContour(std::vector<QuadCurve> e) {
     while (e.size() < 3) {
         std::size_t longest = 0;
         for (std::size_t k = 1; k < e.size(); ++k)
@@ -144,11 +146,12 @@ std::vector<ColoredContour> colorEdges(const std::vector<std::vector<QuadCurve>>
             return k;
         };
         std::vector<int> corners = cornersOf(curves);
-        if (corners.size() == 1 && curves.size() < 3) {
-            // Rotate so the corner starts edge 0, then split; the corner stays at 0.
-            std::rotate(curves.begin(), curves.begin() + corners[0], curves.end());
-            curves = splitTeardrop(curves);
-            corners = {0};
+        if (curves.size() < 3) {
+            // Rotate so a corner starts edge 0, then split (the halves join smoothly, so the
+            // corners stay where they were).
+            if (!corners.empty()) std::rotate(curves.begin(), curves.begin() + corners[0], curves.end());
+            curves = splitShortContour(curves);
+            corners = cornersOf(curves);
         }
         ColoredContour cc;
         cc.corners = corners;

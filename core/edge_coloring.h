@@ -47,7 +47,8 @@ Vec2 endDirection(const QuadCurve& c);
 bool isCorner(Vec2 inDir, Vec2 outDir, double angleDeg);
 
 /// Colours closed contours (each a list of curves, each ending where the next starts).
-/// A contour with one corner (a teardrop) is split until it has three edges. Edges on either
+/// A contour of fewer than three edges (a teardrop, a circle of one or two arcs) is split
+/// until it has three. Edges on either
 /// side of a corner always differ; edges of any contours closer than `proximityEm` to each
 /// other differ where the corners allow it (0 turns that off).
 std::vector<ColoredContour> colorEdges(const std::vector<std::vector<QuadCurve>>& contours, double angleDeg,

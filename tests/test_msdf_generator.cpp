@@ -103,16 +103,22 @@ TEST(EdgeColoring, TeardropAndCircleContours) {
         ASSERT_EQ(cs.size(), 1u);
         const auto& e = cs[0].edges;
         ASSERT_GE(e.size(), 3u) << "a one-corner contour is split into three edges";
-        ASSERT_EQ(cs[0].corners.size(), 1u);
-        int k = cs[0].corners[0];
-        EXPECT_NE(e[k].channels, e[(k + e.size() - 1) % e.size()].channels);
+        // The two-arc teardrop keeps its one corner; the one-curve needle folds back at its
+        // tip, which the split makes a second corner.
+        ASSERT_GE(cs[0].corners.size(), 1u);
+        for (int k : cs[0].corners) EXPECT_NE(e[k].channels, e[(k + e.size() - 1) % e.size()].channels);
         for (std::size_t i = 0; i < e.size(); ++i)
             EXPECT_LT(glm::length(e[i].curve.p2 - e[(i + 1) % e.size()].curve.p0), 1e-12) << "still closed";
     }
-    // A smooth circle has no corner: every edge still gets two channels.
+    // A smooth circle has no corner: every edge still gets two channels; one of two arcs is
+    // split to three edges too.
     auto cs = colorEdges({test::circle({0.5, 0.5}, 0.4).contours[0].curves}, 171.9, 0.0);
     EXPECT_TRUE(cs[0].corners.empty());
     for (const auto& e : cs[0].edges) EXPECT_EQ(channelCount(e.channels), 2);
+    Contour lens{{{{0, 0}, {0.5, 0.5}, {1, 0}}, {{1, 0}, {0.5, -0.5}, {0, 0}}}};
+    cs = colorEdges({lens.curves}, 171.9, 0.0);
+    EXPECT_GE(cs[0].edges.size(), 3u);
+    EXPECT_EQ(cs[0].corners.size(), 2u);
 }
 
 TEST(EdgeColoring, ShortEdgeBetweenCornersKeepsItsNeighboursApart) {
