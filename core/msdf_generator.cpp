@@ -19,6 +19,9 @@ namespace {
 // Edges closer than this (texels) get different colours where the corners allow: across a
 // gap this narrow, bilinear filtering of a channel shared by both sides would thin it.
 constexpr double kProximityTexels = 2.5;
+// Texels farther than this from every edge (texels; a cell's corners lie within √2 of any
+// point of it) hold the true distance in every channel.
+constexpr double kFarTexels = 2.0;
 
 // Nonzero fill at arbitrary points, one sorted list of ray crossings per distinct y: the
 // error correction samples many points on few rows.
@@ -140,6 +143,9 @@ DistanceField generateMsdf(const Outline& outline, const MsdfSettings& settings,
                     ch = {s * q.trueDistance, s * q.trueDistance, s * q.trueDistance};
                     ++st.signFixes;
                 }
+                // Beyond the cells an edge passes through the median only serves a minified
+                // pixel's ramp, which true distance serves better.
+                if (std::abs(trueTexels) > kFarTexels) ch = {s * q.trueDistance, s * q.trueDistance, s * q.trueDistance};
                 trueBytes[i] = encodeDistance(trueTexels, g.spreadTexels);
                 for (int c = 0; c < 3; ++c) field.texels[i * C + c] = encodeDistance(ch[c] * g.res, g.spreadTexels);
                 if (C == 4) field.texels[i * C + 3] = trueBytes[i];

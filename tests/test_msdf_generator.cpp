@@ -248,11 +248,15 @@ TEST(MsdfGenerator, SharpCornerChannelsAreTheTwoEdgeLines) {
             double dA = lineDistance(lower, tip, p, s.res), dB = lineDistance(tip, upper, p, s.res);
             // Beyond the tip: past the end of both edges, within two texels of the sharp corner.
             bool beyond = glm::dot(p - tip, glm::normalize(tip - lower)) > 0 && glm::dot(p - tip, glm::normalize(tip - upper)) > 0;
-            double sharp = std::min(dA, dB);
-            // Edges beyond the spread are not measured (values clamp there).
-            if (!beyond || sharp < -2.0 || glm::length(p - tip) * s.res > s.spreadTexels - 0.5) continue;
+            double sharp = std::min(dA, dB), fromTip = glm::length(p - tip) * s.res;
+            if (!beyond || fromTip > s.spreadTexels - 0.5) continue;
             double c[3];
             for (int k = 0; k < 3; ++k) c[k] = decode(f.at(u, v, k), s.spreadTexels);
+            if (fromTip > 2.0) {
+                // Past the cells the edges pass through, every channel holds the true distance.
+                for (double x : c) EXPECT_NEAR(x, -fromTip, tol);
+                continue;
+            }
             bool hasA = false, hasB = false;
             for (double x : c) {
                 hasA = hasA || std::abs(x - dA) <= tol;
