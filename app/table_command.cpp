@@ -2,6 +2,7 @@
 // is generated, not typed: GPU time (7.1–7.3), RMSE mean (variance) (7.4–7.6), time relative to
 // the atlas (8.1–8.3), each with the thesis's value beside ours where thesis-results.csv has it,
 // and the stability tables (summary, motion RMSE per size, torture cases).
+// [SECTION] index: thesis values · table printing · the tables of one font · stability tables · the command
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -287,74 +288,6 @@ Table rmseTable(const FontReports& f, const std::vector<VariantRow>& rows, const
     return t;
 }
 
-std::vector<Table> stabilityTables(const FontReports& f, const std::vector<VariantRow>& rows);
-
-}  // namespace
-
-// [SECTION] the command
-int runTable(const std::vector<std::string>& argv, const std::string&) {
-    auto args = parseArgs(argv, {"--format", "--thesis", "--out", "--tables"});
-    if (!args.ok()) return fail(kExitUsage, args.error());
-    const Args& a = args.value();
-    if (a.positional.empty()) return fail(kExitUsage, "table: give the bench, quality or stability JSON files.");
-    std::string format = a.get("--format", "md");
-    if (format != "md" && format != "csv") return fail(kExitUsage, "--format: expected md or csv, not '" + format + "'.");
-    std::set<std::string> wanted = {"perf", "ratio", "rmse", "stability"};
-    if (a.has("--tables")) {
-        wanted.clear();
-        for (const auto& t : splitList(a.get("--tables"))) {
-            if (t != "perf" && t != "ratio" && t != "rmse" && t != "stability")
-                return fail(kExitUsage, "--tables: unknown table '" + t + "' (perf, ratio, rmse, stability).");
-            wanted.insert(t);
-        }
-    }
-    ThesisTable thesis;
-    std::string thesisPath = a.get("--thesis", std::string(GS_SOURCE_DIR) + "/../shared/thesis-results.csv");
-    if (a.has("--thesis") || std::ifstream(thesisPath).good()) {
-        auto ok = thesis.load(thesisPath);
-        if (!ok.ok()) return fail(kExitRuntime, ok.error());
-    }
-    std::vector<LoadedReport> reports;
-    for (const auto& path : a.positional) {
-        auto r = loadReport(path);
-        if (!r.ok()) return fail(kExitUsage, r.error());
-        reports.push_back(std::move(r.value()));
-    }
-    std::vector<FontReports> fonts;
-    for (const auto& r : reports) {
-        auto it = std::find_if(fonts.begin(), fonts.end(), [&](const FontReports& f) { return f.font == r.font; });
-        if (it == fonts.end()) fonts.push_back({r.font, {}}), it = fonts.end() - 1;
-        it->reports.push_back(&r);
-    }
-    std::vector<Table> tables;
-    for (const auto& f : fonts) {
-        auto rows = variantRows(f.reports);
-        auto has = [&](const char* kind) {
-            return std::any_of(f.reports.begin(), f.reports.end(), [&](const LoadedReport* r) { return r->kind == kind; });
-        };
-        if (has("bench") && wanted.count("perf")) tables.push_back(perfTable(f, rows, thesis, false));
-        if (has("quality") && wanted.count("rmse")) tables.push_back(rmseTable(f, rows, thesis));
-        if (has("bench") && wanted.count("ratio")) tables.push_back(perfTable(f, rows, thesis, true));
-        if (has("stability") && wanted.count("stability"))
-            for (auto& t : stabilityTables(f, rows)) tables.push_back(std::move(t));
-    }
-    std::ostringstream out;
-    if (format == "csv") out << "table,font,label,column,value,variance,thesis,thesis_variance\n";
-    for (const auto& t : tables) {
-        if (format == "md") printMarkdown(out, t);
-        else printCsvRows(out, t);
-    }
-    if (a.has("--out")) {
-        std::ofstream file(a.get("--out"));
-        if (!(file << out.str())) return fail(kExitRuntime, a.get("--out") + ": cannot be written.");
-    } else {
-        std::cout << out.str();
-    }
-    return kExitOk;
-}
-
-namespace {
-
 // [SECTION] stability tables
 std::vector<Table> stabilityTables(const FontReports& f, const std::vector<VariantRow>& rows) {
     std::vector<Table> out;
@@ -497,5 +430,67 @@ std::vector<Table> stabilityTables(const FontReports& f, const std::vector<Varia
 }
 
 }  // namespace
+
+// [SECTION] the command
+int runTable(const std::vector<std::string>& argv, const std::string&) {
+    auto args = parseArgs(argv, {"--format", "--thesis", "--out", "--tables"});
+    if (!args.ok()) return fail(kExitUsage, args.error());
+    const Args& a = args.value();
+    if (a.positional.empty()) return fail(kExitUsage, "table: give the bench, quality or stability JSON files.");
+    std::string format = a.get("--format", "md");
+    if (format != "md" && format != "csv") return fail(kExitUsage, "--format: expected md or csv, not '" + format + "'.");
+    std::set<std::string> wanted = {"perf", "ratio", "rmse", "stability"};
+    if (a.has("--tables")) {
+        wanted.clear();
+        for (const auto& t : splitList(a.get("--tables"))) {
+            if (t != "perf" && t != "ratio" && t != "rmse" && t != "stability")
+                return fail(kExitUsage, "--tables: unknown table '" + t + "' (perf, ratio, rmse, stability).");
+            wanted.insert(t);
+        }
+    }
+    ThesisTable thesis;
+    std::string thesisPath = a.get("--thesis", std::string(GS_SOURCE_DIR) + "/../shared/thesis-results.csv");
+    if (a.has("--thesis") || std::ifstream(thesisPath).good()) {
+        auto ok = thesis.load(thesisPath);
+        if (!ok.ok()) return fail(kExitRuntime, ok.error());
+    }
+    std::vector<LoadedReport> reports;
+    for (const auto& path : a.positional) {
+        auto r = loadReport(path);
+        if (!r.ok()) return fail(kExitUsage, r.error());
+        reports.push_back(std::move(r.value()));
+    }
+    std::vector<FontReports> fonts;
+    for (const auto& r : reports) {
+        auto it = std::find_if(fonts.begin(), fonts.end(), [&](const FontReports& f) { return f.font == r.font; });
+        if (it == fonts.end()) fonts.push_back({r.font, {}}), it = fonts.end() - 1;
+        it->reports.push_back(&r);
+    }
+    std::vector<Table> tables;
+    for (const auto& f : fonts) {
+        auto rows = variantRows(f.reports);
+        auto has = [&](const char* kind) {
+            return std::any_of(f.reports.begin(), f.reports.end(), [&](const LoadedReport* r) { return r->kind == kind; });
+        };
+        if (has("bench") && wanted.count("perf")) tables.push_back(perfTable(f, rows, thesis, false));
+        if (has("quality") && wanted.count("rmse")) tables.push_back(rmseTable(f, rows, thesis));
+        if (has("bench") && wanted.count("ratio")) tables.push_back(perfTable(f, rows, thesis, true));
+        if (has("stability") && wanted.count("stability"))
+            for (auto& t : stabilityTables(f, rows)) tables.push_back(std::move(t));
+    }
+    std::ostringstream out;
+    if (format == "csv") out << "table,font,label,column,value,variance,thesis,thesis_variance\n";
+    for (const auto& t : tables) {
+        if (format == "md") printMarkdown(out, t);
+        else printCsvRows(out, t);
+    }
+    if (a.has("--out")) {
+        std::ofstream file(a.get("--out"));
+        if (!(file << out.str())) return fail(kExitRuntime, a.get("--out") + ": cannot be written.");
+    } else {
+        std::cout << out.str();
+    }
+    return kExitOk;
+}
 
 }  // namespace gs::cli
