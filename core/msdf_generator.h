@@ -1,7 +1,8 @@
 // Multi-channel signed distance fields (Chlumský 2015; thesis 3.2): per-channel signed
-// pseudo-distance to coloured edges of the glyph's visible boundary, the sign of every texel
-// from the winding number, and an error-correction pass that turns texels whose bilinear
-// median would draw a false edge back into true distance. MTSDF adds the true distance as a
+// pseudo-distance to coloured edges of the glyph's visible boundary (overlaps resolved), the
+// sign of every texel from the winding number, an error-correction pass that turns texels
+// whose bilinear median would draw a false edge back into true distance, and a refinement of
+// the 8-bit codes against the exact field between texels. MTSDF adds the true distance as a
 // fourth channel. It does not pack atlases (glyph_atlas) or draw (shaders/msdf.frag).
 #pragma once
 #include <algorithm>
