@@ -6,6 +6,7 @@
 #include <limits>
 
 #include "parallel.h"
+#include "slug_cells.h"
 
 namespace gs {
 
@@ -156,13 +157,14 @@ Axis axisOf(const std::vector<QuadCurve>& curves, bool horizontal) {
 
 double growOf(double expandEm) { return kSlugBandOverlapEm + expandEm; }
 
-// Auto count: the fewest bands reaching the smallest largest-list within the entry budget
-// (only list sizes are needed: counted with a difference array per count).
+// Auto count: the smallest largest list within the entry budget, then the smallest mean, then
+// the fewest bands (only list sizes are needed: counted with a difference array per count).
 int autoBandCount(const Axis& a, double lo, double hi, double expandEm, double budget) {
     int relevant = 0;
     for (bool s : a.skip) relevant += !s;
     int best = 1;
     long bestMax = std::numeric_limits<long>::max();
+    double bestMean = std::numeric_limits<double>::infinity();
     std::vector<long> diff(kSlugMaxBands + 1);
     for (int n = 1; n <= kSlugMaxBands; ++n) {
         BandRanges r{n, 0, 0, growOf(expandEm)};
@@ -182,8 +184,10 @@ int autoBandCount(const Axis& a, double lo, double hi, double expandEm, double b
             largest = std::max(largest, running);
         }
         if (n > 1 && static_cast<double>(total) > budget * relevant + n) continue;
-        if (largest < bestMax) {
+        double mean = static_cast<double>(total) / n;
+        if (largest < bestMax || (largest == bestMax && mean < bestMean - 1e-9)) {
             bestMax = largest;
+            bestMean = mean;
             best = n;
         }
     }
@@ -194,9 +198,9 @@ int autoBandCount(const Axis& a, double lo, double hi, double expandEm, double b
 
 void chooseSlugBandCounts(const std::vector<QuadCurve>& curves, const Box& emBox, const SlugBandOptions& o,
                           int& hbands, int& vbands) {
-    hbands = o.hbands > 0 ? std::min(o.hbands, kSlugMaxBands)
+    hbands = o.hbands > 0 ? std::min(o.hbands, kSlugMaxFixedBands)
                           : autoBandCount(axisOf(curves, true), emBox.lo.y, emBox.hi.y, o.expandEm, o.autoBudget);
-    vbands = o.vbands > 0 ? std::min(o.vbands, kSlugMaxBands)
+    vbands = o.vbands > 0 ? std::min(o.vbands, kSlugMaxFixedBands)
                           : autoBandCount(axisOf(curves, false), emBox.lo.x, emBox.hi.x, o.expandEm, o.autoBudget);
 }
 
@@ -208,6 +212,21 @@ SlugGlyphBands buildGlyphBands(const std::vector<QuadCurve>& curves, const Box& 
     Axis h = axisOf(curves, true), v = axisOf(curves, false);
     b.h = bandLists(h.ext, h.order, h.skip, {hbands, scaleY, offsetY, growOf(expandEm)});
     b.v = bandLists(v.ext, v.order, v.skip, {vbands, scaleX, offsetX, growOf(expandEm)});
+    // The reverse lists: ascending min along the ray (ties by index), for rays towards −x / −y.
+    auto reversed = [&curves](const std::vector<std::vector<int>>& lists, bool vertical) {
+        std::vector<std::vector<int>> out = lists;
+        auto minOf = [&curves, vertical](int i) {
+            const QuadCurve& c = curves[static_cast<std::size_t>(i)];
+            return vertical ? std::min({c.p0.y, c.p1.y, c.p2.y}) : std::min({c.p0.x, c.p1.x, c.p2.x});
+        };
+        for (auto& l : out) {
+            std::sort(l.begin(), l.end());
+            std::stable_sort(l.begin(), l.end(), [&](int p, int q) { return minOf(p) < minOf(q); });
+        }
+        return out;
+    };
+    b.hRev = reversed(b.h, false);
+    b.vRev = reversed(b.v, true);
     return b;
 }
 
@@ -220,6 +239,7 @@ struct GlyphBuild {
     std::vector<std::vector<QuadCurve>> contours;
     SlugGlyphInfo info;
     SlugGlyphBands bands;
+    std::vector<SlugCell> cells;
 };
 
 GlyphBuild buildGlyph(const Outline& outline, uint32_t id, const SlugBandOptions& o) {
@@ -250,6 +270,12 @@ GlyphBuild buildGlyph(const Outline& outline, uint32_t id, const SlugBandOptions
     };
     stats(g.bands.h, g.info.hMaxCurves, g.info.hMeanCurves);
     stats(g.bands.v, g.info.vMaxCurves, g.info.vMeanCurves);
+    g.cells = buildSlugCells(flat, box, {vb, g.info.bandScaleX, g.info.bandOffsetX},
+                             {hb, g.info.bandScaleY, g.info.bandOffsetY}, g.bands.h, g.bands.v);
+    for (const auto& c : g.cells) {
+        g.info.solidCells += !c.mixed && c.winding != 0;
+        g.info.emptyCells += !c.mixed && c.winding == 0;
+    }
     return g;
 }
 
@@ -326,11 +352,19 @@ Result<SlugData> buildSlugData(const std::vector<const Outline*>& outlines, cons
         }
         std::vector<uint32_t> loc;
         for (const auto& c : g.contours) curves.contour(c, loc);
-        // Headers, then lists; a list equal to the previous band's is shared, not repeated.
+        // Headers, cells, then lists (each followed by its reverse); a list equal to the
+        // previous band's is shared, not repeated.
         std::size_t start = bands.size() / 2;
         int headers = info.hbands + info.vbands;
         std::vector<uint16_t> local(static_cast<std::size_t>(headers) * 2, 0);
-        auto emit = [&](const std::vector<std::vector<int>>& lists, int headerBase) -> bool {
+        for (const auto& cell : g.cells) {
+            uint16_t r, gg;
+            encodeSlugCell(cell, r, gg);
+            local.push_back(r);
+            local.push_back(gg);
+        }
+        auto emit = [&](const std::vector<std::vector<int>>& lists, const std::vector<std::vector<int>>& rev,
+                        int headerBase) -> bool {
             const std::vector<int>* prev = nullptr;
             uint32_t prevOffset = 0;
             for (std::size_t b = 0; b < lists.size(); ++b) {
@@ -339,11 +373,12 @@ Result<SlugData> buildSlugData(const std::vector<const Outline*>& outlines, cons
                 if (prev && *prev == list) {
                     offset = prevOffset;
                 } else {
-                    for (int c : list) {
-                        uint32_t t = loc[static_cast<std::size_t>(c)];
-                        local.push_back(static_cast<uint16_t>(t % kSlugTextureWidth));
-                        local.push_back(static_cast<uint16_t>(t / kSlugTextureWidth));
-                    }
+                    for (const auto* l : {&list, &rev[b]})
+                        for (int c : *l) {
+                            uint32_t t = loc[static_cast<std::size_t>(c)];
+                            local.push_back(static_cast<uint16_t>(t % kSlugTextureWidth));
+                            local.push_back(static_cast<uint16_t>(t / kSlugTextureWidth));
+                        }
                 }
                 if (offset > 0xFFFFu || list.size() > 0xFFFFu) return false;
                 local[(headerBase + b) * 2] = static_cast<uint16_t>(list.size());
@@ -353,7 +388,8 @@ Result<SlugData> buildSlugData(const std::vector<const Outline*>& outlines, cons
             }
             return true;
         };
-        if (!emit(g.bands.h, 0) || !emit(g.bands.v, info.hbands))
+        if (!emit(g.bands.h, g.bands.hRev, 0) || !emit(g.bands.v, g.bands.vRev, info.hbands) ||
+            local.size() / 2 > 0x10000u)
             return makeError(where + ", glyph " + std::to_string(info.glyph) +
                              ": its Slug band data passes 65,536 texels; use fewer bands.");
         info.bandStart = static_cast<uint32_t>(start);

@@ -10,12 +10,15 @@
 // - Every coordinate is quantised once (half floats for precision 16); bands, bounds and sort
 //   keys are computed on the quantised values, exactly those the shader reads.
 // - Band texture, from a glyph's `bandStart`: hbands headers (count, offset) for horizontal
-//   bands (bottom to top), then vbands headers for vertical bands (left to right), then lists
-//   of (texel x, texel y) of curves. Offsets count from `bandStart`; texel i of the texture is
-//   (i mod 4096, i div 4096), so a glyph's data may continue on the next row.
+//   bands (bottom to top), then vbands headers for vertical bands (left to right), then
+//   hbands × vbands cell texels (core/slug_cells.h; cell (bx, by) at by · vbands + bx), then
+//   the lists of (texel x, texel y) of curves. Offsets count from `bandStart`; texel i of the
+//   texture is (i mod 4096, i div 4096), so a glyph's data may continue on the next row.
 // - Horizontal lists hold curves whose y-range meets the band (grown by kSlugBandOverlapEm and
 //   `expandEm`), sorted by descending max x (the early exit); straight horizontal curves are
-//   never listed there. Vertical lists likewise in x, sorted by descending max y.
+//   never listed there. Vertical lists likewise in x, sorted by descending max y. Each list is
+//   followed by the same curves sorted by ascending min (for rays towards −x / −y); a band
+//   whose list equals the previous band's shares it.
 #pragma once
 #include <cstdint>
 #include <string>
@@ -27,14 +30,16 @@
 namespace gs {
 
 constexpr int kSlugTextureWidth = 4096;
-constexpr int kSlugMaxBands = 32;
+/// Most bands a glyph may have: fixed counts are 1–32 (slug.hbands), auto may go to 64.
+constexpr int kSlugMaxBands = 64;
+constexpr int kSlugMaxFixedBands = 32;
 /// Bands grow by this much on both sides, so a curve on a boundary (and a sample whose
 /// band index rounds either way in fp32) finds the curve in both bands.
 constexpr double kSlugBandOverlapEm = 1.0 / 16384.0;
 
 struct SlugBandOptions {
-    int hbands = 16;         // horizontal bands per glyph, 1–32; 0 = auto
-    int vbands = 16;         // vertical bands per glyph, 1–32; 0 = auto
+    int hbands = 16;         // horizontal bands per glyph, 1–32; 0 = auto (1–64)
+    int vbands = 16;         // vertical bands per glyph, 1–32; 0 = auto (1–64)
     double expandEm = 0;     // extra growth of every band, em (ss: half a pixel at ss_min_px)
     int precision = 16;      // curve texture float bits: 16 (RGBA16F) or 32 (RGBA32F)
     double autoBudget = 4;   // auto: list entries per direction ≤ autoBudget × curves + bands
@@ -53,7 +58,8 @@ struct SlugGlyphInfo {
     int curves = 0;            // curves stored (degenerate ones dropped)
     int hMaxCurves = 0, vMaxCurves = 0;
     double hMeanCurves = 0, vMeanCurves = 0;
-    int bandTexels = 0;        // headers + list entries
+    int bandTexels = 0;        // headers + cells + list entries
+    int solidCells = 0, emptyCells = 0;  // cells no curve meets, winding ≠ 0 and = 0
 };
 
 struct SlugData {
@@ -75,14 +81,16 @@ float quantiseSlug(double v, int precision);
 
 /// The curve lists of one glyph's bands, from quantised curves (for tests and the builder).
 struct SlugGlyphBands {
-    std::vector<std::vector<int>> h, v;  // curve indices per band, sorted as the shader needs
+    std::vector<std::vector<int>> h, v;        // curve indices per band, by descending max along the ray
+    std::vector<std::vector<int>> hRev, vRev;  // the same curves by ascending min (rays towards −x / −y)
 };
 /// Bands of quantised curves over box `emBox` with the given counts (1–32 each).
 SlugGlyphBands buildGlyphBands(const std::vector<QuadCurve>& curves, const Box& emBox, int hbands, int vbands,
                                double expandEm, float& scaleX, float& scaleY, float& offsetX, float& offsetY);
 
 /// Band counts for quantised curves over `emBox`: the options' fixed counts, or for a count of
-/// 0 (auto) the fewest bands that reach the smallest largest-list within the entry budget.
+/// 0 (auto, 1–64) the one with the smallest largest list within the entry budget, ties going
+/// to the smaller mean list, then to fewer bands.
 void chooseSlugBandCounts(const std::vector<QuadCurve>& curves, const Box& emBox, const SlugBandOptions& options,
                           int& hbands, int& vbands);
 

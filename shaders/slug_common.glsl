@@ -5,7 +5,14 @@
 //
 // Options (defines): SLUG_AA_SS (three rays a direction, ±1/4 px), SLUG_AA_WA (weights from the
 // slope at the nearest crossing), neither: the average of the two rays; SLUG_EVEN_ODD;
-// SLUG_DEBUG (slugCost counts curves evaluated).
+// SLUG_DEBUG (slugCost counts curves evaluated); SLUG_PLAIN (the thesis's band walk only: no
+// cell shortcut, rays always towards +x and +y — the same coverage, for comparison).
+//
+// Beyond the thesis, by default: a pixel whose rays' footprint stays inside a cell that no curve
+// meets takes the cell's winding number without walking any list (exact: every crossing would
+// lie more than half a pixel away and count 0 or 1), and each ray runs the way (±x, ±y) the
+// cell found to cross fewer curves — mirrored, a ray gives the same |winding| (the crossings of
+// a closed outline along a whole line sum to zero).
 uniform sampler2D uSlugCurves;   // RGBA16F or RGBA32F control points
 uniform usampler2D uSlugBands;   // RG16UI headers (count, offset) and lists (texel x, y)
 
@@ -82,7 +89,9 @@ void slugCurve(vec2 p0, vec2 p1, vec2 p2, float ppe, vec3 offsets, int rays, boo
         r.w[k] += cover;
 #ifdef SLUG_AA_WA
         // C'(t)/2 = (a t − b) per axis; kept for the crossing nearest to the sample.
-        for (int j = 0; j < 2; ++j) {
+        // Only real crossings: with the discriminant clamped (no real root) the vertex is not one.
+        bool real = by * by - ay * (p0.y - o) > 0.0 || abs(ay) <= 1e-6 * abs(by);
+        for (int j = 0; j < 2 && real; ++j) {
             bool counts = j == 0 ? (code & 1u) != 0u : code > 1u;
             float dist = abs(x[j]);
             if (counts && dist < r.nearest) {
@@ -95,20 +104,22 @@ void slugCurve(vec2 p0, vec2 p1, vec2 p2, float ppe, vec3 offsets, int rays, boo
     }
 }
 
-// Walks one band's list. `vertical`: the band is a column and the ray runs along +y.
+// Walks one band's list. `vertical`: the band is a column and the ray runs along y; `reverse`:
+// towards −x / −y, through the list sorted by ascending min that follows the band's list.
 void slugBandRays(int header, int bandStart, vec2 em, vec2 ppe, vec3 offsets, int rays, bool vertical,
-                  inout SlugRays r) {
+                  bool reverse, inout SlugRays r) {
     uvec2 h = texelFetch(uSlugBands, slugTexel(header), 0).xy;
-    int list = bandStart + int(h.y);
+    int list = bandStart + int(h.y) + (reverse ? int(h.x) : 0);
     vec2 e = vertical ? em.yx : em;
     float ppeRay = vertical ? ppe.y : ppe.x;
+    vec2 mirror = vec2(reverse ? -1.0 : 1.0, 1.0);  // a reversed ray is a +x ray of the mirrored frame
     for (int i = 0; i < int(h.x); ++i) {
         ivec2 loc = ivec2(texelFetch(uSlugBands, slugTexel(list + i), 0).xy);
         vec4 a = texelFetch(uSlugCurves, loc, 0);
         vec2 c = texelFetch(uSlugCurves, ivec2(loc.x + 1, loc.y), 0).xy;
-        vec2 p0 = (vertical ? a.yx : a.xy) - e;
-        vec2 p1 = (vertical ? a.wz : a.zw) - e;
-        vec2 p2 = (vertical ? c.yx : c.xy) - e;
+        vec2 p0 = ((vertical ? a.yx : a.xy) - e) * mirror;
+        vec2 p1 = ((vertical ? a.wz : a.zw) - e) * mirror;
+        vec2 p2 = ((vertical ? c.yx : c.xy) - e) * mirror;
         // Early exit: lists are sorted by descending max along the ray, so once a curve lies
         // wholly more than half a pixel behind the sample, so do all that follow.
         if (max(max(p0.x, p1.x), p2.x) * ppeRay < -0.5) break;
@@ -139,6 +150,23 @@ float slugCoverage(vec2 em, vec2 emPerPixel, SlugGlyph g) {
     slugNan = false;
     int hHeader = g.bandStart + slugBand.y;
     int vHeader = g.bandStart + g.bandCount.x + slugBand.x;
+    bool reverseX = false, reverseY = false;
+#ifndef SLUG_PLAIN
+    // The cell: R = reverse x | reverse y << 1 | (winding + 8192 or 0x3FFF: curves here) << 2,
+    // G = half-float distance to the nearest curve, em (core/slug_cells.h).
+    uvec2 cell = texelFetch(uSlugBands, slugTexel(g.bandStart + g.bandCount.x + g.bandCount.y +
+                                                  slugBand.y * g.bandCount.y + slugBand.x), 0).xy;
+    uint code = cell.x >> 2;
+#ifdef SLUG_AA_SS
+    const float reach = 0.57;  // √(0.5² + 0.25²): the farthest point an offset ray counts, px
+#else
+    const float reach = 0.51;  // half a pixel along the ray, and a margin
+#endif
+    if (code != 0x3FFFu && unpackHalf2x16(cell.y).x * min(ppe.x, ppe.y) > reach)
+        return slugFill(float(int(code) - 8192));
+    reverseX = (cell.x & 1u) != 0u;
+    reverseY = (cell.x & 2u) != 0u;
+#endif
 #ifdef SLUG_AA_SS
     // Three rays a direction, the outer ones a quarter pixel to either side (bands were grown
     // by half a pixel at slug.ss_min_px so their lists hold for these rays too).
@@ -151,8 +179,8 @@ float slugCoverage(vec2 em, vec2 emPerPixel, SlugGlyph g) {
 #endif
     SlugRays rx = SlugRays(vec3(0.0), 1e30, vec2(0.0));
     SlugRays ry = SlugRays(vec3(0.0), 1e30, vec2(0.0));
-    slugBandRays(hHeader, g.bandStart, em, ppe, offX, rays, false, rx);
-    slugBandRays(vHeader, g.bandStart, em, ppe, offY, rays, true, ry);
+    slugBandRays(hHeader, g.bandStart, em, ppe, offX, rays, false, reverseX, rx);
+    slugBandRays(vHeader, g.bandStart, em, ppe, offY, rays, true, reverseY, ry);
 #if defined(SLUG_AA_SS)
     return (slugFill(rx.w.x) + slugFill(rx.w.y) + slugFill(rx.w.z) + slugFill(ry.w.x) + slugFill(ry.w.y) +
             slugFill(ry.w.z)) / 6.0;

@@ -1,4 +1,4 @@
-// CPU cost of Slug's band builder per glyph (quantise, choose band counts, build sorted lists)
+// CPU cost of Slug's band builder per glyph (quantise, choose band counts, build sorted lists, cells)
 // and of the whole texture build, on the three fonts, with the default and auto band counts.
 // Counters: curves per band (mean and max over every band of the protocol glyph set).
 #include <benchmark/benchmark.h>
@@ -7,6 +7,7 @@
 
 #include "quality_protocol.h"
 #include "slug_bands.h"
+#include "slug_cells.h"
 
 namespace {
 
@@ -63,6 +64,8 @@ void BM_SlugBandsPerGlyph(benchmark::State& state) {
             chooseSlugBandCounts(flat, box, o, hb, vb);
             float sx, sy, ox, oy;
             SlugGlyphBands b = buildGlyphBands(flat, box, hb, vb, 0.0, sx, sy, ox, oy);
+            auto cells = buildSlugCells(flat, box, {vb, sx, ox}, {hb, sy, oy}, b.h, b.v);
+            benchmark::DoNotOptimize(cells);
             for (const auto* side : {&b.h, &b.v})
                 for (const auto& list : *side) {
                     lists += 1;

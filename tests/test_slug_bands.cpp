@@ -247,7 +247,7 @@ TEST(SlugBands, AutoCountsLowerTheLargestBand) {
     for (std::size_t i = 0; i < glyphs.size(); ++i) {
         const auto &f = a.value().glyphs[i], &t = b.value().glyphs[i];
         EXPECT_GE(t.hbands, 1);
-        EXPECT_LE(t.hbands, 32);
+        EXPECT_LE(t.hbands, kSlugMaxBands);
         // 16 bands fit the budget for these glyphs, so auto can only do as well or better.
         EXPECT_LE(t.hMaxCurves, f.hMaxCurves);
         EXPECT_LE(t.vMaxCurves, f.vMaxCurves);

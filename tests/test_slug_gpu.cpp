@@ -31,12 +31,14 @@ protected:
 
 const char* aaName(SlugAa aa) { return aa == SlugAa::Avg ? "avg" : aa == SlugAa::Ss ? "ss" : "wa"; }
 
-std::unique_ptr<SlugRenderer> makeSlug(SlugAa aa, int precision = 16, bool evenOdd = false) {
+std::unique_ptr<SlugRenderer> makeSlug(SlugAa aa, int precision = 16, bool evenOdd = false, bool plain = false,
+                                       int bands = 16) {
     Settings s;
     s.slug.aa = aa;
     s.slug.precision = precision;
     s.slug.evenOdd = evenOdd;
-    auto r = SlugRenderer::create(s);
+    s.slug.hbands = s.slug.vbands = bands;
+    auto r = SlugRenderer::create(s, plain);
     if (!r.ok()) {
         ADD_FAILURE() << r.error();
         return nullptr;
@@ -464,6 +466,68 @@ TEST_F(SlugGpu, DilationCoversEveryTouchedPixelUnderRotationAndPerspective) {
             EXPECT_LT(std::sqrt(sum2 / (w * h)), 6.0) << v.name << " " << aaName(aa);
         }
     }
+}
+
+// [SECTION] shortcuts
+
+TEST_F(SlugGpu, CellShortcutsAndTwoWayRaysChangeNoPixel) {
+    // The cells' skip and the ray direction choice against the thesis's plain band walk, on
+    // the fonts (several sizes, so cells are skipped at some and not others), rotated too, and
+    // on the torture shapes: within one grey level everywhere.
+    struct Case {
+        std::shared_ptr<Font> font;
+        std::u32string text;
+    };
+    std::vector<Case> cases = {{test::loadFont("OpenSans-Regular.ttf"), U"a@Bg%"},
+                               {test::loadFont("EBGaramond-Initials.ttf"), U"AQ"}};
+    for (const auto& t : tortureShapes()) cases.push_back({shapeFont(t.name, t.outline), U"A"});
+    int compared = 0, skippedSome = 0;
+    struct Mode {
+        SlugAa aa;
+        bool evenOdd;
+        int bands;
+    } modes[] = {{SlugAa::Avg, false, 16}, {SlugAa::Avg, true, 0}, {SlugAa::Ss, false, 16}, {SlugAa::Wa, false, 0}};
+    for (const auto& [aa, evenOdd, bands] : modes) {
+                auto fast = makeSlug(aa, 16, evenOdd, false, bands), plain = makeSlug(aa, 16, evenOdd, true, bands);
+                ASSERT_TRUE(fast && plain);
+                for (const auto& c : cases) {
+                    ASSERT_TRUE(c.font);
+                    for (double size : {9.0, 33.0, 150.0}) {
+                        Scene scene{c.font, {}, size};
+                        double x = 3.3;
+                        for (char32_t ch : c.text) {
+                            scene.glyphs.push_back({c.font->glyphIndex(ch), Vec2(x, 1.1 * size)});
+                            x += 1.05 * size;
+                        }
+                        int w = static_cast<int>(x) + 4, h = static_cast<int>(1.4 * size) + 4;
+                        ASSERT_TRUE(fast->setScene(scene).ok());
+                        ASSERT_TRUE(plain->setScene(scene).ok());
+                        for (double deg : {0.0, 23.0}) {
+                            glm::mat4 m = imageTransform(w, h, deg);
+                            GreyImage a = renderGrey(*fast, w, h, m), b = renderGrey(*plain, w, h, m);
+                            int differ = 0;
+                            for (std::size_t i = 0; i < a.pixels.size(); ++i)
+                                differ += std::abs(int(a.pixels[i]) - int(b.pixels[i])) > 1;
+                            EXPECT_EQ(differ, 0) << aaName(aa) << (evenOdd ? " evenodd " : " ") << size << " px "
+                                                 << deg << "° bands " << bands;
+                            ++compared;
+                        }
+                        // The shortcut must actually fire somewhere (the probe counts no curve there).
+                        Probe pf = renderProbe(*fast, w, h, imageTransform(w, h));
+                        Probe pp = renderProbe(*plain, w, h, imageTransform(w, h));
+                        double cf = 0, cp = 0;
+                        for (int y = 0; y < h; ++y)
+                            for (int xx = 0; xx < w; ++xx) {
+                                cf += pf.cost(xx, y);
+                                cp += pp.cost(xx, y);
+                            }
+                        EXPECT_LE(cf, cp);
+                        skippedSome += cf < 0.9 * cp;
+                    }
+                }
+    }
+    EXPECT_GT(compared, 100);
+    EXPECT_GT(skippedSome, compared / 4);
 }
 
 // [SECTION] fill rules and debug views

@@ -78,10 +78,11 @@ struct SlugVertex {
 
 }  // namespace
 
-Result<std::unique_ptr<MethodRenderer>> SlugRenderer::create(const Settings& s) {
+Result<std::unique_ptr<MethodRenderer>> SlugRenderer::create(const Settings& s, bool plain) {
     std::unique_ptr<SlugRenderer> r(new SlugRenderer());
     r->settings_ = s.slug;
     std::vector<std::string> defines = slugDefines(s.slug.aa, s.slug.evenOdd);
+    if (plain) defines.push_back("SLUG_PLAIN");
     auto prog = buildProgram("slug.vert", "slug.frag", defines);
     if (!prog.ok()) return makeError(prog.error());
     r->program_ = std::move(prog.value());

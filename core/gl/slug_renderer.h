@@ -30,7 +30,9 @@ std::vector<std::string> slugDefines(SlugAa aa, bool evenOdd);
 
 class SlugRenderer : public MethodRenderer {
 public:
-    static Result<std::unique_ptr<MethodRenderer>> create(const Settings& settings);
+    /// `plain`: the thesis's band walk only (SLUG_PLAIN: no cell shortcut, rays towards +x, +y);
+    /// the same coverage, slower — for comparisons.
+    static Result<std::unique_ptr<MethodRenderer>> create(const Settings& settings, bool plain = false);
     std::string id() const override { return "slug"; }
     Result<void> setScene(const Scene& scene) override;
     void draw(const DrawParams& params) override;
