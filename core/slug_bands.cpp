@@ -328,7 +328,7 @@ private:
 }  // namespace
 
 std::size_t SlugData::gpuBytes() const {
-    return curveHalf.size() * 2 + curveFloat.size() * 4 + bandTexels.size() * 2;
+    return curveHalf.size() * 2 + curveFloat.size() * 4 + bandTexels.size() * 2 + inlineTexels.size() * 4;
 }
 
 Result<SlugData> buildSlugData(const std::vector<const Outline*>& outlines, const std::vector<uint32_t>& ids,
@@ -344,6 +344,7 @@ Result<SlugData> buildSlugData(const std::vector<const Outline*>& outlines, cons
     d.precision = o.precision;
     CurveWriter curves(o.precision);
     std::vector<uint16_t>& bands = d.bandTexels;
+    std::vector<std::pair<std::size_t, uint32_t>> entries;  // (band texel, curve texel) of every list entry
     for (auto& g : built) {
         SlugGlyphInfo& info = g.info;
         if (info.empty) {
@@ -376,6 +377,7 @@ Result<SlugData> buildSlugData(const std::vector<const Outline*>& outlines, cons
                     for (const auto* l : {&list, &rev[b]})
                         for (int c : *l) {
                             uint32_t t = loc[static_cast<std::size_t>(c)];
+                            entries.push_back({start + local.size() / 2, t});
                             local.push_back(static_cast<uint16_t>(t % kSlugTextureWidth));
                             local.push_back(static_cast<uint16_t>(t / kSlugTextureWidth));
                         }
@@ -401,6 +403,22 @@ Result<SlugData> buildSlugData(const std::vector<const Outline*>& outlines, cons
     std::size_t texels = bands.size() / 2;
     d.bandRows = static_cast<int>(texels / kSlugTextureWidth) + 1;
     bands.resize(static_cast<std::size_t>(d.bandRows) * kSlugTextureWidth * 2, 0);
+    // Inline lists: each entry's curve, copied bit for bit from the curve texture.
+    const std::size_t stride = d.precision == 32 ? 2 : 1;
+    d.inlineRows = d.bandRows * static_cast<int>(stride);
+    d.inlineTexels.assign(static_cast<std::size_t>(d.inlineRows) * kSlugTextureWidth * 4, 0);
+    for (const auto& [e, t] : entries) {
+        uint32_t* out = &d.inlineTexels[e * stride * 4];
+        std::size_t c = static_cast<std::size_t>(t) * 4;
+        if (d.precision == 32) {
+            std::memcpy(out, &d.curveFloat[c], 6 * sizeof(float));  // p0.x p0.y p1.x p1.y | p2.x p2.y
+        } else {
+            auto pack = [&](std::size_t i) { return uint32_t(d.curveHalf[i]) | uint32_t(d.curveHalf[i + 1]) << 16; };
+            out[0] = pack(c);
+            out[1] = pack(c + 2);
+            out[2] = pack(c + 4);
+        }
+    }
     return d;
 }
 

@@ -19,6 +19,10 @@
 //   never listed there. Vertical lists likewise in x, sorted by descending max y. Each list is
 //   followed by the same curves sorted by ascending min (for rays towards −x / −y); a band
 //   whose list equals the previous band's shares it.
+// - Inline lists (ours: one fetch a curve instead of an entry, then two curve texels): an
+//   RGBA32UI texture indexed like the band texture, 4096 wide; for the band texel i of a list
+//   entry, precision 16: texel i = packHalf2x16 of (p0, p1, p2, 0); precision 32: texels 2i,
+//   2i + 1 = float bits of (p0, p1) and (p2, 0, 0). Other texels are 0.
 #pragma once
 #include <cstdint>
 #include <string>
@@ -69,6 +73,8 @@ struct SlugData {
     std::vector<float> curveFloat;     // precision 32: RGBA32F, 4096 × curveRows × 4
     int bandRows = 0;
     std::vector<uint16_t> bandTexels;  // RG16UI, 4096 × bandRows × 2
+    int inlineRows = 0;                // bandRows × (1 or 2 for precision 32)
+    std::vector<uint32_t> inlineTexels;  // RGBA32UI, 4096 × inlineRows × 4
     std::vector<SlugGlyphInfo> glyphs; // in the order asked
     std::size_t gpuBytes() const;
 };

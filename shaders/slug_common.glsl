@@ -15,6 +15,8 @@
 // a closed outline along a whole line sum to zero).
 uniform sampler2D uSlugCurves;   // RGBA16F or RGBA32F control points
 uniform usampler2D uSlugBands;   // RG16UI headers (count, offset) and lists (texel x, y)
+uniform usampler2D uSlugInline;  // RGBA32UI: each list entry's curve (packed halves, or floats over 2 texels)
+uniform int uSlugInlineStride;   // texels an inline entry takes: 1 (precision 16) or 2 (32)
 
 struct SlugGlyph {
     int bandStart;       // band texel (linear) of the first header
@@ -114,9 +116,25 @@ void slugBandRays(int header, int bandStart, vec2 em, vec2 ppe, vec3 offsets, in
     float ppeRay = vertical ? ppe.y : ppe.x;
     vec2 mirror = vec2(reverse ? -1.0 : 1.0, 1.0);  // a reversed ray is a +x ray of the mirrored frame
     for (int i = 0; i < int(h.x); ++i) {
+#ifdef SLUG_PLAIN
+        // The thesis's indirection: the entry names the curve's texels.
         ivec2 loc = ivec2(texelFetch(uSlugBands, slugTexel(list + i), 0).xy);
         vec4 a = texelFetch(uSlugCurves, loc, 0);
         vec2 c = texelFetch(uSlugCurves, ivec2(loc.x + 1, loc.y), 0).xy;
+#else
+        // The same curve from the inline copy: one fetch, no dependent one.
+        vec4 a;
+        vec2 c;
+        if (uSlugInlineStride == 1) {
+            uvec4 q = texelFetch(uSlugInline, slugTexel(list + i), 0);
+            a = vec4(unpackHalf2x16(q.x), unpackHalf2x16(q.y));
+            c = unpackHalf2x16(q.z);
+        } else {
+            ivec2 t = slugTexel(2 * (list + i));
+            a = uintBitsToFloat(texelFetch(uSlugInline, t, 0));
+            c = uintBitsToFloat(texelFetch(uSlugInline, ivec2(t.x + 1, t.y), 0).xy);
+        }
+#endif
         vec2 p0 = ((vertical ? a.yx : a.xy) - e) * mirror;
         vec2 p1 = ((vertical ? a.wz : a.zw) - e) * mirror;
         vec2 p2 = ((vertical ? c.yx : c.xy) - e) * mirror;

@@ -12,9 +12,9 @@ namespace gs {
 Result<void> SlugTextures::upload(const SlugData& d) {
     GLint maxTex = 0;
     glGetIntegerv(GL_MAX_TEXTURE_SIZE, &maxTex);
-    if (maxTex < kSlugTextureWidth || d.curveRows > maxTex || d.bandRows > maxTex)
+    if (maxTex < kSlugTextureWidth || d.curveRows > maxTex || d.inlineRows > maxTex)
         return makeError("slug: the curve or band texture needs " + std::to_string(kSlugTextureWidth) + " × " +
-                         std::to_string(std::max(d.curveRows, d.bandRows)) + " texels, past this GPU's limit of " +
+                         std::to_string(std::max(d.curveRows, d.inlineRows)) + " texels, past this GPU's limit of " +
                          std::to_string(maxTex) + "; draw fewer glyphs.");
     glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
     curves_ = makeTexture(GL_TEXTURE_2D);
@@ -31,7 +31,12 @@ Result<void> SlugTextures::upload(const SlugData& d) {
     glTextureStorage2D(bands_.get(), 1, GL_RG16UI, kSlugTextureWidth, d.bandRows);
     glTextureSubImage2D(bands_.get(), 0, 0, 0, kSlugTextureWidth, d.bandRows, GL_RG_INTEGER, GL_UNSIGNED_SHORT,
                         d.bandTexels.data());
-    for (GLuint t : {curves_.get(), bands_.get()}) {
+    inline_ = makeTexture(GL_TEXTURE_2D);
+    glTextureStorage2D(inline_.get(), 1, GL_RGBA32UI, kSlugTextureWidth, d.inlineRows);
+    glTextureSubImage2D(inline_.get(), 0, 0, 0, kSlugTextureWidth, d.inlineRows, GL_RGBA_INTEGER, GL_UNSIGNED_INT,
+                        d.inlineTexels.data());
+    stride_ = d.precision == 32 ? 2 : 1;
+    for (GLuint t : {curves_.get(), bands_.get(), inline_.get()}) {
         glTextureParameteri(t, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
         glTextureParameteri(t, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
     }
@@ -44,8 +49,11 @@ Result<void> SlugTextures::upload(const SlugData& d) {
 void SlugTextures::bind(GLuint program, int curveUnit, int bandUnit) const {
     glBindTextureUnit(static_cast<GLuint>(curveUnit), curves_.get());
     glBindTextureUnit(static_cast<GLuint>(bandUnit), bands_.get());
+    glBindTextureUnit(static_cast<GLuint>(bandUnit + 1), inline_.get());
     glUniform1i(glGetUniformLocation(program, "uSlugCurves"), curveUnit);
     glUniform1i(glGetUniformLocation(program, "uSlugBands"), bandUnit);
+    glUniform1i(glGetUniformLocation(program, "uSlugInline"), bandUnit + 1);
+    glUniform1i(glGetUniformLocation(program, "uSlugInlineStride"), stride_);
 }
 
 SlugBandOptions slugBandOptions(const SlugSettings& s) {

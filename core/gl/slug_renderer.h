@@ -9,17 +9,19 @@
 
 namespace gs {
 
-/// The curve (RGBA16F / RGBA32F) and band (RG16UI) textures of a SlugData.
+/// The curve (RGBA16F / RGBA32F), band (RG16UI) and inline list (RGBA32UI) textures of a SlugData.
 class SlugTextures {
 public:
     /// Uploads `data`; the error names the GPU limit it passes.
     Result<void> upload(const SlugData& data);
-    /// Binds the textures to units `curveUnit`, `bandUnit` and sets uSlugCurves / uSlugBands of `program`.
+    /// Binds the textures to units `curveUnit`, `bandUnit` and `bandUnit` + 1, and sets
+    /// uSlugCurves, uSlugBands, uSlugInline and uSlugInlineStride of `program` (current).
     void bind(GLuint program, int curveUnit = 0, int bandUnit = 1) const;
     std::size_t gpuBytes() const { return bytes_; }
 
 private:
-    Texture curves_, bands_;
+    Texture curves_, bands_, inline_;
+    int stride_ = 1;
     std::size_t bytes_ = 0;
 };
 
