@@ -9,6 +9,8 @@ with struct, so the bytes are exactly what the tests say they are:
   huge.ttf         unitsPerEm 16: 'A' spans ±16000 units = ±1000 em; 'B' is a 1-em box
   many-curves.ttf  'A': a closed zigzag of 40,000 line segments (past Slug's 16-bit band
                    offsets at 16 bands); 'B' a 1-em box
+  tall.ttf         unitsPerEm 256: 'I' is 0.1 em wide and 120 em tall (within the ±64 em limit;
+                   its field at 140 texels per em is taller than a 16384-texel texture)
   bitmap-only.bdf  a BDF bitmap font (no outlines)
 Run from anywhere: python3 tests/bad_input/make_fonts.py
 """
@@ -139,6 +141,9 @@ def main():
     zig.reverse()  # clockwise, as TrueType outer contours are
     write("many-curves.ttf", ttf([(500, []), (1000, [zig]), (1000, [box(100, 0, 900, 800)])],
                                  {ord("A"): 1, ord("B"): 2}))
+
+    write("tall.ttf", ttf([(128, []), (64, [box(0, -15360, 26, 15360)])], {ord("I"): 1}, units_per_em=256,
+                          ascender=230, descender=-26))
 
     with open(os.path.join(HERE, "bitmap-only.bdf"), "w") as f:
         f.write("STARTFONT 2.1\nFONT -gs-test-medium-r-normal--8-80-75-75-c-80-iso10646-1\nSIZE 8 75 75\n"
