@@ -397,12 +397,9 @@ TEST(BadInputBench, SizesAndCountsOutOfRangeAreUsageErrors) {
 TEST(BadInputBench, EverySetKeyOutOfRangeIsAUsageErrorNamingIt) {
     std::string f = quote(openSans()), json = " --json " + scratch("out.json");
     for (const auto& p : gs::paramRegistry()) {
-        std::vector<std::string> values = {"garbage", "nan"};
-        if (p.range.find("–") != std::string::npos) {
-            values.push_back("-1e9");
-            values.push_back("1e9");
-        }
-        for (const auto& v : values) {
+        // One process per key (BadInputSettings tries every bad value in process): past the
+        // range where there is one, else a word that is no choice.
+        for (const std::string v : {p.range.find("–") != std::string::npos ? "1e9" : "garbage"}) {
             std::string args = "quality --font " + f + " --methods all --sizes 24 --set " + quote(p.key + "=" + v) + json;
             expectError(run("glyphscope-bench", args), 2, p.key, args);
         }
