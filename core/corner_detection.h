@@ -25,7 +25,8 @@ inline Vec2 armNext(const Corner& c) { return -c.intoFromNext; }
 /// Every joint where dot(intoFromPrev, intoFromNext) > cos(thetaMaxDeg) (eq. 5.1, both unit
 /// vectors pointing into the joint, so a smooth joint has 180°). A control point equal to the
 /// joint takes the tangent from the next distinct point; zero-length curves are skipped.
-/// thetaMaxDeg in [0, 180]; 180 reports every joint that is not exactly smooth.
+/// thetaMaxDeg in [0, 180]; 180 reports every joint that is not smooth, a joint whose kink is
+/// within the rounding of its two tangents (e.g. an implied on-curve point) counting as smooth.
 std::vector<Corner> detectCorners(const Outline& outline, double thetaMaxDeg);
 
 }  // namespace gs

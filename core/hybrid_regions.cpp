@@ -17,6 +17,12 @@ constexpr double kTouchEm = 1e-12;
 // Corner triangles open at least this much, so a hair-thin spike still gets a triangle with an
 // interior (and a finite offset apex) that covers it.
 constexpr double kMinTriangleAngleDeg = 20.0;
+// ... and at most this much. An isosceles triangle flattens as its angle nears 180°: its inradius
+// goes to 0, so pushing its edges out by the margin (scaling about the incentre by (r + m) / r)
+// throws the base vertices to infinity (a 179.999999° corner: 1e13 em). Thesis 5.1 finds joints
+// above θmax = 170° need no handling, so a flatter corner (θmax up to 180 asks for them) gets the
+// triangle of a 170° corner about its bisector: the largest that the default θmax ever builds.
+constexpr double kMaxTriangleAngleDeg = 170.0;
 
 Vec2 rotate(Vec2 v, double rad) {
     double c = std::cos(rad), s = std::sin(rad);
@@ -31,12 +37,22 @@ Triangle cornerTriangle(const Corner& corner, double sideEm, double marginEm) {
     Vec2 a = armPrev(corner), b = armNext(corner);
     double angle = std::acos(std::clamp(glm::dot(a, b), -1.0, 1.0));
     const double minAngle = kMinTriangleAngleDeg * M_PI / 180.0;
+    const double maxAngle = kMaxTriangleAngleDeg * M_PI / 180.0;
     if (angle < minAngle) {
         // Open both arms symmetrically about their bisector.
         Vec2 bis = a + b;
         bis = glm::length(bis) > 0 ? glm::normalize(bis) : a;
         a = rotate(bis, -0.5 * minAngle);
         b = rotate(bis, 0.5 * minAngle);
+    } else if (angle > maxAngle) {
+        // Close both arms symmetrically about their bisector. a + b vanishes as the arms become
+        // opposite, so the bisector comes from the signed angle from a to b; opposite arms (no
+        // turn at all) take the side of the glyph's inside, right of a for a CCW contour.
+        double turn = std::atan2(cross(a, b), glm::dot(a, b));
+        if (cross(a, b) == 0) turn = -M_PI;
+        Vec2 bis = rotate(a, 0.5 * turn);
+        a = rotate(bis, -0.5 * maxAngle);
+        b = rotate(bis, 0.5 * maxAngle);
     }
     Vec2 A = corner.position, B = A + sideEm * a, C = A + sideEm * b;
     if (cross(B - A, C - A) < 0) std::swap(B, C);

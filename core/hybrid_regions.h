@@ -20,6 +20,7 @@ using Triangle = std::array<Vec2, 3>;
 
 /// The isosceles corner triangle: apex at the corner, legs of `sideEm` along the two arms,
 /// then scaled about its incentre so that every edge moves out by `marginEm` (anti-aliasing).
+/// Its angle is the corner's clamped to [20°, 170°] (about the bisector), so it stays bounded.
 Triangle cornerTriangle(const Corner& corner, double sideEm, double marginEm);
 
 /// Convex hull by Jarvis march (gift wrapping), counter-clockwise, collinear points dropped.

@@ -18,6 +18,8 @@
 #include "gpu_test_env.h"
 #include "method_renderer.h"
 #include "offscreen_render.h"
+#include "quality_protocol.h"
+#include "quality_runner.h"
 #include "sdf_generator.h"
 #include "settings.h"
 #include "test_helpers.h"
@@ -230,28 +232,83 @@ TEST(BadInputOutline, SyntheticFontRefusesInvalidGlyphsBeforeAnyGenerator) {
 
 // [SECTION] Generators at the edges of their parameters
 
-// Disabled at the end of session 1: it documents a bug not yet fixed (see the issue's note).
-TEST(BadInputHybrid, DISABLED_StencilTrianglesStayFiniteAtThetaMax180) {
-    // hybrid.theta_max=180 is in the registry's range and "reports every joint that is not
-    // exactly smooth": the smooth joints of tiny.ttf's 'o' (four off-curve points), kinked only
-    // by rounding (179.999999°). Their corner triangles must stay near the corner, not become
-    // ±inf or 1e13 em (core/hybrid_regions.cpp cornerTriangle: inradius → 0, scale → ∞).
+TEST(BadInputHybrid, StencilTrianglesStayFiniteAtThetaMax180) {
+    // hybrid.theta_max=180 is in the registry's range and asks for every joint that is not smooth.
+    // (1) The joints of tiny.ttf's 'o' (four off-curve points: implied on-curve midpoints) are
+    // smooth, kinked only by rounding (acos read them as 179.999999°): no corners.
     auto font = gs::Font::load(badFont("tiny.ttf"));
     ASSERT_TRUE(font.ok()) << font.error();
     const gs::Outline& o = font.value()->glyph(font.value()->glyphIndex('o')).value()->outline;
+    EXPECT_TRUE(gs::detectCorners(o, 180).empty()) << "rounding-level kinks are not corners";
+    // (2) Real near-flat corners: a box whose bottom edge bends down by d at its middle (a kink of
+    // about 8d rad; d = 1e-4 … 1e-9 em: 0.05° … 5e-7°) has them at 180; their triangles stay near
+    // the corner, not ±inf or 1e13 em (a flat triangle's inradius → 0, its margin scale → ∞).
     gs::HybridSettings hs;
     hs.thetaMaxDeg = 180;
-    auto corners = gs::detectCorners(o, hs.thetaMaxDeg);
-    ASSERT_FALSE(corners.empty()) << "the case needs rounding-level corners";
-    gs::StencilRegions st = gs::buildStencilRegions(corners, hs, 0.5);
-    double sideEm = hs.sideTexels / hs.sdfRes, reachEm = 4 * sideEm;
-    for (const auto& t : st.triangles)
-        for (const gs::Vec2& p : t) {
-            ASSERT_TRUE(std::isfinite(p.x) && std::isfinite(p.y)) << "non-finite stencil vertex";
-            bool nearCorner = false;
-            for (const auto& c : corners) nearCorner = nearCorner || glm::length(p - c.position) <= reachEm;
-            EXPECT_TRUE(nearCorner) << "stencil vertex (" << p.x << ", " << p.y << ") is far from every corner";
+    const double sideEm = hs.sideTexels / hs.sdfRes, marginEm = 0.5 / hs.sdfRes;
+    // The bound for a triangle of 170° (the flattest cornerTriangle builds): base vertices move
+    // out by margin / sin(2.5°), from at most two legs away.
+    const double reachEm = 2 * sideEm + marginEm / std::sin(2.5 * M_PI / 180);
+    for (double d : {1e-4, 1e-6, 1e-8, 1e-9}) {
+        gs::Outline box;
+        box.contours.push_back(gs::test::polygon({{0, 0}, {0.25, -d}, {0.5, 0}, {0.5, 0.5}, {0, 0.5}}));
+        auto corners = gs::detectCorners(box, hs.thetaMaxDeg);
+        ASSERT_EQ(corners.size(), 5u) << "d = " << d;
+        gs::StencilRegions st = gs::buildStencilRegions(corners, hs, 0.5);
+        ASSERT_FALSE(st.triangles.empty());
+        for (const auto& t : st.triangles)
+            for (const gs::Vec2& p : t) {
+                ASSERT_TRUE(std::isfinite(p.x) && std::isfinite(p.y)) << "non-finite stencil vertex, d = " << d;
+                bool nearCorner = false;
+                for (const auto& c : corners) nearCorner = nearCorner || glm::length(p - c.position) <= reachEm;
+                EXPECT_TRUE(nearCorner) << "stencil vertex (" << p.x << ", " << p.y << ") is far from every corner";
+            }
+    }
+    // (3) Arms exactly opposite (no kink; cornerTriangle is public): a bounded triangle on the
+    // inside of a counter-clockwise contour running +x, i.e. above, holding the corner.
+    gs::Corner flat{};
+    flat.position = gs::Vec2(0.3, 0.2);
+    flat.intoFromPrev = gs::Vec2(1, 0);
+    flat.intoFromNext = gs::Vec2(-1, 0);
+    flat.angleDeg = 180;
+    gs::Triangle t = gs::cornerTriangle(flat, sideEm, marginEm);
+    gs::Vec2 centroid = (t[0] + t[1] + t[2]) / 3.0;
+    EXPECT_GT(centroid.y, flat.position.y);
+    for (const gs::Vec2& p : t) {
+        ASSERT_TRUE(std::isfinite(p.x) && std::isfinite(p.y));
+        EXPECT_LE(glm::length(p - flat.position), reachEm);
+    }
+    gs::Polygon poly(t.begin(), t.end());
+    EXPECT_GT(gs::polygonArea(poly), 0.0);
+}
+
+// Every hybrid at theta_max=180 on curve-rich glyphs: as accurate as at the default 170 (the
+// Slug regions only grow), finite. Bounds as HybridGpu.EachHybridMatchesTheReference at 48 px.
+TEST(BadInputHybrid, EveryHybridIsSaneAtThetaMax180) {
+    GS_REQUIRE_GPU();
+    auto font = gs::test::loadFont("OpenSans-Regular.ttf");
+    ASSERT_TRUE(font);
+    gs::GlyphSet set = gs::protocolGlyphs(*font, "oSeg&");
+    ASSERT_EQ(set.glyphs.size(), 5u);
+    gs::ReferenceCache refs;
+    gs::OffscreenTarget target;
+    for (const char* id : {"hybrid-stencil", "hybrid-tiles", "hybrid-combined", "hybrid-error"}) {
+        double rmse[2] = {0, 0};
+        for (int k = 0; k < 2; ++k) {
+            gs::Settings s;
+            s.hybrid.thetaMaxDeg = k == 0 ? 170 : 180;
+            auto r = gs::createRenderer(id, s);
+            ASSERT_TRUE(r.ok()) << id << ": " << r.error();
+            auto run = gs::runQuality(*r.value(), font, set, 48, refs, target);
+            ASSERT_TRUE(run.ok()) << id << ": " << run.error();
+            rmse[k] = run.value().rmse.mean;
+            ASSERT_TRUE(std::isfinite(rmse[k])) << id;
+            EXPECT_LT(run.value().rmse.max, 5.0) << id << " at theta_max " << s.hybrid.thetaMaxDeg;
         }
+        EXPECT_LT(rmse[1], 2.5) << id;
+        EXPECT_LT(rmse[1], rmse[0] + 0.25) << id << ": theta_max 180 is worse than 170";
+        std::printf("%s 48 px: rmse %.3f at theta_max 170, %.3f at 180\n", id, rmse[0], rmse[1]);
+    }
 }
 
 // [SECTION] GL failures, in process
