@@ -23,8 +23,9 @@ Result<void> AtlasRenderer::setScene(const Scene& scene) {
     auto start = std::chrono::steady_clock::now();
     const Font& font = *scene.font;
     double S = settings_.px > 0 ? settings_.px : scene.sizePx;
-    if (S != bitmapSizePx_) bitmaps_.clear();
+    if (S != bitmapSizePx_ || scene.font != bitmapsFont_) bitmaps_.clear();
     bitmapSizePx_ = S;
+    bitmapsFont_ = scene.font;
     std::set<uint32_t> wanted;
     for (const auto& g : scene.glyphs) wanted.insert(g.glyph);
     std::vector<uint32_t> missing;

@@ -27,6 +27,7 @@ private:
     Texture texture_;
     QuadBatch quads_;
     std::map<uint32_t, Bitmap> bitmaps_;
+    std::shared_ptr<const Font> bitmapsFont_;  // the font bitmaps_ belongs to (glyph indices are per font)
     double bitmapSizePx_ = -1;
     MethodStats stats_;
 };

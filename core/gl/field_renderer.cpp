@@ -31,6 +31,8 @@ double FieldRenderer::msPerGlyph() const {
 
 Result<void> FieldRenderer::setScene(const Scene& scene) {
     auto start = std::chrono::steady_clock::now();
+    if (scene.font != fieldsFont_) fields_.clear();
+    fieldsFont_ = scene.font;
     std::set<uint32_t> wanted;
     for (const auto& g : scene.glyphs) wanted.insert(g.glyph);
     std::vector<uint32_t> missing;

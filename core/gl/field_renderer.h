@@ -37,6 +37,7 @@ private:
     Texture texture_;
     QuadBatch quads_;
     std::map<uint32_t, DistanceField> fields_;
+    std::shared_ptr<const Font> fieldsFont_;  // the font fields_ belongs to (glyph indices are per font)
     int atlasW_ = 0, atlasH_ = 0;
     float spread_ = 4;
     MethodStats stats_;

@@ -144,6 +144,8 @@ HybridRenderer::GlyphData HybridRenderer::build(const Outline& outline) const {
 
 Result<void> HybridRenderer::setScene(const Scene& scene) {
     auto start = std::chrono::steady_clock::now();
+    if (scene.font != glyphsFont_) glyphs_.clear();
+    glyphsFont_ = scene.font;
     std::set<uint32_t> wanted;
     for (const auto& g : scene.glyphs) wanted.insert(g.glyph);
     std::vector<uint32_t> missing;

@@ -62,6 +62,7 @@ private:
     Settings settings_;
     Program sdfProgram_, slugProgram_, sdfDebug_, slugDebug_;  // stencil, tiles; combined uses slug*
     std::map<uint32_t, GlyphData> glyphs_;
+    std::shared_ptr<const Font> glyphsFont_;  // the font glyphs_ belongs to (glyph indices are per font)
     Texture field_;
     int atlasW_ = 0, atlasH_ = 0;
     SlugTextures slugTextures_;

@@ -1,0 +1,66 @@
+// A renderer keeps per-glyph data between scenes (the inspector changes text without rebuilding
+// every glyph). Glyph indices belong to a font, so a scene in another font must not reuse them.
+#include <gtest/gtest.h>
+
+#include "gpu_test_env.h"
+#include "offscreen_render.h"
+#include "settings.h"
+#include "test_helpers.h"
+#include "text_layout.h"
+
+using namespace gs;
+
+namespace {
+
+Scene sceneOf(const std::shared_ptr<Font>& font, const std::u32string& text, double size) {
+    auto layout = layoutText(*font, text, size, defaultOrigin(*font, size));
+    EXPECT_TRUE(layout.ok()) << layout.error();
+    Scene s;
+    s.font = font;
+    s.sizePx = size;
+    for (const auto& g : layout.value().glyphs) s.glyphs.push_back({g.glyph, g.penPx});
+    return s;
+}
+
+std::vector<uint8_t> draw(MethodRenderer& r, const Scene& scene, int w, int h) {
+    auto set = r.setScene(scene);
+    EXPECT_TRUE(set.ok()) << set.error();
+    OffscreenTarget target;
+    RenderRequest req;
+    req.width = w;
+    req.height = h;
+    req.transform = imageTransform(w, h);
+    auto px = renderRgba(r, target, req);
+    EXPECT_TRUE(px.ok()) << px.error();
+    return px.ok() ? px.value() : std::vector<uint8_t>{};
+}
+
+}  // namespace
+
+TEST(RendererCache, AnotherFontWithTheSameGlyphIndicesIsRebuilt) {
+    GS_REQUIRE_GPU();
+    auto openSans = test::loadFont("OpenSans-Regular.ttf");
+    auto blankenburg = test::loadFont("Blankenburg_UNZ1A.ttf");
+    ASSERT_TRUE(openSans && blankenburg);
+    // The same glyph indices in both fonts: the first font's text, drawn by index in the second.
+    Scene first = sceneOf(openSans, U"Hamburg", 40);
+    Scene second = first;
+    second.font = blankenburg;
+    const int w = 220, h = 64;
+    for (const MethodInfo& info : methodList()) {
+        const std::string& method = info.id;
+        auto reused = createRenderer(method, Settings{});
+        auto fresh = createRenderer(method, Settings{});
+        ASSERT_TRUE(reused.ok() && fresh.ok()) << method;
+        std::vector<uint8_t> a = draw(*reused.value(), first, w, h);
+        std::vector<uint8_t> b = draw(*reused.value(), second, w, h);
+        std::vector<uint8_t> c = draw(*fresh.value(), second, w, h);
+        ASSERT_EQ(b.size(), c.size());
+        int differing = 0;
+        for (std::size_t i = 0; i < b.size(); i += 4) differing += b[i] != c[i];
+        EXPECT_EQ(differing, 0) << method << ": the second font drawn with the first font's glyph data";
+        int changed = 0;
+        for (std::size_t i = 0; i < a.size(); i += 4) changed += a[i] != b[i];
+        EXPECT_GT(changed, 100) << method << ": the two fonts' glyphs should differ";
+    }
+}
