@@ -33,6 +33,23 @@ Result<Settings> settingsForMethods(const std::vector<std::string>& methods, con
     return s;
 }
 
+// A glyph of the text that the font has but cannot load is a bad font: a runtime error (exit 1),
+// where makeTextScene's other complaints (an image past the size limit) are usage errors.
+Result<void> loadTextGlyphs(const Font& font, const std::string& text) {
+    for (char32_t c : decodeUtf8(text)) {
+        if (c == U'\n') continue;
+        auto g = font.glyph(font.glyphIndex(c));
+        if (!g.ok()) return makeError(g.error());
+    }
+    return {};
+}
+
+std::vector<uint32_t> sceneGlyphs(const Scene& scene) {
+    std::vector<uint32_t> out;
+    for (const auto& g : scene.glyphs) out.push_back(g.glyph);
+    return out;
+}
+
 }  // namespace
 
 int runRender(const std::vector<std::string>& argv, const std::string&) {
@@ -80,6 +97,8 @@ int runRender(const std::vector<std::string>& argv, const std::string&) {
     auto session = Session::open(a.get("--font"), face.value(), settings.value().font);
     if (!session.ok()) return fail(kExitRuntime, session.error());
     Session& s = *session.value();
+    auto loaded = loadTextGlyphs(*s.font, text.value().text);
+    if (!loaded.ok()) return fail(kExitRuntime, loaded.error());
     auto ts = makeTextScene(s.font, text.value().text, text.value().sizePx, text.value().width, text.value().height,
                             text.value().hasOrigin ? &text.value().origin : nullptr);
     if (!ts.ok()) return fail(kExitUsage, ts.error());
@@ -94,6 +113,8 @@ int runRender(const std::vector<std::string>& argv, const std::string&) {
     for (Overlay o : overlays.value())
         if (!overlaySupported(o, *renderer.value()))
             return fail(kExitUsage, "--overlay " + overlayName(o) + ": method " + method + " has no such output.");
+    auto fits = checkAtlasLimit(method, settings.value(), *s.font, sceneGlyphs(ts.value().scene), text.value().sizePx);
+    if (!fits.ok()) return fail(kExitRuntime, fits.error());
     auto built = renderer.value()->setScene(ts.value().scene);
     if (!built.ok()) return fail(kExitRuntime, built.error());
     int W = ts.value().width, H = ts.value().height;
@@ -140,6 +161,8 @@ int runReference(const std::vector<std::string>& argv, const std::string&) {
     auto font = Font::load(a.get("--font"), face.value(), st.font.cubicToleranceEm);
     if (!font.ok()) return fail(kExitRuntime, font.error());
     std::shared_ptr<const Font> f = font.value();
+    auto loaded = loadTextGlyphs(*f, text.value().text);
+    if (!loaded.ok()) return fail(kExitRuntime, loaded.error());
     auto ts = makeTextScene(f, text.value().text, text.value().sizePx, text.value().width, text.value().height,
                             text.value().hasOrigin ? &text.value().origin : nullptr);
     if (!ts.ok()) return fail(kExitUsage, ts.error());
@@ -181,6 +204,8 @@ int runCompare(const std::vector<std::string>& argv, const std::string&) {
     auto session = Session::open(a.get("--font"), face.value(), settings.value().font);
     if (!session.ok()) return fail(kExitRuntime, session.error());
     Session& s = *session.value();
+    auto loaded = loadTextGlyphs(*s.font, text.value().text);
+    if (!loaded.ok()) return fail(kExitRuntime, loaded.error());
     auto ts = makeTextScene(s.font, text.value().text, text.value().sizePx, 0, 0, nullptr);
     if (!ts.ok()) return fail(kExitUsage, ts.error());
     // Rows: a label (drawn by our own reference rasterizer) above each method's render,
@@ -198,6 +223,8 @@ int runCompare(const std::vector<std::string>& argv, const std::string&) {
     for (const auto& m : methods.value()) {
         auto r = createRenderer(m, settings.value());
         if (!r.ok()) return fail(kExitRuntime, r.error());
+        auto fits = checkAtlasLimit(m, settings.value(), *s.font, sceneGlyphs(ts.value().scene), text.value().sizePx);
+        if (!fits.ok()) return fail(kExitRuntime, fits.error());
         auto built = r.value()->setScene(ts.value().scene);
         if (!built.ok()) return fail(kExitRuntime, built.error());
         RenderRequest req;

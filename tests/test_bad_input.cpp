@@ -405,8 +405,8 @@ TEST(BadInputSettings, EveryRegistryKeyRefusesOutOfRangeValuesByName) {
 
 // [SECTION] The lean binary (quality, bench, stability): every build has it
 
-// Disabled at the end of session 1: `quality` on an oversized font exits 0 (bug not yet fixed).
-TEST(BadInputBench, DISABLED_BadFontFilesExitOneForEveryCommand) {
+// A glyph that does not load (huge.ttf's 'A') is a bad font for quality too, not a skipped glyph.
+TEST(BadInputBench, BadFontFilesExitOneForEveryCommand) {
     std::string json = scratch("out.json");
     for (const auto& [path, name] : badFontFiles()) {
         for (const std::string cmd : {"quality --methods sdf --sizes 24 --glyphs AB", "bench --methods sdf --sizes 24 --frames 1 --warmup 0 --repeats 1",
@@ -489,6 +489,13 @@ TEST(BadInputBench, FieldAtlasPastTheGpuLimitIsARuntimeError) {
     }
 }
 
+TEST(BadInputBench, AtlasPastTheGpuLimitIsARuntimeErrorBeforeRasterizing) {
+    // ASCII at 4096 px per em: each bitmap fits 16384, the 94 together (~8e8 texels) do not; the
+    // check comes before the atlas rasterizes them (gigabytes of doubles, minutes).
+    std::string args = "quality --font " + quote(openSans()) + " --methods atlas --sizes 4096 --json " + scratch("out.json");
+    expectError(run("glyphscope-bench", args), 1, "atlas", args);
+}
+
 // Disabled at the end of session 1: it documents a bug not yet fixed (see the note).
 TEST(BadInputBench, DISABLED_SlugBandDataPastSixteenBitOffsetsIsARuntimeError) {
     // 40,000 segments in one glyph: 16 × 16 bands list each at least twice, past 65,536 entries.
@@ -499,8 +506,8 @@ TEST(BadInputBench, DISABLED_SlugBandDataPastSixteenBitOffsetsIsARuntimeError) {
 
 // [SECTION] The full binary (render, reference, compare): the inspector build
 
-// Disabled at the end of session 1: `quality` on an oversized font exits 0 (bug not yet fixed).
-TEST(BadInputCli, DISABLED_BadFontFilesExitOneForEveryCommand) {
+// huge.ttf loads but its 'A' does not: a runtime error (1), not a usage error (2).
+TEST(BadInputCli, BadFontFilesExitOneForEveryCommand) {
     std::string png = " --out " + scratch("x.png");
     for (const auto& [path, name] : badFontFiles())
         for (const std::string cmd : {"render --method sdf --text A", "reference --text A", "compare --methods sdf --text A"}) {
@@ -572,8 +579,7 @@ TEST(BadInputCli, MissingCharacterIsNotdefWithOneWarning) {
     EXPECT_TRUE(fs::exists(out));
 }
 
-// Disabled at the end of session 1: it documents a bug not yet fixed (see the note).
-TEST(BadInputCli, DISABLED_ImageOrAtlasPastTheGpuLimitIsARuntimeErrorNotACrash) {
+TEST(BadInputCli, ImageOrAtlasPastTheGpuLimitIsARuntimeErrorNotACrash) {
     std::string f = quote(openSans()), png = " --out " + scratch("x.png");
     // The fitted image at 3000 px per em is wider than 16384 px: refused before any work.
     expectError(run("glyphscope", "render --font " + f + " --method sdf --size 3000" + png), 2, "--size", "image");
@@ -581,6 +587,10 @@ TEST(BadInputCli, DISABLED_ImageOrAtlasPastTheGpuLimitIsARuntimeErrorNotACrash) 
     // rasterize a 100,000-pixel-square bitmap (80 GB of doubles) before it checks the GPU limit.
     Exec atlas = run("glyphscope", "render --font " + f + " --method atlas --size 100000 --width 64 --height 64 --text W" + png);
     expectError(atlas, 1, "atlas", "atlas past the limit");
+    EXPECT_NE(atlas.err.find("glyph 'W'"), std::string::npos) << atlas.err;
+    // Each bitmap within the side limit, all together past what one texture holds.
+    Exec area = run("glyphscope", "render --font " + f + " --method atlas --size 20000 --width 64 --height 64 --text Hamburg" + png);
+    expectError(area, 1, "atlas", "atlas area past the limit");
     // tall.ttf's 'I' (120 em) at 140 texels per em: its field is taller than the GPU's limit.
     std::string tall = quote(badFont("tall.ttf"));
     expectError(run("glyphscope", "render --font " + tall + " --method sdf --set sdf.res=140 --width 64 --height 64 --text I" + png),

@@ -5,7 +5,22 @@
 #include <cmath>
 #include <cstdio>
 
+#include <epoxy/gl.h>
+
+#include "glyph_atlas.h"
+
 namespace gs::cli {
+
+Result<void> checkAtlasLimit(const std::string& method, const Settings& settings, const Font& font,
+                             const std::vector<uint32_t>& glyphs, double sizePx) {
+    if (method != "atlas") return {};
+    GLint maxTex = 0;
+    glGetIntegerv(GL_MAX_TEXTURE_SIZE, &maxTex);
+    double S = settings.atlas.px > 0 ? settings.atlas.px : sizePx;
+    auto fits = checkAtlasBitmaps(font, glyphs, S, maxTex);
+    if (!fits.ok()) return makeError("atlas: " + fits.error());
+    return {};
+}
 
 std::vector<std::string> splitList(const std::string& text, char sep) {
     std::vector<std::string> out;

@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "font_loader.h"
 #include "result.h"
 #include "settings.h"
 
@@ -53,6 +54,12 @@ struct Variant {
 /// Applies the --set list to every method: a key no requested method uses is an error;
 /// swept keys multiply variants of the methods that use them.
 Result<std::vector<Variant>> expandVariants(const std::vector<std::string>& methods, const std::vector<std::string>& sets);
+
+/// For method `method` (a no-op for all but atlas): whether its bitmaps of `glyphs` at `sizePx`
+/// fit the current context's GL_MAX_TEXTURE_SIZE. The atlas rasterizes every glyph before it can
+/// check the limit (at 100,000 px per em one glyph is 80 GB of doubles), so the commands ask first.
+Result<void> checkAtlasLimit(const std::string& method, const Settings& settings, const Font& font,
+                             const std::vector<uint32_t>& glyphs, double sizePx);
 
 std::string joinArgv(int argc, char** argv);
 std::vector<std::string> splitList(const std::string& text, char sep = ',');

@@ -31,6 +31,13 @@ int runQuality(const std::vector<std::string>& argv, const std::string& commandL
     if (!session.ok()) return fail(kExitRuntime, session.error());
     Session& s = *session.value();
     GlyphSet set = protocolGlyphs(*s.font, a.get("--glyphs"));
+    // Skipped means missing from the font (or blank); a glyph the font has that does not load is a
+    // bad font, a runtime error naming it (DESIGN.md), never a skip.
+    for (char32_t c : set.skipped)
+        if (uint32_t g = s.font->glyphIndex(c)) {
+            auto glyph = s.font->glyph(g);
+            if (!glyph.ok()) return fail(kExitRuntime, glyph.error());
+        }
     if (!set.skipped.empty()) {
         std::string list;
         for (char32_t c : set.skipped) list += encodeUtf8(c);
@@ -44,7 +51,11 @@ int runQuality(const std::vector<std::string>& argv, const std::string& commandL
     for (const auto& v : variants.value()) {
         auto renderer = createRenderer(v.method, v.settings);
         if (!renderer.ok()) return fail(kExitRuntime, renderer.error());
+        std::vector<uint32_t> glyphs;
+        for (const auto& g : set.glyphs) glyphs.push_back(g.glyph);
         for (double size : sizes.value()) {
+            auto fits = checkAtlasLimit(v.method, v.settings, *s.font, glyphs, size);
+            if (!fits.ok()) return fail(kExitRuntime, fits.error());
             auto run = runQuality(*renderer.value(), s.font, set, size, refs, target);
             if (!run.ok()) return fail(kExitRuntime, run.error());
             const QualityRun& q = run.value();
