@@ -496,12 +496,19 @@ TEST(BadInputBench, AtlasPastTheGpuLimitIsARuntimeErrorBeforeRasterizing) {
     expectError(run("glyphscope-bench", args), 1, "atlas", args);
 }
 
-// Disabled at the end of session 1: it documents a bug not yet fixed (see the note).
-TEST(BadInputBench, DISABLED_SlugBandDataPastSixteenBitOffsetsIsARuntimeError) {
-    // 40,000 segments in one glyph: 16 × 16 bands list each at least twice, past 65,536 entries.
-    std::string args = "quality --font " + quote(badFont("many-curves.ttf")) +
-                       " --methods slug --sizes 12 --glyphs A --json " + scratch("out.json");
-    expectError(run("glyphscope-bench", args), 1, "many-curves.ttf", args);
+TEST(BadInputBench, SlugBandDataPastSixteenBitOffsetsIsARuntimeError) {
+    // many-curves.ttf's 'A' (FreeType loads it: 30,001 points) is a comb of 30,000 segments, each
+    // spanning the glyph's height: every one of the 16 horizontal bands lists all of them (and
+    // their reverse), far past the 65,536 entries 16-bit offsets address. Its 'B' (a box) draws.
+    std::string head = "quality --font " + quote(badFont("many-curves.ttf")) + " --sizes 12 --json " + scratch("out.json");
+    for (const std::string m : {"slug", "hybrid-stencil"}) {
+        Exec r = run("glyphscope-bench", head + " --glyphs A --methods " + m);
+        expectError(r, 1, "many-curves.ttf", m);
+        EXPECT_NE(r.err.find("glyph 1"), std::string::npos) << m << ": should name the glyph\n" << r.err;
+        EXPECT_NE(r.err.find("65,536"), std::string::npos) << m << ": should name the limit\n" << r.err;
+    }
+    Exec b = run("glyphscope-bench", head + " --glyphs B --methods slug");
+    EXPECT_EQ(b.code, 0) << b.err;
 }
 
 // [SECTION] The full binary (render, reference, compare): the inspector build

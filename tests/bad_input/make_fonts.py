@@ -7,8 +7,11 @@ with struct, so the bytes are exactly what the tests say they are:
   degenerate.ttf   'A': a box plus a 1-point, a 2-point (hairline), a collinear and a
                    repeated-point contour; 'B': only degenerate contours; 'C': no contours
   huge.ttf         unitsPerEm 16: 'A' spans ±16000 units = ±1000 em; 'B' is a 1-em box
-  many-curves.ttf  'A': a closed zigzag of 40,000 line segments (past Slug's 16-bit band
-                   offsets at 16 bands); 'B' a 1-em box
+  many-curves.ttf  unitsPerEm 16384: 'A' is a comb of 15,000 teeth, 30,000 line segments each
+                   spanning the glyph's height, so every horizontal band lists all of them (past
+                   Slug's 16-bit band offsets at 16 bands); 30,001 points, within FreeType 2.12's
+                   32,767 a glyph (FT_Outline.n_points is a short; the TrueType format allows
+                   65,535); 'B' a 0.8-em box
   tall.ttf         unitsPerEm 256: 'I' is 0.1 em wide and 120 em tall (within the ±64 em limit;
                    its field at 140 texels per em is taller than a 16384-texel texture)
   bitmap-only.bdf  a BDF bitmap font (no outlines)
@@ -132,15 +135,12 @@ def main():
     write("huge.ttf", ttf([(8, []), (8, [box(-16000, -16000, 16000, 16000)]), (16, [box(1, 0, 15, 14)])],
                           {ord("A"): 1, ord("B"): 2}, units_per_em=16, ascender=13, descender=-3))
 
-    zig = []
-    n = 20000  # 2n points: a star of 40,000 line segments around (500, 400)
-    for i in range(2 * n):
-        a = 2 * math.pi * i / (2 * n)
-        r = 400 if i % 2 == 0 else 380
-        zig.append((500 + round(r * math.cos(a)), 400 + round(r * math.sin(a)), 1))
-    zig.reverse()  # clockwise, as TrueType outer contours are
-    write("many-curves.ttf", ttf([(500, []), (1000, [zig]), (1000, [box(100, 0, 900, 800)])],
-                                 {ord("A"): 1, ord("B"): 2}))
+    # Left to right along the teeth (one font unit apart, alternately at y = 0 and 12000), then
+    # back along a base bar below them: clockwise, as TrueType outer contours are.
+    comb = [(i, 0 if i % 2 == 0 else 12000, 1) for i in range(29999)]
+    comb += [(29998, -400, 1), (0, -400, 1)]
+    write("many-curves.ttf", ttf([(8192, []), (30000, [comb]), (16384, [box(1600, 0, 14400, 12800)])],
+                                 {ord("A"): 1, ord("B"): 2}, units_per_em=16384, ascender=13107, descender=-3277))
 
     write("tall.ttf", ttf([(128, []), (64, [box(0, -15360, 26, 15360)])], {ord("I"): 1}, units_per_em=256,
                           ascender=230, descender=-26))
