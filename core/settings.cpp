@@ -201,7 +201,8 @@ std::vector<ParamSpec> buildRegistry() {
                        [](const Settings& s) { return static_cast<int>(s.hybrid.slugAa); },
                        [](Settings& s, int v) { s.hybrid.slugAa = static_cast<SlugAa>(v); }));
     r.push_back(real("hybrid.theta_max", "170", "degrees", 0, 180,
-                     "a joint is a corner when its angle is below this (eq. 5.1); smooth = 180", kHybrids,
+                     "a joint is a corner when its angle is below this (eq. 5.1); smooth = 180",
+                     {"hybrid-stencil", "hybrid-tiles", "hybrid-combined"},  // hybrid-error's regions come from measured error
                      [](Settings& s) -> double& { return s.hybrid.thetaMaxDeg; }));
     r.push_back(real("hybrid.side_texels", "2", "texels", 0.25, 16, "stencil: side of a corner triangle (5.2)",
                      {"hybrid-stencil"}, [](Settings& s) -> double& { return s.hybrid.sideTexels; }));
