@@ -11,73 +11,21 @@ const char* const kHoleDefinition =
     "a pixel whose 3x3 neighbourhood is entirely inside the outline (reference coverage 1, so the pixel lies "
     "more than 1 px inside in the max norm) and whose rendered coverage is below 0.5";
 
-Result<void> FloatTarget::resize(int width, int height) {
-    if (width == width_ && height == height_ && fbo_) return {};
-    GLint maxSize = 0;
-    glGetIntegerv(GL_MAX_RENDERBUFFER_SIZE, &maxSize);
-    if (width <= 0 || height <= 0 || width > maxSize || height > maxSize)
-        return makeError("A " + std::to_string(width) + "×" + std::to_string(height) +
-                         " float render target exceeds this GPU's limit of " + std::to_string(maxSize) + " px.");
-    color_ = makeTexture(GL_TEXTURE_2D);
-    glTextureStorage2D(color_.get(), 1, GL_RGBA32F, width, height);
-    GLuint rb = 0;
-    glCreateRenderbuffers(1, &rb);
-    depthStencil_ = Renderbuffer(rb);
-    glNamedRenderbufferStorage(rb, GL_DEPTH24_STENCIL8, width, height);
-    GLuint fb = 0;
-    glCreateFramebuffers(1, &fb);
-    fbo_ = Framebuffer(fb);
-    glNamedFramebufferTexture(fb, GL_COLOR_ATTACHMENT0, color_.get(), 0);
-    glNamedFramebufferRenderbuffer(fb, GL_DEPTH_STENCIL_ATTACHMENT, GL_RENDERBUFFER, rb);
-    if (glCheckNamedFramebufferStatus(fb, GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
-        return makeError("The RGBA32F offscreen framebuffer is incomplete on this GPU (try --target rgba8).");
-    width_ = width;
-    height_ = height;
-    return {};
-}
-
-void FloatTarget::bind() const {
-    glBindFramebuffer(GL_FRAMEBUFFER, fbo_.get());
-    glViewport(0, 0, width_, height_);
-}
-
-std::vector<float> FloatTarget::readRed() const {
-    std::vector<float> raw(static_cast<std::size_t>(width_) * height_), out(raw.size());
-    glBindFramebuffer(GL_READ_FRAMEBUFFER, fbo_.get());
-    glPixelStorei(GL_PACK_ALIGNMENT, 4);
-    glReadPixels(0, 0, width_, height_, GL_RED, GL_FLOAT, raw.data());
-    std::size_t row = static_cast<std::size_t>(width_);
-    for (int y = 0; y < height_; ++y)
-        std::copy_n(&raw[static_cast<std::size_t>(height_ - 1 - y) * row], row, &out[static_cast<std::size_t>(y) * row]);
-    return out;
-}
-
 namespace {
 
-Result<RenderedImage> renderFloat(MethodRenderer& renderer, FloatTarget& target, int width, int height,
+Result<RenderedImage> renderFloat(MethodRenderer& renderer, OffscreenTarget& target, int width, int height,
                                   const glm::mat4& transform) {
-    auto ok = target.resize(width, height);
-    if (!ok.ok()) return makeError(ok.error());
-    target.bind();
-    glDisable(GL_DEPTH_TEST);
-    glDisable(GL_CULL_FACE);
-    glDisable(GL_STENCIL_TEST);
-    glClearColor(1, 1, 1, 1);
-    glClearStencil(0);
-    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT);
-    glEnable(GL_BLEND);
-    glBlendFunc(GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
-    DrawParams p;
-    p.transform = transform;
-    p.viewportPx = glm::vec2(width, height);
-    renderer.draw(p);
-    glDisable(GL_BLEND);
-    glFinish();
-    if (glGetGraphicsResetStatus() != GL_NO_ERROR)
-        return makeError("The GPU context was reset while drawing " + renderer.id() + ".");
-    std::string err = glErrorText();
-    if (!err.empty()) return makeError(renderer.id() + ": " + err + " while drawing into the float target.");
-    std::vector<float> red = target.readRed();
+    auto sized = target.resize(width, height);
+    // A driver without float colour buffers has RGBA8 still; past the size limit neither helps.
+    bool incomplete = !sized.ok() && sized.error().find("incomplete") != std::string::npos;
+    if (!sized.ok()) return makeError(sized.error() + (incomplete ? " Try --target rgba8." : ""));
+    RenderRequest req;
+    req.width = width;
+    req.height = height;
+    req.transform = transform;
+    auto drawn = drawToTarget(renderer, target, req);
+    if (!drawn.ok()) return makeError(drawn.error());
+    std::vector<float> red = target.readRedFloat();
     RenderedImage out;
     out.grey = GreyImage(width, height);
     for (std::size_t i = 0; i < red.size(); ++i) {

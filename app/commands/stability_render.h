@@ -10,27 +10,12 @@
 
 namespace gs::cli {
 
-/// An offscreen RGBA32F colour target with a 24/8 depth-stencil buffer (stencil methods need it).
-class FloatTarget {
-public:
-    Result<void> resize(int width, int height);
-    void bind() const;
-    /// The red channel, top row first.
-    std::vector<float> readRed() const;
-
-private:
-    Framebuffer fbo_;
-    Texture color_;
-    Renderbuffer depthStencil_;
-    int width_ = 0, height_ = 0;
-};
-
 /// Where `stability` draws: `Float` (RGBA32F, NaNs detectable) or `Rgba8` (what `quality` uses).
 enum class TargetFormat { Float, Rgba8 };
 
 struct StabilityTargets {
     TargetFormat format = TargetFormat::Float;
-    FloatTarget floatTarget;
+    OffscreenTarget floatTarget{ColorFormat::Rgba32F};
     OffscreenTarget rgba8;
 };
 

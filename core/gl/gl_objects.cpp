@@ -111,13 +111,14 @@ Result<Program> buildProgram(const std::string& vertFile, const std::string& fra
 
 Result<void> OffscreenTarget::resize(int width, int height) {
     if (width == width_ && height == height_ && fbo_) return {};
+    const bool isFloat = format_ == ColorFormat::Rgba32F;
     GLint maxSize = 0;
     glGetIntegerv(GL_MAX_RENDERBUFFER_SIZE, &maxSize);
     if (width <= 0 || height <= 0 || width > maxSize || height > maxSize)
-        return makeError("A " + std::to_string(width) + "×" + std::to_string(height) +
+        return makeError("A " + std::to_string(width) + "×" + std::to_string(height) + (isFloat ? " float" : "") +
                          " render target exceeds this GPU's limit of " + std::to_string(maxSize) + " px.");
     color_ = makeTexture(GL_TEXTURE_2D);
-    glTextureStorage2D(color_.get(), 1, GL_RGBA8, width, height);
+    glTextureStorage2D(color_.get(), 1, isFloat ? GL_RGBA32F : GL_RGBA8, width, height);
     GLuint rb = 0;
     glCreateRenderbuffers(1, &rb);
     depthStencil_ = Renderbuffer(rb);
@@ -128,7 +129,8 @@ Result<void> OffscreenTarget::resize(int width, int height) {
     glNamedFramebufferTexture(fb, GL_COLOR_ATTACHMENT0, color_.get(), 0);
     glNamedFramebufferRenderbuffer(fb, GL_DEPTH_STENCIL_ATTACHMENT, GL_RENDERBUFFER, rb);
     if (glCheckNamedFramebufferStatus(fb, GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
-        return makeError("The offscreen framebuffer is incomplete on this GPU.");
+        return makeError(std::string("The ") + (isFloat ? "RGBA32F" : "RGBA8") +
+                         " offscreen framebuffer is incomplete on this GPU.");
     width_ = width;
     height_ = height;
     return {};
@@ -139,15 +141,33 @@ void OffscreenTarget::bind() const {
     glViewport(0, 0, width_, height_);
 }
 
+namespace {
+
+// GL rows run bottom to top; images top to bottom.
+template <class T>
+std::vector<T> flipRows(const std::vector<T>& raw, int height, std::size_t row) {
+    std::vector<T> out(raw.size());
+    for (int y = 0; y < height; ++y)
+        std::copy_n(&raw[static_cast<std::size_t>(height - 1 - y) * row], row, &out[static_cast<std::size_t>(y) * row]);
+    return out;
+}
+
+}  // namespace
+
 std::vector<uint8_t> OffscreenTarget::readRgba() const {
-    std::vector<uint8_t> raw(static_cast<std::size_t>(width_) * height_ * 4), out(raw.size());
+    std::vector<uint8_t> raw(static_cast<std::size_t>(width_) * height_ * 4);
     glBindFramebuffer(GL_READ_FRAMEBUFFER, fbo_.get());
     glPixelStorei(GL_PACK_ALIGNMENT, 1);
     glReadPixels(0, 0, width_, height_, GL_RGBA, GL_UNSIGNED_BYTE, raw.data());
-    std::size_t row = static_cast<std::size_t>(width_) * 4;
-    for (int y = 0; y < height_; ++y)
-        std::copy_n(&raw[static_cast<std::size_t>(height_ - 1 - y) * row], row, &out[static_cast<std::size_t>(y) * row]);
-    return out;
+    return flipRows(raw, height_, static_cast<std::size_t>(width_) * 4);
+}
+
+std::vector<float> OffscreenTarget::readRedFloat() const {
+    std::vector<float> raw(static_cast<std::size_t>(width_) * height_);
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, fbo_.get());
+    glPixelStorei(GL_PACK_ALIGNMENT, 4);
+    glReadPixels(0, 0, width_, height_, GL_RED, GL_FLOAT, raw.data());
+    return flipRows(raw, height_, static_cast<std::size_t>(width_));
 }
 
 std::string glErrorText() {

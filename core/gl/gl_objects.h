@@ -1,5 +1,5 @@
 // Thin RAII owners of GL objects, programs built from the embedded shaders/ files (with
-// `#include "file"` resolved), and an offscreen RGBA8 + depth-stencil framebuffer.
+// `#include "file"` resolved), and an offscreen RGBA8 or RGBA32F + depth-stencil framebuffer.
 // Needs a current context; it does not create one.
 #pragma once
 #include <epoxy/gl.h>
@@ -69,17 +69,27 @@ VertexArray makeVertexArray();
 Result<Program> buildProgram(const std::string& vertFile, const std::string& fragFile,
                              const std::vector<std::string>& defines = {});
 
-/// Offscreen colour target (RGBA8) with a 24/8 depth-stencil buffer.
+/// An offscreen target's colour buffer: RGBA8 (what methods are measured in) or RGBA32F (keeps
+/// what a shader wrote, NaNs and values outside 0–1 included).
+enum class ColorFormat { Rgba8, Rgba32F };
+
+/// Offscreen colour target with a 24/8 depth-stencil buffer (stencil methods need it).
 class OffscreenTarget {
 public:
+    explicit OffscreenTarget(ColorFormat format = ColorFormat::Rgba8) : format_(format) {}
     Result<void> resize(int width, int height);
     void bind() const;
     int width() const { return width_; }
     int height() const { return height_; }
-    /// Reads the colour buffer as RGBA8, top row first (image convention: y down).
+    ColorFormat format() const { return format_; }
+    /// Reads the colour buffer as RGBA8, top row first (image convention: y down); an RGBA32F
+    /// buffer is converted by GL (clamped, rounded).
     std::vector<uint8_t> readRgba() const;
+    /// Reads the red channel as floats, top row first: as drawn for RGBA32F, k/255 for RGBA8.
+    std::vector<float> readRedFloat() const;
 
 private:
+    ColorFormat format_;
     Framebuffer fbo_;
     Texture color_;
     Renderbuffer depthStencil_;

@@ -2,7 +2,20 @@
 
 namespace gs {
 
-Result<std::vector<uint8_t>> renderRgba(MethodRenderer& renderer, OffscreenTarget& target, const RenderRequest& r) {
+namespace {
+
+// What glGetGraphicsResetStatus says, for the message (GL 4.5, KHR_robustness).
+const char* resetStatusName(GLenum status) {
+    switch (status) {
+        case GL_GUILTY_CONTEXT_RESET: return "GL_GUILTY_CONTEXT_RESET: this context caused it";
+        case GL_INNOCENT_CONTEXT_RESET: return "GL_INNOCENT_CONTEXT_RESET: another context caused it";
+        default: return "GL_UNKNOWN_CONTEXT_RESET";
+    }
+}
+
+}  // namespace
+
+Result<void> drawToTarget(MethodRenderer& renderer, OffscreenTarget& target, const RenderRequest& r) {
     auto ok = target.resize(r.width, r.height);
     if (!ok.ok()) return makeError(ok.error());
     target.bind();
@@ -22,10 +35,19 @@ Result<std::vector<uint8_t>> renderRgba(MethodRenderer& renderer, OffscreenTarge
     renderer.draw(p);
     glDisable(GL_BLEND);
     glFinish();
-    if (glGetGraphicsResetStatus() != GL_NO_ERROR)
-        return makeError("The GPU context was reset while drawing " + renderer.id() + ".");
+    if (GLenum reset = glGetGraphicsResetStatus(); reset != GL_NO_ERROR)
+        return makeError("The GPU context was reset while drawing " + renderer.id() + " (" + resetStatusName(reset) +
+                         "); nothing drawn since is valid.");
     std::string err = glErrorText();
-    if (!err.empty()) return makeError(renderer.id() + ": " + err + " while drawing.");
+    if (!err.empty())
+        return makeError(renderer.id() + ": " + err + " while drawing" +
+                         (target.format() == ColorFormat::Rgba32F ? " into the float target." : "."));
+    return {};
+}
+
+Result<std::vector<uint8_t>> renderRgba(MethodRenderer& renderer, OffscreenTarget& target, const RenderRequest& r) {
+    auto drawn = drawToTarget(renderer, target, r);
+    if (!drawn.ok()) return makeError(drawn.error());
     return target.readRgba();
 }
 

@@ -1,5 +1,6 @@
 // Renders a method's scene into an offscreen target and reads it back: the one path the
-// CLI, the quality protocol and the GPU tests share. Blending: premultiplied over the background.
+// CLI, the quality protocol, stability and the GPU tests share. Blending: premultiplied over
+// the background. It lays out no scenes and compares nothing.
 #pragma once
 #include <glm/vec4.hpp>
 
@@ -16,7 +17,11 @@ struct RenderRequest {
     DebugView debug = DebugView::None;
 };
 
-/// Draws into `target` (resized to the request) and returns RGBA8, top row first.
+/// Draws into `target` (resized to the request, cleared to the background) and finishes; a
+/// context reset or a GL error is the error. The image stays in the target for a read-back.
+Result<void> drawToTarget(MethodRenderer& renderer, OffscreenTarget& target, const RenderRequest& r);
+
+/// drawToTarget, then the target read back as RGBA8, top row first.
 Result<std::vector<uint8_t>> renderRgba(MethodRenderer& renderer, OffscreenTarget& target, const RenderRequest& r);
 
 /// The red channel of RGBA8 as a grey image (black text on white gives the DESIGN.md convention).
