@@ -17,8 +17,6 @@ cd ..
 # Mesa's driver is preloaded so it stays mapped until LeakSanitizer runs: once eglTerminate has
 # unloaded it, the blocks its globals still point to read as leaks from "<unknown module>" that no
 # suppression can name (tests/sanitizer/lsan.supp has the leaks that remain, each with its reason).
-# Two stability tests are left out until their bug is fixed: AddressSanitizer reports a heap-buffer-
-# overflow read in gs::cli::resultBase from measureAndAppend (app/commands/stability_motion.cpp).
 cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=Release -DGLYPHSCOPE_SANITIZE=ON -DGLYPHSCOPE_INSPECTOR=OFF
 cmake --build build-asan --target gs_tests glyphscope-bench -j"$(nproc)"
 gs_dri=$(ls /usr/lib/*/dri/swrast_dri.so 2>/dev/null | head -n 1)
@@ -27,7 +25,7 @@ gs_dri=$(ls /usr/lib/*/dri/swrast_dri.so 2>/dev/null | head -n 1)
     export ASAN_OPTIONS=halt_on_error=1:verify_asan_link_order=0 UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1
     export LSAN_OPTIONS=halt_on_error=1:suppressions=$PWD/../tests/sanitizer/lsan.supp
     LD_PRELOAD=$gs_dri ctest --output-on-failure --timeout 900 -j"$(nproc)" \
-        -E '^(Cli|InspectorWindow|BadInputCli|ChartCommand|TableCommand)\.|^StabilityMotion\.AtlasIsExact|^StabilityCommand\.WritesTheStabilityJsonShape'
+        -E '^(Cli|InspectorWindow|BadInputCli|ChartCommand|TableCommand)\.'
 )
 
 # Fuzzing (issue 8): one minute of the libFuzzer target where clang is installed (README "Fuzzing").
