@@ -36,6 +36,8 @@ public:
     /// screen (shaders/slug_dilate.glsl), for a box that is the glyph's exact bounds.
     void addBox(const HybridPlacement& p, Vec2 lo, Vec2 hi, bool dilate = false);
     void clear() { vertices_.clear(); }
+    /// Replaces the vertices to upload by those added to `other` (built off the GL thread).
+    void takeVertices(HybridBatch& other) { vertices_ = std::move(other.vertices_); }
     void upload();
     void draw() const;
     int vertexCount() const { return uploaded_; }

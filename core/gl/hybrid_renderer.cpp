@@ -1,5 +1,6 @@
 #include "hybrid_renderer.h"
 
+#include <atomic>
 #include <chrono>
 #include <cstdio>
 #include <set>
@@ -140,98 +141,107 @@ HybridRenderer::GlyphData HybridRenderer::build(const Outline& outline) const {
     return d;
 }
 
-// [SECTION] scene
+// [SECTION] scene: prepare (CPU, any thread) then upload (GL thread)
+
+struct HybridRenderer::Prepared : PreparedScene {
+    std::vector<std::pair<uint32_t, GlyphData>> made;  // glyphs new to the cache
+    SlugData slug;
+    int atlasW = 0, atlasH = 0, channels = 1;
+    std::vector<uint16_t> pixels;                       // the field atlas, `channels` a texel
+    HybridBatch sdfBatch, slugBatch;                    // vertices only
+    int drawn = 0;
+    double sizePx = 1;
+    double cpuMs = 0;
+};
 
 Result<void> HybridRenderer::setScene(const Scene& scene) {
+    auto prepared = prepare(scene, nullptr);
+    if (!prepared.ok()) return makeError(prepared.error());
+    return upload(scene, std::move(prepared.value()));
+}
+
+Result<std::shared_ptr<PreparedScene>> HybridRenderer::prepare(const Scene& scene, BuildProgress* progress) const {
     auto start = std::chrono::steady_clock::now();
-    if (scene.font != glyphsFont_) glyphs_.clear();
-    glyphsFont_ = scene.font;
+    auto out = std::make_shared<Prepared>();
+    // The cache is of glyphsFont_ (glyph indices are per font); upload() drops it for another font.
+    const bool cached = scene.font == glyphsFont_;
     std::set<uint32_t> wanted;
     for (const auto& g : scene.glyphs) wanted.insert(g.glyph);
     std::vector<uint32_t> missing;
     for (uint32_t g : wanted)
-        if (!glyphs_.count(g)) missing.push_back(g);
+        if (!cached || !glyphs_.count(g)) missing.push_back(g);
     std::vector<GlyphData> made(missing.size());
     std::vector<std::string> errors(missing.size());
+    std::atomic<std::size_t> done{0};
+    if (progress) progress->report("fields and regions", 0);
     parallelFor(missing.size(), [&](std::size_t i) {
+        if (progress && progress->cancelled()) return;
         auto glyph = scene.font->glyph(missing[i]);
         if (!glyph.ok()) errors[i] = glyph.error();
         else if (!glyph.value()->outline.empty()) made[i] = build(glyph.value()->outline);
+        if (progress) progress->report("fields and regions", static_cast<double>(++done) / static_cast<double>(missing.size()));
     });
+    if (progress && progress->cancelled()) return makeError(id() + ": the build was cancelled.");
     for (const auto& e : errors)
         if (!e.empty()) return makeError(e);
-    for (std::size_t i = 0; i < missing.size(); ++i) glyphs_[missing[i]] = std::move(made[i]);
+    std::map<uint32_t, const GlyphData*> data;
+    for (uint32_t g : wanted)
+        if (auto it = glyphs_.find(g); cached && it != glyphs_.end()) data[g] = &it->second;
+    for (std::size_t i = 0; i < missing.size(); ++i) data[missing[i]] = &made[i];
 
     // Slug data only for the glyphs that draw any pixel with Slug.
+    if (progress) progress->report("Slug bands", 0);
     std::vector<uint32_t> slugGlyphs;
     for (uint32_t g : wanted)
-        if (glyphs_[g].anySlug) slugGlyphs.push_back(g);
+        if (data[g]->anySlug) slugGlyphs.push_back(g);
     SlugSettings slug;  // the hybrids' Slug: default bands and precision, hybrid.slug_aa
     slug.aa = settings_.hybrid.slugAa;
     auto built = buildSlugData(*scene.font, slugGlyphs, slugBandOptions(slug));
     if (!built.ok()) return makeError(built.error());
-    slugData_ = std::move(built.value());
-    auto up = slugTextures_.upload(slugData_);
-    if (!up.ok()) return up;
+    out->slug = std::move(built.value());
     std::map<uint32_t, const SlugGlyphInfo*> slugInfo;
-    for (const auto& g : slugData_.glyphs) slugInfo[g.glyph] = &g;
+    for (const auto& g : out->slug.glyphs) slugInfo[g.glyph] = &g;
 
     // The field atlas: R16, RG16 (combined) or RGBA16 (error).
+    if (progress) progress->report("atlas and regions", 0);
     std::vector<uint32_t> order;
     std::vector<AtlasRect> sizes;
     for (uint32_t g : wanted)
-        if (glyphs_[g].field.grid.width > 0) order.push_back(g), sizes.push_back({0, 0, glyphs_[g].field.grid.width, glyphs_[g].field.grid.height});
+        if (data[g]->field.grid.width > 0) order.push_back(g), sizes.push_back({0, 0, data[g]->field.grid.width, data[g]->field.grid.height});
     AtlasPacking pack = packAtlas(sizes);
-    GLint maxTex = 0;
-    glGetIntegerv(GL_MAX_TEXTURE_SIZE, &maxTex);
-    if (pack.width > maxTex || pack.height > maxTex)
-        return makeError(id() + ": the field atlas needs " + std::to_string(pack.width) + "×" + std::to_string(pack.height) +
-                         " texels, past this GPU's limit of " + std::to_string(maxTex) + "; lower hybrid.sdf_res or the text.");
     const int channels = mode_ == HybridMode::Combined ? 2 : mode_ == HybridMode::Error ? 4 : 1;
-    std::vector<uint16_t> pixels(static_cast<std::size_t>(pack.width) * pack.height * channels, 0);
+    out->atlasW = pack.width;
+    out->atlasH = pack.height;
+    out->channels = channels;
+    out->pixels.assign(static_cast<std::size_t>(pack.width) * pack.height * channels, 0);
     std::map<uint32_t, AtlasRect> where;
     for (std::size_t i = 0; i < order.size(); ++i) {
-        const HybridField& f = glyphs_[order[i]].field;
+        const HybridField& f = data[order[i]]->field;
         const AtlasRect& r = pack.rects[i];
         where[order[i]] = r;
         for (int v = 0; v < f.grid.height; ++v)
             for (int u = 0; u < f.grid.width; ++u)
                 for (int c = 0; c < channels; ++c)
-                    pixels[(static_cast<std::size_t>(r.y + v) * pack.width + r.x + u) * channels + c] =
+                    out->pixels[(static_cast<std::size_t>(r.y + v) * pack.width + r.x + u) * channels + c] =
                         f.texels[(static_cast<std::size_t>(v) * f.grid.width + u) * channels + c];
     }
-    atlasW_ = pack.width;
-    atlasH_ = pack.height;
-    const GLenum internal = channels == 1 ? GL_R16 : channels == 2 ? GL_RG16 : GL_RGBA16;
-    const GLenum format = channels == 1 ? GL_RED : channels == 2 ? GL_RG : GL_RGBA;
-    field_ = makeTexture(GL_TEXTURE_2D);
-    glTextureStorage2D(field_.get(), 1, internal, pack.width, pack.height);
-    glPixelStorei(GL_UNPACK_ALIGNMENT, 2);
-    glTextureSubImage2D(field_.get(), 0, 0, 0, pack.width, pack.height, format, GL_UNSIGNED_SHORT, pixels.data());
-    glTextureParameteri(field_.get(), GL_TEXTURE_MIN_FILTER, GL_LINEAR);
-    glTextureParameteri(field_.get(), GL_TEXTURE_MAG_FILTER, GL_LINEAR);
-    glTextureParameteri(field_.get(), GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
-    glTextureParameteri(field_.get(), GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
 
     // Region geometry depends on the intended size (margins, tile cells): once per glyph.
     const double s = scene.sizePx;
     std::map<uint32_t, StencilRegions> stencil;
     std::map<uint32_t, TileRegions> tiles;
     for (uint32_t g : order) {
-        const GlyphData& d = glyphs_[g];
+        const GlyphData& d = *data[g];
         const FieldGrid& fg = d.field.grid;
         if (mode_ == HybridMode::Stencil) stencil[g] = buildStencilRegions(d.corners, settings_.hybrid, kStencilMarginTexels);
         if (mode_ == HybridMode::Tiles)
             tiles[g] = buildTileRegions(fg.originEm, fg.originEm + Vec2(fg.width, fg.height) / fg.res, d.corners,
                                         settings_.hybrid, s);
     }
-    sdfBatch_.clear();
-    slugBatch_.clear();
-    int drawn = 0;
     for (const auto& inst : scene.glyphs) {
         auto it = where.find(inst.glyph);
         if (it == where.end()) continue;
-        const GlyphData& d = glyphs_[inst.glyph];
+        const GlyphData& d = *data[inst.glyph];
         const FieldGrid& fg = d.field.grid;
         HybridPlacement p;
         p.penPx = inst.penPx;
@@ -243,29 +253,68 @@ Result<void> HybridRenderer::setScene(const Scene& scene) {
         p.slug = si == slugInfo.end() ? nullptr : si->second;
         switch (mode_) {
             case HybridMode::Stencil:
-                sdfBatch_.addBox(p, d.emBox.lo, d.emBox.hi, true);
+                out->sdfBatch.addBox(p, d.emBox.lo, d.emBox.hi, true);
                 if (p.slug)
-                    for (const Triangle& t : stencil[inst.glyph].triangles) slugBatch_.addTriangle(p, t[0], t[1], t[2]);
+                    for (const Triangle& t : stencil[inst.glyph].triangles) out->slugBatch.addTriangle(p, t[0], t[1], t[2]);
                 break;
             case HybridMode::Tiles: {
                 const TileRegions& t = tiles[inst.glyph];
-                for (const TileRect& r : t.sdfTiles) sdfBatch_.addBox(p, t.box(r).lo, t.box(r).hi);
+                for (const TileRect& r : t.sdfTiles) out->sdfBatch.addBox(p, t.box(r).lo, t.box(r).hi);
                 if (p.slug)
-                    for (const TileRect& r : t.slugTiles) slugBatch_.addBox(p, t.box(r).lo, t.box(r).hi);
+                    for (const TileRect& r : t.slugTiles) out->slugBatch.addBox(p, t.box(r).lo, t.box(r).hi);
                 break;
             }
             case HybridMode::Combined:
-            case HybridMode::Error: slugBatch_.addBox(p, d.emBox.lo, d.emBox.hi, true); break;
+            case HybridMode::Error: out->slugBatch.addBox(p, d.emBox.lo, d.emBox.hi, true); break;
         }
-        ++drawn;
+        ++out->drawn;
     }
+    for (std::size_t i = 0; i < missing.size(); ++i) out->made.emplace_back(missing[i], std::move(made[i]));
+    out->sizePx = s;
+    out->cpuMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+    return std::shared_ptr<PreparedScene>(std::move(out));
+}
+
+Result<void> HybridRenderer::upload(const Scene& scene, std::shared_ptr<PreparedScene> prepared) {
+    if (!prepared) return setScene(scene);
+    auto start = std::chrono::steady_clock::now();
+    auto* p = dynamic_cast<Prepared*>(prepared.get());
+    if (!p) return makeError(id() + ": upload() was given another renderer's prepared scene.");
+    if (scene.font != glyphsFont_) glyphs_.clear();
+    glyphsFont_ = scene.font;
+    for (auto& [g, d] : p->made) glyphs_[g] = std::move(d);
+    p->made.clear();
+    slugData_ = std::move(p->slug);
+    auto up = slugTextures_.upload(slugData_);
+    if (!up.ok()) return up;
+    GLint maxTex = 0;
+    glGetIntegerv(GL_MAX_TEXTURE_SIZE, &maxTex);
+    if (p->atlasW > maxTex || p->atlasH > maxTex)
+        return makeError(id() + ": the field atlas needs " + std::to_string(p->atlasW) + "×" + std::to_string(p->atlasH) +
+                         " texels, past this GPU's limit of " + std::to_string(maxTex) + "; lower hybrid.sdf_res or the text.");
+    atlasW_ = p->atlasW;
+    atlasH_ = p->atlasH;
+    const int channels = p->channels;
+    const GLenum internal = channels == 1 ? GL_R16 : channels == 2 ? GL_RG16 : GL_RGBA16;
+    const GLenum format = channels == 1 ? GL_RED : channels == 2 ? GL_RG : GL_RGBA;
+    field_ = makeTexture(GL_TEXTURE_2D);
+    glTextureStorage2D(field_.get(), 1, internal, atlasW_, atlasH_);
+    glPixelStorei(GL_UNPACK_ALIGNMENT, 2);
+    glTextureSubImage2D(field_.get(), 0, 0, 0, atlasW_, atlasH_, format, GL_UNSIGNED_SHORT, p->pixels.data());
+    glTextureParameteri(field_.get(), GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+    glTextureParameteri(field_.get(), GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+    glTextureParameteri(field_.get(), GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+    glTextureParameteri(field_.get(), GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+    sdfBatch_.takeVertices(p->sdfBatch);
+    slugBatch_.takeVertices(p->slugBatch);
     sdfBatch_.upload();
     slugBatch_.upload();
-    sizePx_ = static_cast<float>(s);
-    stats_.glyphCount = drawn;
+    sizePx_ = static_cast<float>(p->sizePx);
+    stats_.glyphCount = p->drawn;
     stats_.drawCalls = mode_ == HybridMode::Stencil || mode_ == HybridMode::Tiles ? 2 : 1;
-    stats_.gpuBytes = pixels.size() * sizeof(uint16_t) + slugTextures_.gpuBytes() + sdfBatch_.gpuBytes() + slugBatch_.gpuBytes();
-    stats_.buildMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+    stats_.gpuBytes = p->pixels.size() * sizeof(uint16_t) + slugTextures_.gpuBytes() + sdfBatch_.gpuBytes() + slugBatch_.gpuBytes();
+    // The build's CPU and GL stages, not the time the result waited between them.
+    stats_.buildMs = p->cpuMs + std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
     return {};
 }
 

@@ -43,6 +43,10 @@ public:
     static Result<std::unique_ptr<MethodRenderer>> create(HybridMode mode, const Settings& settings);
     std::string id() const override;
     Result<void> setScene(const Scene& scene) override;
+    /// The per-glyph fields, selectors and regions, Slug bands, the packed atlas and the
+    /// vertices (no GL); upload() makes the textures and buffers from them.
+    Result<std::shared_ptr<PreparedScene>> prepare(const Scene& scene, BuildProgress* progress) const override;
+    Result<void> upload(const Scene& scene, std::shared_ptr<PreparedScene> prepared) override;
     void draw(const DrawParams& params) override;
     MethodStats stats() const override { return stats_; }
     bool supports(DebugView view) const override { return view == DebugView::None || view == DebugView::Regions; }
@@ -71,6 +75,7 @@ private:
     float sizePx_ = 1;
     MethodStats stats_;
 
+    struct Prepared;
     GlyphData build(const Outline& outline) const;
     void useProgram(GLuint program, const DrawParams& p, bool slug) const;
 };

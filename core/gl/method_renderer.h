@@ -45,12 +45,36 @@ struct MethodStats {
     int drawCalls = 1;
 };
 
+/// What a renderer's CPU stage made for one scene (fields, bands, regions, vertices); opaque.
+struct PreparedScene {
+    virtual ~PreparedScene() = default;
+};
+
+/// Where a CPU stage is, for a progress indicator; it may also ask the stage to stop.
+class BuildProgress {
+public:
+    virtual ~BuildProgress() = default;
+    /// `stage`: a short name ("fields", "Slug bands"); `fraction` 0–1. Called from several threads at once.
+    virtual void report(const char* stage, double fraction) = 0;
+    /// True once the result is no longer wanted: the stage may stop early with an error.
+    virtual bool cancelled() const { return false; }
+};
+
 class MethodRenderer {
 public:
     virtual ~MethodRenderer() = default;
     virtual std::string id() const = 0;
     /// Builds or reuses the data for the scene; an error leaves the renderer unable to draw.
     virtual Result<void> setScene(const Scene& scene) = 0;
+    /// setScene in two stages, so a window can build off its GL thread: prepare() makes no GL
+    /// call and changes nothing draw() reads, so it may run on a worker while this renderer
+    /// draws its last scene; upload() then runs on the GL thread with its result. Between the
+    /// two the caller calls neither setScene() nor upload(). Null (the default) means the
+    /// renderer has no separate CPU stage, and upload() does all of setScene().
+    virtual Result<std::shared_ptr<PreparedScene>> prepare(const Scene&, BuildProgress*) const {
+        return std::shared_ptr<PreparedScene>();
+    }
+    virtual Result<void> upload(const Scene& scene, std::shared_ptr<PreparedScene>) { return setScene(scene); }
     /// Binds its state and issues its draw calls into the bound framebuffer.
     virtual void draw(const DrawParams& params) = 0;
     virtual MethodStats stats() const = 0;
