@@ -13,6 +13,7 @@
 #include "image_io.h"
 #include "inspector_command.h"
 #include "inspector_persist.h"
+#include "panel_chart.h"
 #include "panel_compare.h"
 #include "panel_loupe.h"
 #include "panel_method.h"
@@ -26,10 +27,6 @@
 namespace gs::inspector {
 
 namespace {
-
-// A build this fast runs in the frame that asked for it; a slower one first shows its
-// progress indicator for a frame (the renderers build and upload in one call on this thread).
-constexpr double kImmediateBuildMs = 40;
 
 std::string defaultFontPath() { return std::string(GS_SOURCE_DIR) + "/fonts/OpenSans-Regular.ttf"; }
 
@@ -112,11 +109,13 @@ void InspectorApp::openFont(const std::string& path) {
     state_.doc.face = 0;
 }
 
-bool InspectorApp::busy() const {
+bool InspectorApp::building() const {
     for (int i = 0; i < state_.paneCount; ++i)
         if (panes_[i].status.building) return true;
-    return !pendingFont_.empty() || fitPending_;
+    return chartRun_ != nullptr;
 }
+
+bool InspectorApp::busy() const { return building() || !pendingFont_.empty() || fitPending_; }
 
 PaneFrame InspectorApp::paneFrame(int i, const std::shared_ptr<const Font>& font) const {
     PaneFrame f;
@@ -148,6 +147,9 @@ void InspectorApp::drawSidePanel(ui::UiRequests& req) {
     if (ImGui::CollapsingHeader("Loupe", ImGuiTreeNodeFlags_DefaultOpen)) ui::drawLoupePanel(state_, ui_);
     if (ImGui::CollapsingHeader("Stats", ImGuiTreeNodeFlags_DefaultOpen)) ui::drawStatsPanel(state_, status_);
     if (ImGui::CollapsingHeader("Screenshot", ImGuiTreeNodeFlags_DefaultOpen)) ui::drawScreenshotPanel(status_, req, ui_);
+    bool charts = ImGui::CollapsingHeader("Charts (quality and speed)");
+    ui_.mark("chart.header");
+    if (charts) ui::drawChartPanel(state_, status_, req, ui_);
     if (!status_.message.empty()) ImGui::TextWrapped("%s", status_.message.c_str());
     ImGui::End();
 }
@@ -169,6 +171,13 @@ void InspectorApp::handleRequests(const ui::UiRequests& req) {
         glfwSetClipboardString(window_, status_.command.c_str());
         note("copied: " + status_.command);
     }
+    if (req.startChart) startChart();
+    if (req.cancelChart && chartRun_) {
+        chartRun_.reset();
+        status_.chart.running = false;
+        status_.chart.error = "cancelled";
+    }
+    if (req.saveChart) saveChart();
     if (req.screenshot) {
         auto r = saveViewScreenshot(shotsDir_);
         if (r.ok()) {
@@ -186,16 +195,10 @@ void InspectorApp::updatePanes() {
         const ui::PaneState& want = state_.panes[i];
         std::shared_ptr<const Font> font = paneFont(i);
         if (!font) continue;
-        if (pv.needsBuild(want, font.get())) {
-            bool fast = pv.renderer() && pv.status.rebuildMs < kImmediateBuildMs;
-            if (pv.status.building || fast) pv.build(want, font, state_.doc.text, state_.doc.sizePx);
-            else pv.status.building = true;  // shown this frame, built the next
-            pv.status.label = methodLabel(want.method, want.settings);
-        } else {
-            pv.status.building = false;
-        }
+        pv.update(want, font, state_.doc.text, state_.doc.sizePx);
         pv.render(paneFrame(i, font));
     }
+    for (int i = state_.paneCount; i < ui::kMaxPanes; ++i) panes_[i].cancelBuild();
     // The loupe: the pinned pixel, or the one under the cursor.
     status_.loupe = ui::LoupeData{};
 }
@@ -236,6 +239,7 @@ void InspectorApp::refreshStatus() {
 }
 
 void InspectorApp::frame() {
+    ++frames_;
     ImGuiIO& io = ImGui::GetIO();
     fbScale_ = io.DisplayFramebufferScale.x > 0 ? io.DisplayFramebufferScale.x : 1.0f;
     rects_ = ui::paneRects(state_, io.DisplaySize.x, io.DisplaySize.y);
@@ -248,8 +252,10 @@ void InspectorApp::frame() {
         if (ImGui::IsKeyPressed(GLFW_KEY_R, false)) req.resetView = true;
         if (ImGui::IsKeyPressed(GLFW_KEY_F, false)) req.fitView = true;
     }
+    ui::drawChartWindow(state_, status_, req, ui_);
     handleRequests(req);
     updatePanes();
+    stepChart();
     if (fitPending_) fitView();
     // The loupe samples after the panes drew this frame.
     if (state_.loupe.enabled) {
@@ -265,6 +271,7 @@ void InspectorApp::frame() {
         }
     }
     refreshStatus();
+    ui_.building = building();
     ui::drawLoupeWindow(state_, status_, ui_);
     int w = 0, h = 0;
     glfwGetWindowSize(window_, &w, &h);
@@ -306,6 +313,9 @@ nlohmann::json InspectorApp::screenshotJson(const std::string& image) const {
              {"built_method", p.builtMethod},
              {"label", p.label},
              {"builds", p.builds},
+             {"building", p.building},
+             {"build_stage", p.buildStage},
+             {"build_frames", p.buildFrames},
              {"error", p.error},
              {"rect", {{"x", std::lround(rects_[i].x0 * fbScale_)}, {"y", std::lround(rects_[i].y0 * fbScale_)},
                        {"width", p.width}, {"height", p.height}}},
@@ -331,6 +341,17 @@ nlohmann::json InspectorApp::screenshotJson(const std::string& image) const {
                              {"rendered", c.rendered},   {"reference", c.reference}, {"method_value", l.methodValue}};
     }
     j["panel"] = {{"width", std::lround(state_.panelWidth * fbScale_)}};
+    const ui::ChartStatus& c = status_.chart;
+    j["chart"] = {{"running", c.running}, {"steps_done", c.stepsDone}, {"step_count", c.stepCount},
+                  {"error", c.error},     {"width", c.width},          {"height", c.height},
+                  {"quality_results", chartQuality_.is_object() ? chartQuality_["results"].size() : 0},
+                  {"bench_results", chartBench_.is_object() ? chartBench_["results"].size() : 0},
+                  {"saved", c.savedTo}};
+    if (auto it = ui_.items.find("chart.image"); it != ui_.items.end() && state_.chart.open && c.textureId)
+        j["chart"]["rect"] = {{"x", std::lround(it->second[0] * fbScale_)}, {"y", std::lround(it->second[1] * fbScale_)},
+                              {"width", std::lround((it->second[2] - it->second[0]) * fbScale_)},
+                              {"height", std::lround((it->second[3] - it->second[1]) * fbScale_)}};
+    j["frame"] = frames_;
     return j;
 }
 

@@ -10,6 +10,7 @@
 #include <string>
 
 #include "gl_context.h"
+#include "inspector_chart.h"
 #include "inspector_pane.h"
 #include "inspector_state.h"
 #include "ui_context.h"
@@ -27,6 +28,8 @@ public:
     void present(int fbWidth, int fbHeight);
     /// True while a pane still waits for a build.
     bool busy() const;
+    /// True while a pane's build runs (busy() without the pending font and fit).
+    bool building() const;
 
     /// The panes as one image (the view, gaps included) in `dir`, with a JSON beside it; the PNG path.
     Result<std::string> saveViewScreenshot(const std::string& dir);
@@ -57,6 +60,9 @@ private:
     void refreshStatus();
     void fitView();
     nlohmann::json screenshotJson(const std::string& image) const;
+    void startChart();
+    void stepChart();
+    void saveChart();
     PaneFrame paneFrame(int pane, const std::shared_ptr<const Font>& font) const;
 
     GLFWwindow* window_;
@@ -71,6 +77,12 @@ private:
     bool fitPending_ = false;
     std::string shotsDir_ = std::string(GS_SOURCE_DIR) + "/screenshots";
     float fbScale_ = 1;
+    long frames_ = 0;  // frames run so far (screenshots record it)
+    std::unique_ptr<ChartRun> chartRun_;       // the chart panel's run, one configuration a frame
+    nlohmann::json chartQuality_, chartBench_;  // the last finished run's reports
+    RgbImage chartImage_;
+    Texture chartTexture_;
+    std::shared_ptr<const Font> labelFont_;   // the chart's labels (Open Sans)
     DeviceInfo device_;
 };
 

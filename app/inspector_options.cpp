@@ -21,7 +21,7 @@ const char* inspectorHelp() {
   --method M | --compare M1,M2[,M3,M4]       one pane, or 2 or 4 panes with a locked camera
   --set [PANE:]key=value ...                 a parameter (every pane, or pane 1-4)
   --zoom Z --pan X,Y | --fit --rotate DEG | --camera YAW,PITCH,DIST
-  --overlay error,points,corners,wireframe,field,regions,cost,bands
+  --overlay error,points,corners,wireframe,field,selector,regions,cost,bands
   --loupe X,Y                                show the loupe pinned at pane-1 pixel X,Y
   --window WxH --panel-width PX
   --screenshot FILE [--frames N]             save the window as PNG (+ FILE.json) and exit
@@ -140,10 +140,11 @@ Result<void> applyInspectorArgs(const cli::Args& a, ui::InspectorState& s, RunOp
             else if (name == "wireframe") s.overlays.wireframe = true;
             else if (name == "corners") s.overlays.corners = true;
             else if (name == "field") s.overlays.field = true;
+            else if (name == "selector") s.overlays.field = true, s.overlays.fieldChannel = 1;
             else if (name == "regions") s.overlays.debug = DebugView::Regions;
             else if (name == "cost") s.overlays.debug = DebugView::Cost;
             else if (name == "bands") s.overlays.debug = DebugView::Bands;
-            else return makeError("--overlay: unknown overlay '" + name + "' (error, points, corners, wireframe, field, regions, cost, bands).");
+            else return makeError("--overlay: unknown overlay '" + name + "' (error, points, corners, wireframe, field, selector, regions, cost, bands).");
         }
     }
     if (a.has("--loupe")) {

@@ -6,6 +6,7 @@
 
 #include "corner_detection.h"
 #include "field_renderer.h"
+#include "hybrid_renderer.h"
 
 namespace gs::inspector {
 
@@ -153,18 +154,73 @@ void drawCorners(std::vector<uint8_t>& rgb, int W, int H, const Scene& scene, do
 
 // [SECTION] Distance-field texels
 
+namespace {
+
+// One glyph's field as the overlay shows it: its grid and the colour of texel (u, v).
+struct FieldView {
+    const FieldGrid* grid = nullptr;
+    std::function<void(int u, int v, uint8_t* rgb)> colour;
+};
+
+uint8_t unorm8(double x) { return static_cast<uint8_t>(std::lround(std::clamp(x, 0.0, 1.0) * 255.0)); }
+
+// The fields of a renderer, null for one without: SDF/MSDF texels as stored (8 bits), the
+// hybrids' 16-bit SDF as grey, or (channel 1) their selector: combined shading's corner
+// selector as grey, the error hybrid's three (scales 1, 2, 4) as red, green and blue.
+std::function<FieldView(uint32_t)> fieldViews(const MethodRenderer& renderer, int channel) {
+    if (const auto* fr = dynamic_cast<const FieldRenderer*>(&renderer))
+        return [fr](uint32_t glyph) {
+            FieldView fv;
+            const DistanceField* f = fr->field(glyph);
+            if (!f || f->grid.width == 0) return fv;
+            fv.grid = &f->grid;
+            fv.colour = [f](int u, int v, uint8_t* d) {
+                for (int k = 0; k < 3; ++k) d[k] = f->at(u, v, f->grid.channels == 1 ? 0 : k);
+            };
+            return fv;
+        };
+    if (const auto* hr = dynamic_cast<const HybridRenderer*>(&renderer))
+        return [hr, channel](uint32_t glyph) {
+            FieldView fv;
+            const HybridRenderer::GlyphData* g = hr->glyph(glyph);
+            if (!g || g->field.grid.width == 0) return fv;
+            const HybridField* f = &g->field;
+            fv.grid = &f->grid;
+            int channels = f->grid.channels;
+            if (channel == 0 || channels < 2)
+                fv.colour = [f](int u, int v, uint8_t* d) { d[0] = d[1] = d[2] = unorm8(f->value(u, v, 0)); };
+            else if (channels == 2)
+                fv.colour = [f](int u, int v, uint8_t* d) { d[0] = d[1] = d[2] = unorm8(f->value(u, v, 1)); };
+            else
+                fv.colour = [f](int u, int v, uint8_t* d) {
+                    for (int k = 0; k < 3; ++k) d[k] = unorm8(f->value(u, v, 1 + k));
+                };
+            return fv;
+        };
+    return nullptr;
+}
+
+}  // namespace
+
+bool hasFieldView(const MethodRenderer& renderer) { return fieldViews(renderer, 0) != nullptr; }
+
+bool hasSelectorView(const MethodRenderer& renderer) {
+    const auto* hr = dynamic_cast<const HybridRenderer*>(&renderer);
+    return hr && (hr->id() == "hybrid-combined" || hr->id() == "hybrid-error");
+}
+
 bool drawFieldTexels(std::vector<uint8_t>& rgb, int W, int H, const MethodRenderer& renderer, const Scene& scene,
-                     const glm::mat4& transform) {
-    const auto* fr = dynamic_cast<const FieldRenderer*>(&renderer);
-    if (!fr) return false;
+                     const glm::mat4& transform, int channel) {
+    auto views = fieldViews(renderer, channel);
+    if (!views) return false;
     PlaneInverse inv = invertToLayout(transform, W, H);
     if (!inv.ok) return true;
     auto toImage = layoutToImage(transform, W, H);
     double s = scene.sizePx;
     for (const auto& g : scene.glyphs) {
-        const DistanceField* f = fr->field(g.glyph);
-        if (!f || f->grid.width == 0) continue;
-        const FieldGrid& grid = f->grid;
+        FieldView fv = views(g.glyph);
+        if (!fv.grid) continue;
+        const FieldGrid& grid = *fv.grid;
         Vec2 lo = grid.originEm, hi = grid.originEm + Vec2(grid.width, grid.height) / grid.res;
         // The field's box in image px bounds the pixels to visit.
         double x0 = 1e300, y0 = 1e300, x1 = -1e300, y1 = -1e300;
@@ -181,8 +237,7 @@ bool drawFieldTexels(std::vector<uint8_t>& rgb, int W, int H, const MethodRender
                 int u = static_cast<int>(std::floor((em.x - grid.originEm.x) * grid.res));
                 int v = static_cast<int>(std::floor((em.y - grid.originEm.y) * grid.res));
                 if (u < 0 || v < 0 || u >= grid.width || v >= grid.height) continue;
-                uint8_t* d = &rgb[(static_cast<std::size_t>(y) * W + x) * 3];
-                for (int k = 0; k < 3; ++k) d[k] = f->at(u, v, grid.channels == 1 ? 0 : k);
+                fv.colour(u, v, &rgb[(static_cast<std::size_t>(y) * W + x) * 3]);
             }
     }
     return true;

@@ -29,10 +29,14 @@ void drawWireframe(std::vector<uint8_t>& rgb, int width, int height, const std::
 void drawCorners(std::vector<uint8_t>& rgb, int width, int height, const Scene& scene, double thetaMaxDeg,
                  const std::function<Vec2(Vec2)>& toImage);
 
-/// Replaces pixels over each glyph's distance field by its nearest texel (grey for SDF,
-/// RGB for MSDF); false when the renderer has no fields.
+/// Replaces pixels over each glyph's distance field by its nearest texel (grey for SDF and
+/// the hybrids' SDF, RGB for MSDF); `channel` 1 shows the hybrids' selector instead (combined:
+/// grey, error: its three scales as RGB). False when the renderer has no fields.
 bool drawFieldTexels(std::vector<uint8_t>& rgb, int width, int height, const MethodRenderer& renderer,
-                     const Scene& scene, const glm::mat4& transform);
+                     const Scene& scene, const glm::mat4& transform, int channel = 0);
+/// Whether drawFieldTexels has something to show for this renderer, and a selector channel.
+bool hasFieldView(const MethodRenderer& renderer);
+bool hasSelectorView(const MethodRenderer& renderer);
 
 /// The method's own value at image px `p`: signed distance for a distance field, and the
 /// outline's exact winding number there. Empty when nothing is under p.

@@ -59,6 +59,7 @@ glm::mat4 paneTransform(const ui::InspectorState& s, int width, int height) {
 }
 
 PaneView::~PaneView() {
+    job_.reset();  // cancels and joins the worker before the renderer it reads goes
     if (timerQuery_) glDeleteQueries(1, &timerQuery_);
 }
 
@@ -70,73 +71,126 @@ std::string PaneView::buildKey(const ui::PaneState& want, const Font* font) cons
     return k;
 }
 
-bool PaneView::needsBuild(const ui::PaneState& want, const Font* font) const {
-    std::string k = buildKey(want, font);
-    return k != builtKey_ && k != failedKey_;
+namespace {
+
+std::string sceneKeyOf(const Font* font, double sizePx, const std::string& text) {
+    char ptr[32];
+    std::snprintf(ptr, sizeof ptr, "%p", static_cast<const void*>(font));
+    return std::string(ptr) + "|" + std::to_string(sizePx) + "|" + text;
 }
 
-void PaneView::build(const ui::PaneState& want, const std::shared_ptr<const Font>& font, const std::string& text,
-                     double sizePx) {
-    auto start = Clock::now();
-    std::string key = buildKey(want, font.get());
-    status.building = false;
-    auto fail = [&](const std::string& why) {
-        status.error = want.method + ": " + why;
-        failedKey_ = key;
-    };
-    auto made = createRenderer(want.method, want.settings);
-    if (!made.ok()) return fail(made.error());
-    auto ts = layout(font, text, sizePx);
-    if (!ts.ok()) return fail(ts.error());
-    auto set = made.value()->setScene(ts.value().scene);
-    if (!set.ok()) return fail(set.error());
-    std::string err = glErrorText();
-    if (!err.empty()) return fail(err + " while building.");
-    renderer_ = std::move(made.value());
-    builtFont_ = font;
-    builtKey_ = key;
-    failedKey_.clear();
-    scene_ = std::move(ts.value());
-    char ptr[32];
-    std::snprintf(ptr, sizeof ptr, "%p", static_cast<const void*>(font.get()));
-    sceneKey_ = std::string(ptr) + "|" + std::to_string(sizePx) + "|" + text;
-    ++generation_;
-    ++status.builds;
-    status.error.clear();
-    status.builtMethod = want.method;
+}  // namespace
+
+void PaneView::failBuild(const std::string& key, const std::string& why) {
+    status.error = jobWant_.method + ": " + why;
+    failedKey_ = key;
+}
+
+void PaneView::startRendererJob(const ui::PaneState& want, const std::shared_ptr<const Font>& font,
+                                const std::string& text, double sizePx, const std::string& key) {
+    jobWant_ = want;
+    jobFont_ = font;
+    jobSceneKey_ = sceneKeyOf(font.get(), sizePx, text);
     status.label = methodLabel(want.method, want.settings);
-    status.rebuildMs = msSince(start);
-    status.stats = renderer_->stats();
-    for (int i = 0; i < 4; ++i) status.supports[i] = renderer_->supports(static_cast<DebugView>(i));
-    status.hasField = dynamic_cast<const FieldRenderer*>(renderer_.get()) != nullptr;
-    status.drawMs = 0;
+    // Shaders compile here, on the GL thread; the CPU stage goes to the worker.
+    auto made = createRenderer(want.method, want.settings);
+    if (!made.ok()) return failBuild(key, made.error());
+    auto ts = layout(font, text, sizePx);
+    if (!ts.ok()) return failBuild(key, ts.error());
+    MethodRenderer* r = made.value().get();
+    job_ = std::make_unique<BuildJob>(BuildJob::Kind::Renderer, key, std::move(made.value()), r, std::move(ts.value()));
 }
 
-bool PaneView::ensureScene(const std::shared_ptr<const Font>& font, const std::string& text, double sizePx, int, int) {
-    char ptr[32];
-    std::snprintf(ptr, sizeof ptr, "%p", static_cast<const void*>(font.get()));
-    std::string key = std::string(ptr) + "|" + std::to_string(sizePx) + "|" + text;
-    if (key == sceneKey_) return true;
-    sceneKey_ = key;
-    auto ts = layout(font, text, sizePx);
+void PaneView::startSceneJob(const std::string& text, double sizePx, const std::string& key) {
+    auto ts = layout(builtFont_, text, sizePx);
     if (!ts.ok()) {
         status.error = ts.error();
-        return false;
+        failedSceneKey_ = key;
+        return;
     }
-    auto start = Clock::now();
-    auto set = renderer_->setScene(ts.value().scene);
+    job_ = std::make_unique<BuildJob>(BuildJob::Kind::Scene, key, nullptr, renderer_.get(), std::move(ts.value()));
+}
+
+void PaneView::finishJob(bool wanted) {
+    std::unique_ptr<BuildJob> job = std::move(job_);
+    auto prepared = job->take();
+    status.buildFrames = job->frames;
+    // A superseded build is dropped (its renderer is destroyed here, on the GL thread).
+    if (!wanted || job->cancelled()) return;
+    if (job->kind() == BuildJob::Kind::Renderer) {
+        const std::string& key = job->key();
+        if (!prepared.ok()) return failBuild(key, prepared.error());
+        std::unique_ptr<MethodRenderer> fresh = job->releaseFresh();
+        auto set = fresh->upload(job->scene().scene, std::move(prepared.value()));
+        if (!set.ok()) return failBuild(key, set.error());
+        std::string err = glErrorText();
+        if (!err.empty()) return failBuild(key, err + " while building.");
+        renderer_ = std::move(fresh);
+        builtFont_ = jobFont_;
+        builtKey_ = key;
+        failedKey_.clear();
+        scene_ = std::move(job->scene());
+        sceneKey_ = jobSceneKey_;
+        failedSceneKey_.clear();
+        ++generation_;
+        ++status.builds;
+        status.error.clear();
+        status.builtMethod = jobWant_.method;
+        status.label = methodLabel(jobWant_.method, jobWant_.settings);
+        status.rebuildMs = 1000 * job->seconds();
+        status.stats = renderer_->stats();
+        for (int i = 0; i < 4; ++i) status.supports[i] = renderer_->supports(static_cast<DebugView>(i));
+        status.hasField = hasFieldView(*renderer_);
+        status.hasSelector = hasSelectorView(*renderer_);
+        status.drawMs = 0;
+        return;
+    }
+    if (!prepared.ok()) {
+        status.error = status.builtMethod + ": " + prepared.error();
+        failedSceneKey_ = job->key();
+        return;
+    }
+    auto set = renderer_->upload(job->scene().scene, std::move(prepared.value()));
     if (!set.ok()) {
         status.error = status.builtMethod + ": " + set.error();
+        failedSceneKey_ = job->key();
         // Put the last good scene back, so the renderer can still draw.
         if (scene_) (void)renderer_->setScene(scene_->scene);
-        return false;
+        return;
     }
     status.error.clear();
-    scene_ = std::move(ts.value());
+    scene_ = std::move(job->scene());
+    sceneKey_ = job->key();
+    failedSceneKey_.clear();
     ++generation_;
     status.stats = renderer_->stats();
-    status.rebuildMs = msSince(start);
-    return true;
+    status.rebuildMs = 1000 * job->seconds();
+}
+
+void PaneView::update(const ui::PaneState& want, const std::shared_ptr<const Font>& font, const std::string& text,
+                      double sizePx) {
+    const std::string key = buildKey(want, font.get());
+    const bool rebuild = key != builtKey_ && key != failedKey_;
+    auto wantedScene = [&] { return sceneKeyOf(builtFont_.get(), sizePx, text); };
+    if (job_) {
+        ++job_->frames;
+        bool wanted = job_->kind() == BuildJob::Kind::Renderer ? job_->key() == key
+                                                               : !rebuild && job_->key() == wantedScene();
+        if (!wanted) job_->cancel();
+        if (job_->finished()) finishJob(wanted);
+    }
+    if (!job_) {
+        if (key != builtKey_ && key != failedKey_) {
+            startRendererJob(want, font, text, sizePx, key);
+        } else if (renderer_) {
+            std::string sk = wantedScene();
+            if (sk != sceneKey_ && sk != failedSceneKey_) startSceneJob(text, sizePx, sk);
+        }
+    }
+    status.building = job_ != nullptr;
+    status.buildStage = job_ ? job_->stage() : "";
+    status.buildFraction = job_ ? job_->fraction() : 0;
+    status.buildSeconds = job_ ? job_->seconds() : 0;
 }
 
 void PaneView::readTimer() {
@@ -195,14 +249,13 @@ void PaneView::render(const PaneFrame& f) {
     status.width = f.width;
     status.height = f.height;
     target.resize(f.width, f.height);
-    if (renderer_) ensureScene(builtFont_, s.doc.text, s.doc.sizePx, f.width, f.height);
     const ui::OverlayState& o = s.overlays;
     bool cpu = o.error || o.points || o.corners || o.wireframe || (o.field && status.hasField);
     status.errorRmse = -1;
     char head[160];
-    std::snprintf(head, sizeof head, "%d|%dx%d|%d%d%d%d%d%d|%.4f,%.4f,%.4f|%.4f,%.4f,%.4f", generation_, f.width,
-                  f.height, o.error, o.points, o.corners, o.wireframe, o.field, static_cast<int>(o.debug), s.doc.fg[0], s.doc.fg[1],
-                  s.doc.fg[2], s.doc.bg[0], s.doc.bg[1], s.doc.bg[2]);
+    std::snprintf(head, sizeof head, "%d|%dx%d|%d%d%d%d%d%d%d|%.4f,%.4f,%.4f|%.4f,%.4f,%.4f", generation_, f.width,
+                  f.height, o.error, o.points, o.corners, o.wireframe, o.field, o.fieldChannel, static_cast<int>(o.debug),
+                  s.doc.fg[0], s.doc.fg[1], s.doc.fg[2], s.doc.bg[0], s.doc.bg[1], s.doc.bg[2]);
     std::string key = head + matrixKey(f.transform) + (renderer_ ? "" : "none");
     if (!cpu || !renderer_ || !scene_) {
         compositeKey_.clear();
@@ -245,7 +298,7 @@ void PaneView::render(const PaneFrame& f) {
     lastRmse_ = -1;
     for (const auto& note : image.value().notes) std::sscanf(note.c_str(), "error overlay: RMSE %lf", &lastRmse_);
     status.errorRmse = lastRmse_;
-    if (o.field) drawFieldTexels(rgb, f.width, f.height, *renderer_, scene_->scene, f.transform);
+    if (o.field) drawFieldTexels(rgb, f.width, f.height, *renderer_, scene_->scene, f.transform, o.fieldChannel);
     if (o.corners) {
         const ui::PaneState& pane = s.panes[paneIndex_];
         double theta = pane.method == "msdf" ? pane.settings.msdf.angleDeg : pane.settings.hybrid.thetaMaxDeg;

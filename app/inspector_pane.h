@@ -8,6 +8,7 @@
 #include <optional>
 #include <string>
 
+#include "inspector_build.h"
 #include "inspector_state.h"
 #include "inspector_target.h"
 #include "offscreen_render.h"
@@ -29,12 +30,17 @@ struct PaneFrame {
 class PaneView {
 public:
     ~PaneView();
-    /// Whether the renderer must be (re)built for this pane state and font.
-    bool needsBuild(const ui::PaneState& want, const Font* font) const;
-    /// Builds now (blocking) and sets the scene; on failure keeps the previous renderer.
-    void build(const ui::PaneState& want, const std::shared_ptr<const Font>& font, const std::string& text,
-               double sizePx);
-    /// Draws this frame's image (re-sets the scene when the text or size changed).
+    /// Once a frame: starts, follows and finishes this pane's builds — a new renderer when the
+    /// method, a parameter or the font changed, a new scene when only the text or size did.
+    /// The CPU stage runs on a worker (BuildJob) while the last good state stays drawn; one
+    /// build at a time, a superseded one is cancelled. A failure keeps the last good state.
+    void update(const ui::PaneState& want, const std::shared_ptr<const Font>& font, const std::string& text,
+                double sizePx);
+    /// Asks a running build to stop (the pane is hidden); update() drops it when it has.
+    void cancelBuild() {
+        if (job_) job_->cancel();
+    }
+    /// Draws this frame's image of the state built so far.
     void render(const PaneFrame& f);
     /// The loupe: (2r + 1)² pixels around (cx, cy) of this pane.
     ui::LoupeData sampleLoupe(const PaneFrame& f, int cx, int cy, int radius);
@@ -46,7 +52,11 @@ public:
 
 private:
     std::string buildKey(const ui::PaneState& want, const Font* font) const;
-    bool ensureScene(const std::shared_ptr<const Font>& font, const std::string& text, double sizePx, int w, int h);
+    void startRendererJob(const ui::PaneState& want, const std::shared_ptr<const Font>& font, const std::string& text,
+                          double sizePx, const std::string& key);
+    void startSceneJob(const std::string& text, double sizePx, const std::string& key);
+    void finishJob(bool wanted);
+    void failBuild(const std::string& key, const std::string& why);
     void drawDirect(const PaneFrame& f);
     void readTimer();
 
@@ -54,7 +64,10 @@ private:
     std::shared_ptr<const Font> builtFont_;
     std::string builtKey_, failedKey_;
     std::optional<cli::TextScene> scene_;
-    std::string sceneKey_;
+    std::string sceneKey_, failedSceneKey_;
+    ui::PaneState jobWant_;                    // what a Renderer job builds
+    std::shared_ptr<const Font> jobFont_;
+    std::string jobSceneKey_;
     int generation_ = 0;          // bumps when the renderer or its scene changes
     std::string compositeKey_;    // what the uploaded overlay image shows
     std::string directKey_;       // what the last direct draw showed
@@ -68,6 +81,7 @@ private:
     int paneIndex_ = 0;
     GLuint timerQuery_ = 0;
     bool timerPending_ = false;
+    std::unique_ptr<BuildJob> job_;  // last: destroyed (cancelled, joined) before the renderer it uses
 };
 
 /// The pane's transform: view px = layout px · zoom + pan, then the 2D image transform or the camera.

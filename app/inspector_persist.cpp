@@ -1,5 +1,6 @@
 #include "inspector_persist.h"
 
+#include <algorithm>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -38,7 +39,7 @@ json stateToJson(const ui::InspectorState& s) {
                  {"yaw_deg", v.yawDeg},    {"pitch_deg", v.pitchDeg}, {"distance", v.distance}};
     const ui::OverlayState& o = s.overlays;
     j["overlays"] = {{"error", o.error},         {"points", o.points}, {"corners", o.corners}, {"wireframe", o.wireframe},
-                     {"field", o.field},         {"debug", debugViewName(o.debug)}};
+                     {"field", o.field},         {"field_channel", o.fieldChannel}, {"debug", debugViewName(o.debug)}};
     j["loupe"] = {{"enabled", s.loupe.enabled}, {"radius", s.loupe.radius}, {"pinned", s.loupe.pinned},
                   {"pin", {s.loupe.pinX, s.loupe.pinY}}};
     j["pane_count"] = s.paneCount;
@@ -94,6 +95,8 @@ void stateFromJson(const json& j, ui::InspectorState& s, std::vector<std::string
         get(o, "corners", s.overlays.corners);
         get(o, "wireframe", s.overlays.wireframe);
         get(o, "field", s.overlays.field);
+        get(o, "field_channel", s.overlays.fieldChannel);
+        s.overlays.fieldChannel = s.overlays.fieldChannel == 1 ? 1 : 0;
         std::string d = "none";
         get(o, "debug", d);
         for (DebugView v : {DebugView::None, DebugView::Regions, DebugView::Cost, DebugView::Bands})
@@ -107,6 +110,7 @@ void stateFromJson(const json& j, ui::InspectorState& s, std::vector<std::string
         std::array<int, 2> pin{s.loupe.pinX, s.loupe.pinY};
         get(l, "pin", pin);
         s.loupe.pinX = pin[0], s.loupe.pinY = pin[1];
+        s.loupe.radius = std::clamp(s.loupe.radius, 1, 12);  // the panel's slider range
     }
     get(j, "pane_count", s.paneCount);
     if (s.paneCount != 1 && s.paneCount != 2 && s.paneCount != 4) s.paneCount = 1;

@@ -45,7 +45,7 @@ Result<UiScript> UiScript::parse(const std::string& text) {
         st.op = p.substr(0, sp);
         std::string rest = sp == std::string::npos ? "" : trim(p.substr(sp + 1));
         if (st.op == "click" || st.op == "ctrlclick" || st.op == "rclick" || st.op == "move" || st.op == "type" ||
-            st.op == "shot" || st.op == "key" || st.op == "wait") {
+            st.op == "shot" || st.op == "key" || st.op == "wait" || st.op == "idle") {
             st.target = rest;
         } else if (st.op == "wheel" || st.op == "drag") {
             auto last = rest.rfind(' ');
@@ -53,16 +53,20 @@ Result<UiScript> UiScript::parse(const std::string& text) {
             st.target = trim(rest.substr(0, last));
             st.arg = trim(rest.substr(last + 1));
         } else {
-            return makeError("--ui-script: unknown step '" + st.op + "' (click, ctrlclick, rclick, move, wheel, drag, type, key, wait, shot).");
+            return makeError("--ui-script: unknown step '" + st.op + "' (click, ctrlclick, rclick, move, wheel, drag, type, key, wait, idle, shot).");
         }
-        if (st.op == "key" && !keyNames().count(st.target))
+        if (st.op == "key" && !keyNames().count(st.target.rfind("ctrl+", 0) == 0 ? st.target.substr(5) : st.target))
             return makeError("--ui-script: unknown key '" + st.target + "'.");
-        if (st.target.empty() && st.op != "type")
+        if (st.target.empty() && st.op != "type" && st.op != "idle")
             return makeError("--ui-script: '" + p + "' needs an argument.");
         s.steps_.push_back(st);
     }
-    // Widgets are known once drawn: start after two frames.
-    if (!s.steps_.empty()) s.steps_.push_front(Step{"wait", "2", ""});
+    // Widgets are known once drawn, and the view once built: start after two frames and the
+    // first builds (they run off the UI thread, for a time that depends on the machine).
+    if (!s.steps_.empty()) {
+        s.steps_.push_front(Step{"idle", "", ""});
+        s.steps_.push_front(Step{"wait", "2", ""});
+    }
     return s;
 }
 
@@ -82,9 +86,14 @@ UiScript::Where UiScript::locate(const std::string& t, const ui::UiContext& ui, 
     if (it == ui.items.end()) return Where::Missing;
     x = 0.5f * (it->second[0] + it->second[2]);
     y = 0.5f * (it->second[1] + it->second[3]);
-    // A widget scrolled out of the window cannot be clicked: the caller scrolls to it.
+    // A widget scrolled out of the window, or cut by its edge (the window's padding clips what
+    // can be hovered), cannot be clicked: the caller scrolls until all of it shows.
+    // (ImGui 1.86 clips a window's items half its padding, 4 px here, inside its edge.)
+    constexpr float kEdge = 4;
     ImVec2 d = ImGui::GetIO().DisplaySize;
-    return x >= 0 && y >= 0 && x < d.x && y < d.y ? Where::Found : Where::Offscreen;
+    bool shown = x >= 0 && x < d.x && it->second[1] >= 0 && it->second[3] <= d.y - kEdge;
+    if (!shown && y >= d.y / 2) y = std::max(y, d.y);  // below: the caller scrolls down
+    return shown ? Where::Found : Where::Offscreen;
 }
 
 void UiScript::expand(const Step& s, const ui::UiContext& ui, float viewX, float viewY) {
@@ -92,6 +101,12 @@ void UiScript::expand(const Step& s, const ui::UiContext& ui, float viewX, float
     idle.x = x_, idle.y = y_;
     if (s.op == "wait") {
         for (int i = 0, n = std::atoi(s.target.c_str()); i < std::max(1, n); ++i) queue_.push_back(idle);
+        return;
+    }
+    if (s.op == "idle") {
+        Input in = idle;
+        in.idle = true;
+        queue_.push_back(in);
         return;
     }
     if (s.op == "type") {
@@ -103,7 +118,9 @@ void UiScript::expand(const Step& s, const ui::UiContext& ui, float viewX, float
     }
     if (s.op == "key") {
         Input in = idle;
-        in.key = keyNames().at(s.target);
+        bool ctrl = s.target.rfind("ctrl+", 0) == 0;
+        in.key = keyNames().at(ctrl ? s.target.substr(5) : s.target);
+        in.ctrl = ctrl;
         queue_.push_back(in);
         queue_.push_back(idle);
         return;
@@ -174,6 +191,7 @@ void UiScript::expand(const Step& s, const ui::UiContext& ui, float viewX, float
 }
 
 void UiScript::apply(ImGuiIO& io, const ui::UiContext& ui, float viewX, float viewY) {
+    const bool busy = ui.building;
     static_assert(GLFW_KEY_LAST < 512, "ImGui 1.86 keeps 512 key states");
     for (const auto& [name, k] : keyNames()) io.KeysDown[k] = false;
     if (queue_.empty() && !steps_.empty()) {
@@ -185,7 +203,18 @@ void UiScript::apply(ImGuiIO& io, const ui::UiContext& ui, float viewX, float vi
     in.x = x_, in.y = y_;
     if (!queue_.empty()) {
         in = queue_.front();
-        queue_.pop_front();
+        // `idle` holds while a build runs (bounded, so a build that never ends fails the script).
+        constexpr int kMaxIdleFrames = 20000;
+        if (in.idle && busy && ++idleFrames_ < kMaxIdleFrames) {
+            in.idle = false;
+        } else {
+            if (in.idle && busy) {
+                error_ = "--ui-script: still building after " + std::to_string(idleFrames_) + " frames of 'idle'.";
+                std::fprintf(stderr, "glyphscope: %s\n", error_.c_str());
+            }
+            if (in.idle) idleFrames_ = 0;
+            queue_.pop_front();
+        }
     }
     io.MousePos = in.x < 0 ? ImVec2(-FLT_MAX, -FLT_MAX) : ImVec2(in.x, in.y);
     for (int b = 0; b < 3; ++b) io.MouseDown[b] = in.down[b];

@@ -3,8 +3,10 @@
 // sees it as if it came from the mouse and keyboard. Widgets are found by the ids panels mark.
 //
 // Steps, separated by ';':  click ID | ctrlclick ID | rclick ID | move ID | wheel ID N |
-//   drag ID DX,DY | type TEXT | key enter|escape|tab|f12|r|backspace | wait N | shot FILE
-// where ID is a marked widget id, "view:X,Y" (pane-1 px) or "X,Y" (window px). A widget
+//   drag ID DX,DY | type TEXT | key [ctrl+]enter|escape|tab|f12|r|a|backspace | wait N | idle | shot FILE
+// where `idle` waits until no pane is building (builds run off the UI thread, so a change is
+// drawn after a number of frames that depends on the machine);
+// ID is a marked widget id, "view:X,Y" (pane-1 px) or "X,Y" (window px). A widget
 // scrolled out of the window is brought in with the mouse wheel first.
 #pragma once
 #include <deque>
@@ -22,7 +24,8 @@ public:
     static Result<UiScript> parse(const std::string& text);
     bool active() const { return !steps_.empty() || !queue_.empty(); }
     bool done() const { return steps_.empty() && queue_.empty(); }
-    /// Sets this frame's input; `viewX/viewY` is pane 1's top-left in window px.
+    /// Sets this frame's input; `viewX/viewY` is pane 1's top-left in window px (an `idle`
+    /// step waits while ui.building).
     void apply(ImGuiIO& io, const ui::UiContext& ui, float viewX, float viewY);
     /// A `shot FILE` step reached this frame (empty otherwise); the app saves the window.
     std::string takeShot();
@@ -41,6 +44,7 @@ private:
         std::string chars;
         int key = -1;
         std::string shot;
+        bool idle = false;  // held until the app is not busy
     };
     enum class Where { Found, Offscreen, Missing };
     void expand(const Step& s, const ui::UiContext& ui, float viewX, float viewY);
@@ -51,6 +55,7 @@ private:
     float x_ = -1, y_ = -1;
     std::string shot_, error_;
     int scrolls_ = 0;  // wheel turns spent looking for the current step's widget
+    int idleFrames_ = 0;  // frames the current `idle` step has waited
 };
 
 }  // namespace gs::inspector

@@ -256,14 +256,13 @@ TEST_F(InspectorWindow, ZoomPanColoursAndCameraReproduceWithTheCommand) {
     }
 }
 
-// Disabled at the end of the first session: on the final tree this script run exits 1 (seen
-// under heavy load, cause not yet found); kept so the next session can re-enable and fix it.
-TEST_F(InspectorWindow, DISABLED_ScriptChangesMethodAndParametersAndRebuilds) {
+// Builds run off the UI thread, so each change waits with `idle` until it is drawn.
+TEST_F(InspectorWindow, ScriptChangesMethodAndParametersAndRebuilds) {
     std::string shot = path("after.png");
     std::string script =
-        "wait 2; click method; click method=sdf; wait 3; shot " + path("sdf.png") +
-        "; click param.0.sdf.step; click param.0.sdf.step=smooth; wait 3; "
-        "ctrlclick param.0.sdf.res; key backspace; type 24; key enter; wait 3; "
+        "wait 2; click method; click method=sdf; idle; wait 2; shot " + path("sdf.png") +
+        "; click param.0.sdf.step; click param.0.sdf.step=smooth; idle; wait 2; "
+        "ctrlclick param.0.sdf.res; key backspace; type 24; key enter; idle; wait 2; "
         "wheel view:300,60 2; wait 40; drag view:300,200 -50,-20; wait 2; "
         "key f12; wait 1; click copycommand; wait 1";
     fs::create_directories(path("shots"));
@@ -341,9 +340,7 @@ TEST_F(InspectorWindow, OverlaysPutTheirPixelsOnTheView) {
     EXPECT_FALSE(end["overlays"]["field"].get<bool>());
 }
 
-// Disabled: a four-pane --compare crashes in drawMethodPanel (ImGui::BeginCombo preview text,
-// any four methods; two panes work). A known bug for the next session, noted in the issue.
-TEST_F(InspectorWindow, DISABLED_ComparePanesEachMatchTheirOwnCommand) {
+TEST_F(InspectorWindow, ComparePanesEachMatchTheirOwnCommand) {
     std::vector<std::string> methods;
     for (const auto& m : gs::methodList()) methods.push_back(m.id);
     while (methods.size() < 4) methods.push_back(methods.front());
@@ -379,6 +376,134 @@ TEST_F(InspectorWindow, DISABLED_ComparePanesEachMatchTheirOwnCommand) {
     }
     EXPECT_EQ(j["panes"][1]["params"]["font.cubic_tolerance_em"], "0.002");
     EXPECT_EQ(j["panes"][0]["params"]["font.cubic_tolerance_em"], "0.001");
+}
+
+// Window px of the pane `pane` of `img` against those of `other`, rows [0, rows): RMSE.
+double paneRmse(const Image& img, const Image& other, const json& pane, int rows) {
+    int x0 = pane["rect"]["x"], y0 = pane["rect"]["y"], w = pane["rect"]["width"];
+    double sum = 0;
+    for (int y = y0; y < y0 + rows; ++y)
+        for (int x = x0; x < x0 + w; ++x)
+            for (int k = 0; k < 3; ++k) {
+                double d = img.at(x, y)[k] - other.at(x, y)[k];
+                sum += d * d;
+            }
+    return std::sqrt(sum / (3.0 * w * rows));
+}
+
+TEST_F(InspectorWindow, SlowBuildRunsOffTheUiThreadAndItsResultAppearsAfter) {
+    // hybrid.sdf_res=256 makes hybrid-error measure its SDF error on 16× the texels: a build of
+    // about a second here, hundreds of frames. The window keeps drawing the last state meanwhile.
+    std::string before = path("before.png"), during = path("during.png"), end = path("end.png");
+    std::string script = "wait 2; idle; shot " + before +
+                         "; ctrlclick param.0.hybrid.sdf_res; key ctrl+a; type 256; key enter; wait 3; shot " + during +
+                         "; idle; wait 2";
+    ASSERT_EQ(inspector(std::string(kWindow) + " --method hybrid-error --ui-script '" + script + "' --screenshot " + end),
+              0)
+        << log();
+    json b = loadJson(before + ".json"), d = loadJson(during + ".json"), e = loadJson(end + ".json");
+    ASSERT_TRUE(b.is_object() && d.is_object() && e.is_object()) << log();
+    const json &pb = b["panes_status"][0], &pd = d["panes_status"][0], &pe = e["panes_status"][0];
+    EXPECT_EQ(pb["built_method"], "hybrid-error");
+    EXPECT_EQ(b["panes"][0]["params"]["hybrid.sdf_res"], "64");
+    // During: the state has the new value, the build runs and reports its stage, frames go on,
+    // and the view still shows the last build (the note at the pane's bottom aside).
+    EXPECT_EQ(d["panes"][0]["params"]["hybrid.sdf_res"], "256");
+    EXPECT_TRUE(pd["building"].get<bool>()) << "the build ended within 5 frames: make it slower";
+    EXPECT_NE(pd["build_stage"].get<std::string>(), "");
+    EXPECT_EQ(pd["builds"], pb["builds"]);
+    EXPECT_GT(d["frame"].get<int>(), b["frame"].get<int>());
+    int rows = pd["rect"]["height"].get<int>() - 80;
+    EXPECT_LE(paneRmse(loadPng(during), loadPng(before), pb, rows), 0.01) << "the last state stays drawn";
+    // After: built once more, many frames were drawn while it ran, and the view is the new state's.
+    EXPECT_FALSE(pe["building"].get<bool>());
+    EXPECT_EQ(pe["builds"].get<int>(), pb["builds"].get<int>() + 1);
+    EXPECT_GE(pe["build_frames"].get<int>(), 5);
+    EXPECT_NE(pe["render_command"].get<std::string>().find("--set hybrid.sdf_res=256"), std::string::npos);
+    std::string out = path("end_render.png");
+    expectPaneMatchesRender(loadPng(end), pe, out, render(pe["render_command"], out));
+}
+
+TEST_F(InspectorWindow, ChartPanelRunsQualityAndBenchAndDrawsTheChart) {
+    // Two methods (the pane's sdf and a ticked slug), two sizes, three glyphs, three bench frames:
+    // per size the atlas baseline, then sdf and slug — six configurations, one a frame.
+    std::string mid = path("mid.png"), end = path("end.png");
+    fs::create_directories(path("shots"));
+    std::string script = "click chart.header; click chart.method.slug; click chart.sizes; key ctrl+a; type 12,24; "
+                         "click chart.glyphs; type HOx; ctrlclick chart.frames; key ctrl+a; type 3; key enter; "
+                         "click chart.run; shot " + mid + "; idle; wait 2; click chart.save; wait 2";
+    ASSERT_EQ(inspector("--reset --no-save --window 1400x900 --panel-width 380 --method sdf --shots-dir " + path("shots") +
+                        " --ui-script '" + script + "' --screenshot " + end),
+              0)
+        << log();
+    json m = loadJson(mid + ".json"), j = loadJson(end + ".json");
+    ASSERT_TRUE(m.is_object() && j.is_object()) << log();
+    EXPECT_TRUE(m["chart"]["running"].get<bool>());
+    EXPECT_GT(m["chart"]["steps_done"].get<int>(), 0);
+    EXPECT_LT(m["chart"]["steps_done"].get<int>(), 6) << "the run goes a configuration a frame";
+    const json& c = j["chart"];
+    EXPECT_EQ(c["error"], "");
+    EXPECT_FALSE(c["running"].get<bool>());
+    EXPECT_EQ(c["step_count"], 6);
+    EXPECT_EQ(c["steps_done"], 6);
+    EXPECT_EQ(c["quality_results"], 4);
+    EXPECT_EQ(c["bench_results"], 6);
+    ASSERT_TRUE(c.contains("rect")) << c.dump();
+    // The chart window shows the chart at 1:1: its series colours (chart.cpp's palette, exact in
+    // the markers' interiors and the legend): atlas baseline 0 (bench only), SDF 1 orange, Slug 2 green.
+    Image window = loadPng(end);
+    json rect = {{"rect", c["rect"]}};
+    auto exact = [](int r, int g, int b) {
+        return [=](const uint8_t* p) { return p[0] == r && p[1] == g && p[2] == b; };
+    };
+    EXPECT_GT(countPixels(window, rect, exact(255, 127, 14)), 40) << "SDF's series";
+    EXPECT_GT(countPixels(window, rect, exact(44, 160, 44)), 40) << "Slug's series";
+    EXPECT_GT(countPixels(window, rect, exact(255, 255, 255)), c["width"].get<int>() * c["height"].get<int>() / 2)
+        << "the chart's white page";
+    // Saved with its reports, from which `glyphscope chart` draws the same image.
+    std::string saved = c["saved"];
+    ASSERT_TRUE(fs::exists(saved)) << saved;
+    std::string base = saved.substr(0, saved.size() - 4), again = path("again.png");
+    ASSERT_EQ(run(std::string(GS_BINARY_DIR) + "/glyphscope chart " + base + ".bench.json " + base +
+                  ".quality.json --width 1100 --height 480 --out " + again + " > " + again + ".log 2>&1"),
+              0);
+    Image a = loadPng(saved), b = loadPng(again);
+    ASSERT_EQ(a.width, b.width);
+    ASSERT_EQ(a.height, b.height);
+    json whole = {{"rect", {{"x", 0}, {"y", 0}, {"width", a.width}, {"height", a.height}}}};
+    // The same code on the same data: no pixel may differ (a bound, not a byte comparison, so
+    // the message says how far off it is).
+    EXPECT_EQ(paneRmse(a, b, whole, a.height), 0.0);
+}
+
+TEST_F(InspectorWindow, HybridFieldOverlayShowsItsSdfAndSelector) {
+    std::string s = "wait 2; shot " + path("plain.png") + "; click overlay.field; wait 2; shot " + path("field.png") +
+                    "; click overlay.selector; wait 2; shot " + path("selector.png");
+    ASSERT_EQ(inspector(std::string(kWindow) + " --method hybrid-combined --size 64 --ui-script '" + s + "' --screenshot " +
+                        path("end.png")),
+              0)
+        << log();
+    json j = loadJson(path("plain.png") + ".json");
+    const json& pane = j["panes_status"][0];
+    // The SDF's ramp just outside the outline (1–3 texels out) is this grey.
+    auto rampGrey = [](const uint8_t* p) { return p[0] == p[1] && p[1] == p[2] && p[0] > 40 && p[0] < 110; };
+    int plain = countPixels(loadPng(path("plain.png")), pane, rampGrey);
+    Image field = loadPng(path("field.png")), selector = loadPng(path("selector.png"));
+    EXPECT_GT(countPixels(field, pane, rampGrey), plain + 2000) << "the hybrids' SDF texels";
+    // The selector is another picture: dark inside the stems (far from corners) where the SDF is
+    // white, and above 1/2 (Slug) around the corners.
+    int changed = 0, slug = 0;
+    int x0 = pane["rect"]["x"], y0 = pane["rect"]["y"], w = pane["rect"]["width"], h = pane["rect"]["height"];
+    for (int y = y0; y < y0 + h; ++y)
+        for (int x = x0; x < x0 + w; ++x) {
+            const uint8_t *f = field.at(x, y), *q = selector.at(x, y);
+            changed += f[0] > 250 && q[0] < 60;
+            slug += q[0] == q[1] && q[1] == q[2] && q[0] > 127 && f[0] < 250;
+        }
+    EXPECT_GT(changed, 2000) << "interior texels: SDF white, selector dark";
+    EXPECT_GT(slug, 50) << "texels near corners select Slug";
+    json end = loadJson(path("end.png") + ".json");
+    EXPECT_EQ(end["overlays"]["field_channel"], 1);
 }
 
 TEST_F(InspectorWindow, StatePersistsBetweenRuns) {

@@ -45,7 +45,8 @@ struct OverlayState {
     bool points = false;             // control and on-curve points
     bool corners = false;            // corners detected at the method's threshold (eq. 5.1)
     bool wireframe = false;          // the triangles the renderer drew (quads, tiles, corner triangles)
-    bool field = false;              // the SDF/MSDF texels themselves, nearest-sampled
+    bool field = false;              // the SDF/MSDF texels themselves (the hybrids' SDF too), nearest-sampled
+    int fieldChannel = 0;            // 0: the distance field; 1: the hybrids' selector (combined, error)
     DebugView debug = DebugView::None;
 };
 
@@ -56,11 +57,22 @@ struct LoupeState {
     int pinX = 0, pinY = 0;          // view px of the active pane
 };
 
+/// The chart panel's run options (issue 7: the charts of `glyphscope chart`, from a run
+/// started in the window).
+struct ChartPanelState {
+    bool open = false;                       // the chart window is shown
+    std::map<std::string, bool> methods;     // method id → measured (unset: the panes' methods)
+    std::string sizes = "12,24,48,96,192";   // px per em, comma-separated
+    std::string glyphs;                      // protocol set: "" = printable ASCII (caps for the initials), or a string
+    int benchFrames = 20;                    // a quick bench (the CLI's default is 200 frames, 3 repeats)
+};
+
 struct InspectorState {
     DocumentState doc;
     ViewState view;
     OverlayState overlays;
     LoupeState loupe;
+    ChartPanelState chart;
     int paneCount = 1;               // 1, 2 or 4
     int activePane = 0;
     std::array<PaneState, kMaxPanes> panes;
@@ -74,7 +86,11 @@ struct PaneStatus {
     std::string label;               // methodLabel of the state drawn
     std::string builtMethod;         // the method of the renderer now drawn ("" = none)
     std::string error;               // the last failure (kept last good state), or ""
-    bool building = false;           // a rebuild is pending: shown as a progress indicator
+    bool building = false;           // a build runs (off the UI thread): shown as a progress indicator
+    std::string buildStage;          // its stage ("" until it reports one)
+    double buildFraction = 0;        // of that stage, 0–1
+    double buildSeconds = 0;         // since it started
+    int buildFrames = 0;             // frames drawn while the last finished build ran
     int builds = 0;                  // renderers built so far (tests check the view was rebuilt)
     MethodStats stats;
     double rebuildMs = 0;            // wall time of the last rebuild (shader compile + setScene)
@@ -82,6 +98,7 @@ struct PaneStatus {
     bool supports[4] = {true, false, false, false};  // by DebugView
     double errorRmse = -1;           // grey levels, when the error overlay is on
     bool hasField = false;           // the renderer has distance fields to show
+    bool hasSelector = false;        // and a selector channel (hybrid-combined, hybrid-error)
     int width = 0, height = 0;       // pane size, framebuffer px
 };
 
@@ -113,6 +130,18 @@ struct LoupeData {
     std::string methodValue;         // the method's own value at the centre (distance, winding)
 };
 
+/// What the app tells the chart panel about its run.
+struct ChartStatus {
+    bool running = false;
+    int stepsDone = 0, stepCount = 0;        // configurations (method variant, size)
+    std::string current;                     // what runs next, e.g. "Slug 48 px"
+    std::string error;                       // why the last run stopped, or ""
+    std::string note;                        // e.g. "CPU-timed (software renderer)"
+    unsigned textureId = 0;                  // the chart image (GL texture), 0 = none yet
+    int width = 0, height = 0;               // its size, px
+    std::string savedTo;                     // the last saved PNG
+};
+
 struct InspectorStatus {
     std::array<PaneStatus, kMaxPanes> panes;
     std::vector<std::string> fonts;  // files under fonts/
@@ -125,6 +154,7 @@ struct InspectorStatus {
     std::string command;             // the equivalent `glyphscope render` line of the active pane
     std::string message;             // a transient note (copied, saved, ...)
     LoupeData loupe;
+    ChartStatus chart;
 };
 
 /// Requests a panel makes of the app this frame.
@@ -134,6 +164,9 @@ struct UiRequests {
     bool resetView = false;
     bool fitView = false;            // zoom and pan so the text fills the pane, centred
     std::string openFont;            // a path to load
+    bool startChart = false;         // run quality and bench for the chart
+    bool cancelChart = false;
+    bool saveChart = false;          // the chart PNG and its JSON into the screenshots folder
 };
 
 /// The parameter values of a pane's method, registry order (key → value as typed).

@@ -3,16 +3,28 @@
 #include <imgui.h>
 
 #include <cmath>
+#include <cstdio>
 
 #include "param_widget.h"
 
 namespace gs::ui {
 
 void drawPaneStatusLine(const PaneStatus& p) {
+    // Always one frame-high line, building or not, so the widgets below never move while a
+    // build runs off the UI thread (the view keeps the last state until it is done).
     if (p.building) {
         const char* spin = "|/-\\";
-        ImGui::TextColored(ImVec4(0.4f, 0.8f, 1, 1), "building %s %c", p.label.c_str(),
-                           spin[static_cast<int>(ImGui::GetTime() * 8) % 4]);
+        char overlay[256];
+        std::snprintf(overlay, sizeof overlay, "%c building %s: %s %.0f%% (%.1f s)",
+                      spin[static_cast<int>(ImGui::GetTime() * 8) % 4], p.label.c_str(),
+                      p.buildStage.empty() ? "starting" : p.buildStage.c_str(), 100 * p.buildFraction, p.buildSeconds);
+        ImGui::PushStyleColor(ImGuiCol_PlotHistogram, ImVec4(0.25f, 0.55f, 0.85f, 1));
+        ImGui::ProgressBar(static_cast<float>(p.buildFraction), ImVec2(-1, 0), overlay);
+        ImGui::PopStyleColor();
+    } else {
+        ImGui::AlignTextToFramePadding();
+        if (p.builds > 0) ImGui::TextDisabled("built in %.0f ms", p.rebuildMs);
+        else ImGui::TextDisabled("not built");
     }
     if (!p.error.empty()) {
         ImGui::PushTextWrapPos(0);

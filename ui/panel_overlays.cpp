@@ -49,7 +49,19 @@ bool drawOverlaysPanel(InspectorState& s, const InspectorStatus& status, UiConte
     changed |= ImGui::Checkbox("distance-field texels", &o.field);
     ui.mark("overlay.field");
     ImGui::EndDisabled();
-    if (ImGui::IsItemHovered()) ImGui::SetTooltip("the SDF/MSDF texture itself, nearest-sampled, in place of the text");
+    if (ImGui::IsItemHovered()) ImGui::SetTooltip("the SDF/MSDF texture itself (the hybrids' SDF too), nearest-sampled, in place of the text");
+    // The hybrids' second field: where combined shading and the error hybrid pick Slug.
+    ImGui::SameLine();
+    ImGui::BeginDisabled(!o.field || (!active.hasSelector && o.fieldChannel == 0));
+    bool selector = o.fieldChannel == 1;
+    if (ImGui::Checkbox("selector", &selector)) {
+        o.fieldChannel = selector ? 1 : 0;
+        changed = true;
+    }
+    ui.mark("overlay.selector");
+    ImGui::EndDisabled();
+    if (ImGui::IsItemHovered())
+        ImGui::SetTooltip("hybrid-combined: the corner selector (grey); hybrid-error: its three scales as red, green, blue; Slug above 1/2");
     ImGui::TextUnformatted("renderer debug view");
     const char* names[] = {"none", "regions", "cost", "bands"};
     const DebugView views[] = {DebugView::None, DebugView::Regions, DebugView::Cost, DebugView::Bands};

@@ -16,6 +16,7 @@ struct UiContext {
     std::string fontPathEdit;                           // the font path being typed
     double zoomTarget = 0;                              // smooth zoom: where the wheel is heading (0 = none)
     float zoomAnchorX = 0, zoomAnchorY = 0;             // pane px kept still while zooming
+    bool building = false;                              // a pane build or the chart run is in flight (set each frame)
 
     /// Records the last ImGui item's rectangle under `id`.
     void mark(const std::string& id);

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <string>
 
 #include "panel_view.h"
@@ -106,7 +107,11 @@ ViewPointer drawViewCanvas(InspectorState& s, const InspectorStatus& status, con
         }
         std::string note;
         ImU32 colour = IM_COL32(120, 200, 255, 255);
-        if (p.building) note = "building " + p.label + " ...";
+        if (p.building) {
+            char b[64];
+            std::snprintf(b, sizeof b, " %.0f%%", 100 * p.buildFraction);
+            note = "building " + p.label + (p.buildStage.empty() ? std::string(" ...") : ": " + p.buildStage + b);
+        }
         if (!p.error.empty()) {
             note = p.error + (p.builtMethod.empty() ? "" : "  (showing the last good state)");
             colour = IM_COL32(255, 110, 100, 255);
@@ -117,6 +122,12 @@ ViewPointer drawViewCanvas(InspectorState& s, const InspectorStatus& status, con
             ImVec2 a(r.x0 + 4, r.y1 - ts.y - 10);
             dl->AddRectFilled(a, ImVec2(a.x + ts.x + 8, a.y + ts.y + 6), IM_COL32(20, 20, 24, 225));
             dl->AddText(nullptr, 0, ImVec2(a.x + 4, a.y + 3), colour, note.c_str(), nullptr, wrap);
+            if (p.building && p.error.empty()) {
+                // A bar along the note's top edge: the stage's fraction done.
+                float w = ts.x + 8, f = static_cast<float>(std::clamp(p.buildFraction, 0.0, 1.0));
+                dl->AddRectFilled(ImVec2(a.x, a.y - 4), ImVec2(a.x + w, a.y), IM_COL32(60, 60, 70, 230));
+                dl->AddRectFilled(ImVec2(a.x, a.y - 4), ImVec2(a.x + w * f, a.y), colour);
+            }
         }
     }
     // The loupe's pixels, outlined on the view.
