@@ -419,6 +419,25 @@ Result<SlugData> buildSlugData(const std::vector<const Outline*>& outlines, cons
             out[2] = pack(c + 4);
         }
     }
+    // Cells, inline: each cell's texel also gets (cell RG, h list start, v list start, counts),
+    // the lists already turned the way the cell chose, so a pixel needs one fetch to start.
+    for (const auto& info : d.glyphs) {
+        if (info.empty) continue;
+        std::size_t start = info.bandStart, headers = static_cast<std::size_t>(info.hbands + info.vbands);
+        for (int by = 0; by < info.hbands; ++by)
+            for (int bx = 0; bx < info.vbands; ++bx) {
+                std::size_t ci = start + headers + static_cast<std::size_t>(by * info.vbands + bx);
+                uint32_t r = bands[ci * 2], g = bands[ci * 2 + 1];
+                std::size_t hh = start + static_cast<std::size_t>(by), vh = start + static_cast<std::size_t>(info.hbands + bx);
+                uint32_t hCount = bands[hh * 2], hOff = bands[hh * 2 + 1];
+                uint32_t vCount = bands[vh * 2], vOff = bands[vh * 2 + 1];
+                uint32_t* out = &d.inlineTexels[ci * stride * 4];
+                out[0] = r | g << 16;
+                out[1] = static_cast<uint32_t>(start) + hOff + ((r & 1u) ? hCount : 0u);
+                out[2] = static_cast<uint32_t>(start) + vOff + ((r & 2u) ? vCount : 0u);
+                out[3] = hCount | vCount << 16;
+            }
+    }
     return d;
 }
 

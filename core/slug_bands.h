@@ -22,7 +22,11 @@
 // - Inline lists (ours: one fetch a curve instead of an entry, then two curve texels): an
 //   RGBA32UI texture indexed like the band texture, 4096 wide; for the band texel i of a list
 //   entry, precision 16: texel i = packHalf2x16 of (p0, p1, p2, 0); precision 32: texels 2i,
-//   2i + 1 = float bits of (p0, p1) and (p2, 0, 0). Other texels are 0.
+//   2i + 1 = float bits of (p0, p1) and (p2, 0, 0). For the band texel i of a cell, inline
+//   texel i · stride = (the cell's R | G << 16, start of the horizontal list the cell's rays
+//   walk, start of the vertical one, horizontal count | vertical count << 16): list starts
+//   are band texel indices (absolute), already the reverse list where the cell chose −x / −y,
+//   so a pixel starts with one fetch. Other texels are 0.
 #pragma once
 #include <cstdint>
 #include <string>

@@ -7,6 +7,9 @@
 // slope at the nearest crossing), neither: the average of the two rays; SLUG_EVEN_ODD;
 // SLUG_DEBUG (slugCost counts curves evaluated); SLUG_PLAIN (the thesis's band walk only: no
 // cell shortcut, rays always towards +x and +y — the same coverage, for comparison).
+// For timing experiments only (GS_SLUG_DEFINES, core/gl/slug_renderer.cpp): SLUG_HEADERS (the
+// cell and both band headers fetched separately, as before the cells' inline texels: the same
+// coverage) and SLUG_FLOOR (a constant, no fetch: the cost of the quads alone, wrong coverage).
 //
 // Beyond the thesis, by default: a pixel whose rays' footprint stays inside a cell that no curve
 // meets takes the cell's winding number without walking any list (exact: every crossing would
@@ -106,16 +109,14 @@ void slugCurve(vec2 p0, vec2 p1, vec2 p2, float ppe, vec3 offsets, int rays, boo
     }
 }
 
-// Walks one band's list. `vertical`: the band is a column and the ray runs along y; `reverse`:
-// towards −x / −y, through the list sorted by ascending min that follows the band's list.
-void slugBandRays(int header, int bandStart, vec2 em, vec2 ppe, vec3 offsets, int rays, bool vertical,
+// Walks `count` list entries from band texel `list`. `vertical`: the band is a column and the
+// ray runs along y; `reverse`: towards −x / −y (the list sorted by ascending min).
+void slugListRays(int list, int count, vec2 em, vec2 ppe, vec3 offsets, int rays, bool vertical,
                   bool reverse, inout SlugRays r) {
-    uvec2 h = texelFetch(uSlugBands, slugTexel(header), 0).xy;
-    int list = bandStart + int(h.y) + (reverse ? int(h.x) : 0);
     vec2 e = vertical ? em.yx : em;
     float ppeRay = vertical ? ppe.y : ppe.x;
     vec2 mirror = vec2(reverse ? -1.0 : 1.0, 1.0);  // a reversed ray is a +x ray of the mirrored frame
-    for (int i = 0; i < int(h.x); ++i) {
+    for (int i = 0; i < count; ++i) {
 #ifdef SLUG_PLAIN
         // The thesis's indirection: the entry names the curve's texels.
         ivec2 loc = ivec2(texelFetch(uSlugBands, slugTexel(list + i), 0).xy);
@@ -148,6 +149,14 @@ void slugBandRays(int header, int bandStart, vec2 em, vec2 ppe, vec3 offsets, in
     }
 }
 
+// The same through a band's header (count, offset); `reverse` takes the list that follows.
+void slugBandRays(int header, int bandStart, vec2 em, vec2 ppe, vec3 offsets, int rays, bool vertical,
+                  bool reverse, inout SlugRays r) {
+    uvec2 h = texelFetch(uSlugBands, slugTexel(header), 0).xy;
+    int list = bandStart + int(h.y) + (reverse ? int(h.x) : 0);
+    slugListRays(list, int(h.x), em, ppe, offsets, rays, vertical, reverse, r);
+}
+
 // Coverage of a winding number: nonzero (|w| clamped) or even-odd (distance to the nearest even).
 float slugFill(float w) {
 #ifdef SLUG_EVEN_ODD
@@ -166,39 +175,49 @@ float slugCoverage(vec2 em, vec2 emPerPixel, SlugGlyph g) {
     slugBand = ivec2(band);
     slugCost = 0;
     slugNan = false;
-    int hHeader = g.bandStart + slugBand.y;
-    int vHeader = g.bandStart + g.bandCount.x + slugBand.x;
-    bool reverseX = false, reverseY = false;
-#ifndef SLUG_PLAIN
-    // The cell: R = reverse x | reverse y << 1 | (winding + 8192 or 0x3FFF: curves here) << 2,
-    // G = half-float distance to the nearest curve, em (core/slug_cells.h).
-    uvec2 cell = texelFetch(uSlugBands, slugTexel(g.bandStart + g.bandCount.x + g.bandCount.y +
-                                                  slugBand.y * g.bandCount.y + slugBand.x), 0).xy;
-    uint code = cell.x >> 2;
-#ifdef SLUG_AA_SS
-    const float reach = 0.57;  // √(0.5² + 0.25²): the farthest point an offset ray counts, px
-#else
-    const float reach = 0.51;  // half a pixel along the ray, and a margin
-#endif
-    if (code != 0x3FFFu && unpackHalf2x16(cell.y).x * min(ppe.x, ppe.y) > reach)
-        return slugFill(float(int(code) - 8192));
-    reverseX = (cell.x & 1u) != 0u;
-    reverseY = (cell.x & 2u) != 0u;
-#endif
 #ifdef SLUG_AA_SS
     // Three rays a direction, the outer ones a quarter pixel to either side (bands were grown
     // by half a pixel at slug.ss_min_px so their lists hold for these rays too).
     const int rays = 3;
     vec3 offX = vec3(0.0, -0.25, 0.25) * emPerPixel.y;
     vec3 offY = vec3(0.0, -0.25, 0.25) * emPerPixel.x;
+    const float reach = 0.57;  // √(0.5² + 0.25²): the farthest point an offset ray counts, px
 #else
     const int rays = 1;
     vec3 offX = vec3(0.0), offY = vec3(0.0);
+    const float reach = 0.51;  // half a pixel along the ray, and a margin
 #endif
     SlugRays rx = SlugRays(vec3(0.0), 1e30, vec2(0.0));
     SlugRays ry = SlugRays(vec3(0.0), 1e30, vec2(0.0));
-    slugBandRays(hHeader, g.bandStart, em, ppe, offX, rays, false, reverseX, rx);
-    slugBandRays(vHeader, g.bandStart, em, ppe, offY, rays, true, reverseY, ry);
+    int hHeader = g.bandStart + slugBand.y;
+    int vHeader = g.bandStart + g.bandCount.x + slugBand.x;
+    int cellIndex = g.bandStart + g.bandCount.x + g.bandCount.y + slugBand.y * g.bandCount.y + slugBand.x;
+#ifdef SLUG_FLOOR
+    return 0.5 + 0.0 * float(hHeader + vHeader + cellIndex);  // keeps the band arithmetic
+#endif
+#if defined(SLUG_PLAIN)
+    // The thesis's walk: both band headers, rays towards +x and +y.
+    slugBandRays(hHeader, g.bandStart, em, ppe, offX, rays, false, false, rx);
+    slugBandRays(vHeader, g.bandStart, em, ppe, offY, rays, true, false, ry);
+#elif defined(SLUG_HEADERS)
+    uvec2 cell = texelFetch(uSlugBands, slugTexel(cellIndex), 0).xy;
+    uint code = cell.x >> 2;
+    if (code != 0x3FFFu && unpackHalf2x16(cell.y).x * min(ppe.x, ppe.y) > reach)
+        return slugFill(float(int(code) - 8192));
+    slugBandRays(hHeader, g.bandStart, em, ppe, offX, rays, false, (cell.x & 1u) != 0u, rx);
+    slugBandRays(vHeader, g.bandStart, em, ppe, offY, rays, true, (cell.x & 2u) != 0u, ry);
+#else
+    // The cell's inline texel (core/slug_bands.h): x = the cell (R = reverse x | reverse y << 1 |
+    // (winding + 8192, or 0x3FFF where curves are) << 2; G = half-float distance to the nearest
+    // curve, em), y / z = where the horizontal / vertical lists start, already turned the way the
+    // cell chose, w = their lengths. One fetch, then the curves.
+    uvec4 cell = texelFetch(uSlugInline, slugTexel(cellIndex * uSlugInlineStride), 0);
+    uint code = (cell.x & 0xFFFFu) >> 2;
+    if (code != 0x3FFFu && unpackHalf2x16(cell.x >> 16).x * min(ppe.x, ppe.y) > reach)
+        return slugFill(float(int(code) - 8192));
+    slugListRays(int(cell.y), int(cell.w & 0xFFFFu), em, ppe, offX, rays, false, (cell.x & 1u) != 0u, rx);
+    slugListRays(int(cell.z), int(cell.w >> 16), em, ppe, offY, rays, true, (cell.x & 2u) != 0u, ry);
+#endif
 #if defined(SLUG_AA_SS)
     return (slugFill(rx.w.x) + slugFill(rx.w.y) + slugFill(rx.w.z) + slugFill(ry.w.x) + slugFill(ry.w.y) +
             slugFill(ry.w.z)) / 6.0;

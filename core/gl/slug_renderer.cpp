@@ -1,7 +1,9 @@
 #include "slug_renderer.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cstddef>
+#include <cstdlib>
 #include <map>
 #include <set>
 
@@ -62,6 +64,8 @@ SlugBandOptions slugBandOptions(const SlugSettings& s) {
     o.vbands = s.vbands;
     o.precision = s.precision;
     o.expandEm = s.aa == SlugAa::Ss ? 0.5 / s.ssMinPx : 0.0;
+    // Developer experiment: the auto band count's entry budget (core/slug_bands.h), default 4.
+    if (const char* b = std::getenv("GS_SLUG_AUTO_BUDGET")) o.autoBudget = std::max(1.0, std::atof(b));
     return o;
 }
 
@@ -91,6 +95,18 @@ Result<std::unique_ptr<MethodRenderer>> SlugRenderer::create(const Settings& s, 
     r->settings_ = s.slug;
     std::vector<std::string> defines = slugDefines(s.slug.aa, s.slug.evenOdd);
     if (plain) defines.push_back("SLUG_PLAIN");
+    // Developer A/B timing of shader variants on a GPU (shaders/slug_common.glsl lists them):
+    // GS_SLUG_DEFINES=SLUG_HEADERS,... adds preprocessor defines. Not a setting: results differ
+    // only in speed, or (SLUG_FLOOR) are deliberately wrong.
+    if (const char* xp = std::getenv("GS_SLUG_DEFINES")) {
+        std::string all = xp;
+        for (std::size_t a = 0; a < all.size();) {
+            std::size_t b = all.find(',', a);
+            if (b == std::string::npos) b = all.size();
+            if (b > a) defines.push_back(all.substr(a, b - a));
+            a = b + 1;
+        }
+    }
     auto prog = buildProgram("slug.vert", "slug.frag", defines);
     if (!prog.ok()) return makeError(prog.error());
     r->program_ = std::move(prog.value());
