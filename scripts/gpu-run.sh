@@ -35,7 +35,7 @@ for f in $fonts; do
 done
 for f in $fonts; do
   base=${f%.ttf}
-  has stability && step "stability-$base" 150 glyphscope-bench stability --font fonts/$f --methods all \
+  has stability && step "stability-$base" 90 glyphscope-bench stability --font fonts/$f --methods all \
     --set slug.aa=avg,ss,wa --json "$out/stability-$base.json"
 done
 exit 0

@@ -1,0 +1,21 @@
+#!/usr/bin/env bash
+# Runs on the NVIDIA device machine after scripts/gpu-run.sh: Slug (avg) with shader variants that
+# change only speed (SLUG_HEADERS: the cell and both band headers fetched apart) or measure the
+# quads alone (SLUG_FLOOR: no curve work, wrong coverage), and the auto band count with a larger
+# entry budget; each beside its own atlas baseline. See shaders/slug_common.glsl.
+# Usage: scripts/gpu-slug-variants.sh OUT_DIR   (after `. .gpu-bundle/env.sh`)
+set -uo pipefail
+out=${1:?output folder}
+mkdir -p "$out"
+timing="--frames 40 --warmup 10 --repeats 1 --budget 0.6"
+for f in OpenSans-Regular EBGaramond-Initials; do
+  for v in SLUG_HEADERS SLUG_FLOOR; do
+    GS_SLUG_DEFINES=$v timeout 40 glyphscope-bench bench --font fonts/$f.ttf --methods slug --set slug.aa=avg \
+      $timing --json "$out/$f-$v.json" 2> "$out/$f-$v.log"
+    echo "$f $v rc=$?" >> "$out/status.txt"
+  done
+done
+GS_SLUG_AUTO_BUDGET=16 timeout 40 glyphscope-bench bench --font fonts/EBGaramond-Initials.ttf --methods slug \
+  --set slug.hbands=auto --set slug.vbands=auto $timing --json "$out/EBGaramond-Initials-auto-budget-16.json" \
+  2> "$out/EBGaramond-Initials-auto-budget-16.log"
+echo "auto budget 16 rc=$?" >> "$out/status.txt"
