@@ -31,6 +31,11 @@ Result<void> AtlasRenderer::setScene(const Scene& scene) {
     std::vector<uint32_t> missing;
     for (uint32_t g : wanted)
         if (!bitmaps_.count(g)) missing.push_back(g);
+    // Refused before rasterizing: at 100,000 px per em one bitmap would take gigabytes.
+    GLint maxTex = 0;
+    glGetIntegerv(GL_MAX_TEXTURE_SIZE, &maxTex);
+    auto fits = checkAtlasBitmaps(font, std::vector<uint32_t>(wanted.begin(), wanted.end()), S, maxTex);
+    if (!fits.ok()) return makeError("atlas: " + fits.error());
     std::vector<Bitmap> made(missing.size());
     std::vector<std::string> errors(missing.size());
     parallelFor(missing.size(), [&](std::size_t i) {
@@ -79,9 +84,7 @@ Result<void> AtlasRenderer::setScene(const Scene& scene) {
     std::vector<uint32_t> order(wanted.begin(), wanted.end());
     std::vector<AtlasRect> sizes;
     for (uint32_t g : order) sizes.push_back({0, 0, bitmaps_[g].w, bitmaps_[g].h});
-    AtlasPacking pack = packAtlas(sizes);
-    GLint maxTex = 0;
-    glGetIntegerv(GL_MAX_TEXTURE_SIZE, &maxTex);
+    AtlasPacking pack = packAtlas(sizes, 1, 1024, maxTex);
     if (pack.width > maxTex || pack.height > maxTex)
         return makeError("atlas: the glyph atlas needs " + std::to_string(pack.width) + "×" +
                          std::to_string(pack.height) + " texels, past this GPU's limit of " + std::to_string(maxTex) + ".");

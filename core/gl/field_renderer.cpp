@@ -60,9 +60,9 @@ Result<void> FieldRenderer::setScene(const Scene& scene) {
         channels = f.grid.channels;
         spread_ = static_cast<float>(f.grid.spreadTexels);
     }
-    AtlasPacking pack = packAtlas(sizes);
     GLint maxTex = 0;
     glGetIntegerv(GL_MAX_TEXTURE_SIZE, &maxTex);
+    AtlasPacking pack = packAtlas(sizes, 1, 1024, maxTex);
     if (pack.width > maxTex || pack.height > maxTex)
         return makeError(method_.id + ": the field atlas needs " + std::to_string(pack.width) + "×" +
                          std::to_string(pack.height) + " texels, past this GPU's limit of " + std::to_string(maxTex) +
