@@ -1,6 +1,9 @@
 // A renderer keeps per-glyph data between scenes (the inspector changes text without rebuilding
 // every glyph). Glyph indices belong to a font, so a scene in another font must not reuse them.
+// The two-stage build (prepare on a worker, upload on the GL thread) gives setScene's pixels.
 #include <gtest/gtest.h>
+
+#include <thread>
 
 #include "gpu_test_env.h"
 #include "offscreen_render.h"
@@ -62,5 +65,43 @@ TEST(RendererCache, AnotherFontWithTheSameGlyphIndicesIsRebuilt) {
         int changed = 0;
         for (std::size_t i = 0; i < a.size(); i += 4) changed += a[i] != b[i];
         EXPECT_GT(changed, 100) << method << ": the two fonts' glyphs should differ";
+    }
+}
+
+TEST(RendererStages, PrepareOnAWorkerThenUploadMatchesSetSceneForEveryMethod) {
+    // The inspector builds off its GL thread: prepare() on a worker while the renderer still
+    // draws its last scene, upload() on the GL thread. Every method has a CPU stage; the last
+    // scene's image must not change while the next is prepared, and the uploaded result must be
+    // setScene's, pixel for pixel.
+    GS_REQUIRE_GPU();
+    auto openSans = test::loadFont("OpenSans-Regular.ttf");
+    ASSERT_TRUE(openSans);
+    Scene first = sceneOf(openSans, U"Hamburg", 40);
+    Scene second = sceneOf(openSans, U"fonts", 32);
+    const int w = 220, h = 64;
+    for (const MethodInfo& info : methodList()) {
+        const std::string& method = info.id;
+        auto staged = createRenderer(method, Settings{});
+        auto direct = createRenderer(method, Settings{});
+        ASSERT_TRUE(staged.ok() && direct.ok()) << method;
+        std::vector<uint8_t> before = draw(*staged.value(), first, w, h);
+        Result<std::shared_ptr<PreparedScene>> prepared = makeError("not run");
+        std::thread worker([&] { prepared = staged.value()->prepare(second, nullptr); });
+        worker.join();
+        ASSERT_TRUE(prepared.ok()) << method << ": " << prepared.error();
+        EXPECT_TRUE(prepared.value()) << method << " has no CPU stage: its whole build would run on the GL thread";
+        OffscreenTarget target;
+        RenderRequest req;
+        req.width = w;
+        req.height = h;
+        req.transform = imageTransform(w, h);
+        auto during = renderRgba(*staged.value(), target, req);
+        ASSERT_TRUE(during.ok()) << during.error();
+        EXPECT_EQ(during.value(), before) << method << ": prepare() changed what draw() shows";
+        auto up = staged.value()->upload(second, prepared.value());
+        ASSERT_TRUE(up.ok()) << method << ": " << up.error();
+        auto after = renderRgba(*staged.value(), target, req);
+        ASSERT_TRUE(after.ok()) << after.error();
+        EXPECT_EQ(after.value(), draw(*direct.value(), second, w, h)) << method << ": upload(prepare()) differs from setScene";
     }
 }

@@ -1,5 +1,6 @@
 #include "atlas_renderer.h"
 
+#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <set>
@@ -16,29 +17,43 @@ Result<std::unique_ptr<MethodRenderer>> AtlasRenderer::create(const Settings& s)
     auto prog = buildProgram("atlas.vert", "atlas.frag");
     if (!prog.ok()) return makeError(prog.error());
     r->program_ = std::move(prog.value());
+    glGetIntegerv(GL_MAX_TEXTURE_SIZE, &r->maxTexture_);
     return std::unique_ptr<MethodRenderer>(std::move(r));
 }
 
+struct AtlasRenderer::Prepared : PreparedScene {
+    double sizePx = 0;                                 // the bitmaps' size, px per em
+    std::vector<std::pair<uint32_t, Bitmap>> made;     // bitmaps the renderer did not have
+    double cpuMs = 0;
+};
+
 Result<void> AtlasRenderer::setScene(const Scene& scene) {
+    auto prepared = prepare(scene, nullptr);
+    if (!prepared.ok()) return makeError(prepared.error());
+    return upload(scene, std::move(prepared.value()));
+}
+
+Result<std::shared_ptr<PreparedScene>> AtlasRenderer::prepare(const Scene& scene, BuildProgress* progress) const {
     auto start = std::chrono::steady_clock::now();
     const Font& font = *scene.font;
-    double S = settings_.px > 0 ? settings_.px : scene.sizePx;
-    if (S != bitmapSizePx_ || scene.font != bitmapsFont_) bitmaps_.clear();
-    bitmapSizePx_ = S;
-    bitmapsFont_ = scene.font;
+    const double S = settings_.px > 0 ? settings_.px : scene.sizePx;
+    // Bitmaps are per font and per size: another font or size reuses nothing.
+    const bool reuse = S == bitmapSizePx_ && scene.font == bitmapsFont_;
     std::set<uint32_t> wanted;
     for (const auto& g : scene.glyphs) wanted.insert(g.glyph);
     std::vector<uint32_t> missing;
     for (uint32_t g : wanted)
-        if (!bitmaps_.count(g)) missing.push_back(g);
+        if (!reuse || !bitmaps_.count(g)) missing.push_back(g);
     // Refused before rasterizing: at 100,000 px per em one bitmap would take gigabytes.
-    GLint maxTex = 0;
-    glGetIntegerv(GL_MAX_TEXTURE_SIZE, &maxTex);
-    auto fits = checkAtlasBitmaps(font, std::vector<uint32_t>(wanted.begin(), wanted.end()), S, maxTex);
+    auto fits = checkAtlasBitmaps(font, std::vector<uint32_t>(wanted.begin(), wanted.end()), S, maxTexture_);
     if (!fits.ok()) return makeError("atlas: " + fits.error());
     std::vector<Bitmap> made(missing.size());
     std::vector<std::string> errors(missing.size());
+    std::atomic<std::size_t> done{0};
+    if (progress) progress->report("bitmaps", 0);
     parallelFor(missing.size(), [&](std::size_t i) {
+        if (progress && progress->cancelled()) return;
+        if (progress) progress->report("bitmaps", static_cast<double>(++done) / static_cast<double>(missing.size()));
         auto glyph = font.glyph(missing[i]);
         if (!glyph.ok()) {
             errors[i] = glyph.error();
@@ -76,9 +91,30 @@ Result<void> AtlasRenderer::setScene(const Scene& scene) {
                     bm.coverage[static_cast<std::size_t>(y + 1) * bm.w + x + 1] = f.pixels[static_cast<std::size_t>(y) * f.width + x];
         }
     });
+    if (progress && progress->cancelled()) return makeError(id() + ": the build was cancelled.");
     for (const auto& e : errors)
         if (!e.empty()) return makeError(e);
-    for (std::size_t i = 0; i < missing.size(); ++i) bitmaps_[missing[i]] = std::move(made[i]);
+    auto out = std::make_shared<Prepared>();
+    out->sizePx = S;
+    for (std::size_t i = 0; i < missing.size(); ++i) out->made.emplace_back(missing[i], std::move(made[i]));
+    out->cpuMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+    return std::shared_ptr<PreparedScene>(std::move(out));
+}
+
+Result<void> AtlasRenderer::upload(const Scene& scene, std::shared_ptr<PreparedScene> prepared) {
+    if (!prepared) return setScene(scene);
+    auto start = std::chrono::steady_clock::now();
+    auto* p = dynamic_cast<Prepared*>(prepared.get());
+    if (!p) return makeError(id() + ": upload() was given another renderer's prepared scene.");
+    const double S = p->sizePx;
+    if (S != bitmapSizePx_ || scene.font != bitmapsFont_) bitmaps_.clear();
+    bitmapSizePx_ = S;
+    bitmapsFont_ = scene.font;
+    for (auto& [g, bm] : p->made) bitmaps_[g] = std::move(bm);
+    p->made.clear();
+    std::set<uint32_t> wanted;
+    for (const auto& g : scene.glyphs) wanted.insert(g.glyph);
+    const int maxTex = maxTexture_;
 
     // Pack the scene's glyphs and upload one texture.
     std::vector<uint32_t> order(wanted.begin(), wanted.end());
@@ -128,7 +164,8 @@ Result<void> AtlasRenderer::setScene(const Scene& scene) {
     quads_.upload();
     stats_.glyphCount = drawn;
     stats_.gpuBytes = pixels.size() * (levels > 1 ? 4 : 3) / 3 + quads_.gpuBytes();
-    stats_.buildMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+    // The build's CPU and GL stages, not the time the result waited between them.
+    stats_.buildMs = p->cpuMs + std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
     return {};
 }
 

@@ -14,6 +14,9 @@ public:
     static Result<std::unique_ptr<MethodRenderer>> create(const Settings& s);
     std::string id() const override { return "atlas"; }
     Result<void> setScene(const Scene& scene) override;
+    /// CPU stage: the bitmaps not yet rasterized at this size; upload() packs and uploads them.
+    Result<std::shared_ptr<PreparedScene>> prepare(const Scene& scene, BuildProgress* progress) const override;
+    Result<void> upload(const Scene& scene, std::shared_ptr<PreparedScene> prepared) override;
     void draw(const DrawParams& params) override;
     MethodStats stats() const override { return stats_; }
 
@@ -22,6 +25,7 @@ private:
         int x0 = 0, y0 = 0, w = 0, h = 0;  // pixel box relative to the pen, y down
         std::vector<uint8_t> coverage;     // 0 = empty, 255 = covered
     };
+    struct Prepared;
     AtlasSettings settings_;
     Program program_;
     Texture texture_;
@@ -29,6 +33,7 @@ private:
     std::map<uint32_t, Bitmap> bitmaps_;
     std::shared_ptr<const Font> bitmapsFont_;  // the font bitmaps_ belongs to (glyph indices are per font)
     double bitmapSizePx_ = -1;
+    int maxTexture_ = 0;  // GL_MAX_TEXTURE_SIZE, read at create() (prepare() makes no GL call)
     MethodStats stats_;
 };
 

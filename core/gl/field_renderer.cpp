@@ -1,5 +1,6 @@
 #include "field_renderer.h"
 
+#include <atomic>
 #include <chrono>
 #include <set>
 
@@ -29,25 +30,61 @@ double FieldRenderer::msPerGlyph() const {
     return total / static_cast<double>(fields_.size());
 }
 
+namespace {
+
+struct FieldPrepared : PreparedScene {
+    std::vector<std::pair<uint32_t, DistanceField>> made;  // fields the renderer did not have
+    double cpuMs = 0;
+};
+
+}  // namespace
+
 Result<void> FieldRenderer::setScene(const Scene& scene) {
+    auto prepared = prepare(scene, nullptr);
+    if (!prepared.ok()) return makeError(prepared.error());
+    return upload(scene, std::move(prepared.value()));
+}
+
+Result<std::shared_ptr<PreparedScene>> FieldRenderer::prepare(const Scene& scene, BuildProgress* progress) const {
     auto start = std::chrono::steady_clock::now();
-    if (scene.font != fieldsFont_) fields_.clear();
-    fieldsFont_ = scene.font;
+    // Glyph indices belong to a font: another font's scene reuses nothing.
+    const bool sameFont = scene.font == fieldsFont_;
     std::set<uint32_t> wanted;
     for (const auto& g : scene.glyphs) wanted.insert(g.glyph);
     std::vector<uint32_t> missing;
     for (uint32_t g : wanted)
-        if (!fields_.count(g)) missing.push_back(g);
+        if (!sameFont || !fields_.count(g)) missing.push_back(g);
     std::vector<DistanceField> made(missing.size());
     std::vector<std::string> errors(missing.size());
+    std::atomic<std::size_t> done{0};
+    if (progress) progress->report("fields", 0);
     parallelFor(missing.size(), [&](std::size_t i) {
+        if (progress && progress->cancelled()) return;
         auto glyph = scene.font->glyph(missing[i]);
         if (!glyph.ok()) errors[i] = glyph.error();
         else if (!glyph.value()->outline.empty()) made[i] = method_.generate(glyph.value()->outline);
+        if (progress) progress->report("fields", static_cast<double>(++done) / static_cast<double>(missing.size()));
     });
+    if (progress && progress->cancelled()) return makeError(id() + ": the build was cancelled.");
     for (const auto& e : errors)
         if (!e.empty()) return makeError(e);
-    for (std::size_t i = 0; i < missing.size(); ++i) fields_[missing[i]] = std::move(made[i]);
+    auto out = std::make_shared<FieldPrepared>();
+    for (std::size_t i = 0; i < missing.size(); ++i) out->made.emplace_back(missing[i], std::move(made[i]));
+    out->cpuMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+    return std::shared_ptr<PreparedScene>(std::move(out));
+}
+
+Result<void> FieldRenderer::upload(const Scene& scene, std::shared_ptr<PreparedScene> prepared) {
+    if (!prepared) return setScene(scene);
+    auto start = std::chrono::steady_clock::now();
+    auto* p = dynamic_cast<FieldPrepared*>(prepared.get());
+    if (!p) return makeError(id() + ": upload() was given another renderer's prepared scene.");
+    if (scene.font != fieldsFont_) fields_.clear();
+    fieldsFont_ = scene.font;
+    for (auto& [g, f] : p->made) fields_[g] = std::move(f);
+    p->made.clear();
+    std::set<uint32_t> wanted;
+    for (const auto& g : scene.glyphs) wanted.insert(g.glyph);
 
     std::vector<uint32_t> order;
     std::vector<AtlasRect> sizes;
@@ -113,7 +150,8 @@ Result<void> FieldRenderer::setScene(const Scene& scene) {
     quads_.upload();
     stats_.glyphCount = drawn;
     stats_.gpuBytes = pixels.size() + quads_.gpuBytes();
-    stats_.buildMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+    // The build's CPU and GL stages, not the time the result waited between them.
+    stats_.buildMs = p->cpuMs + std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
     return {};
 }
 

@@ -24,6 +24,10 @@ public:
     static Result<std::unique_ptr<MethodRenderer>> create(FieldMethod method);
     std::string id() const override { return method_.id; }
     Result<void> setScene(const Scene& scene) override;
+    /// CPU stage: the fields of the glyphs not yet built (the expensive part); upload() packs
+    /// the atlas and makes the texture and quads.
+    Result<std::shared_ptr<PreparedScene>> prepare(const Scene& scene, BuildProgress* progress) const override;
+    Result<void> upload(const Scene& scene, std::shared_ptr<PreparedScene> prepared) override;
     void draw(const DrawParams& params) override;
     MethodStats stats() const override { return stats_; }
     /// The field of a glyph of the current scene (for overlays and the loupe), or null.

@@ -117,22 +117,40 @@ Result<std::unique_ptr<MethodRenderer>> SlugRenderer::create(const Settings& s, 
     return std::unique_ptr<MethodRenderer>(std::move(r));
 }
 
+namespace {
+
+struct SlugPrepared : PreparedScene {
+    SlugData data;
+    std::vector<SlugVertex> verts;
+    int drawn = 0;
+    double cpuMs = 0;
+};
+
+}  // namespace
+
 Result<void> SlugRenderer::setScene(const Scene& scene) {
+    auto prepared = prepare(scene, nullptr);
+    if (!prepared.ok()) return makeError(prepared.error());
+    return upload(scene, std::move(prepared.value()));
+}
+
+Result<std::shared_ptr<PreparedScene>> SlugRenderer::prepare(const Scene& scene, BuildProgress* progress) const {
     auto start = std::chrono::steady_clock::now();
+    auto out = std::make_shared<SlugPrepared>();
     std::set<uint32_t> wanted;
     for (const auto& g : scene.glyphs) wanted.insert(g.glyph);
     std::vector<uint32_t> order(wanted.begin(), wanted.end());
+    if (progress) progress->report("Slug bands", 0);
     auto built = buildSlugData(*scene.font, order, slugBandOptions(settings_));
     if (!built.ok()) return makeError(built.error());
-    data_ = std::move(built.value());
-    auto up = textures_.upload(data_);
-    if (!up.ok()) return up;
+    if (progress && progress->cancelled()) return makeError(id() + ": the build was cancelled.");
+    out->data = std::move(built.value());
+    if (progress) progress->report("Slug bands", 1);
     std::map<uint32_t, const SlugGlyphInfo*> info;
-    for (const auto& g : data_.glyphs) info[g.glyph] = &g;
+    for (const auto& g : out->data.glyphs) info[g.glyph] = &g;
 
-    std::vector<SlugVertex> verts;
+    std::vector<SlugVertex>& verts = out->verts;
     const double s = scene.sizePx;
-    int drawn = 0;
     for (const auto& inst : scene.glyphs) {
         const SlugGlyphInfo* g = info[inst.glyph];
         if (!g || g->empty) continue;
@@ -156,8 +174,23 @@ Result<void> SlugRenderer::setScene(const Scene& scene) {
         SlugVertex bl = vertex(b.lo.x, b.lo.y, 0), br = vertex(b.hi.x, b.lo.y, 1);
         SlugVertex tl = vertex(b.lo.x, b.hi.y, 2), tr = vertex(b.hi.x, b.hi.y, 3);
         verts.insert(verts.end(), {tl, tr, br, tl, br, bl});
-        ++drawn;
+        ++out->drawn;
     }
+    out->cpuMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+    return std::shared_ptr<PreparedScene>(std::move(out));
+}
+
+Result<void> SlugRenderer::upload(const Scene& scene, std::shared_ptr<PreparedScene> prepared) {
+    if (!prepared) return setScene(scene);
+    auto start = std::chrono::steady_clock::now();
+    auto* p = dynamic_cast<SlugPrepared*>(prepared.get());
+    if (!p) return makeError(id() + ": upload() was given another renderer's prepared scene.");
+    data_ = std::move(p->data);
+    auto up = textures_.upload(data_);
+    if (!up.ok()) return up;
+    const std::vector<SlugVertex>& verts = p->verts;
+    const double s = scene.sizePx;
+    const int drawn = p->drawn;
     if (!vao_) {
         vao_ = makeVertexArray();
         vbo_ = makeBuffer();
@@ -179,7 +212,8 @@ Result<void> SlugRenderer::setScene(const Scene& scene) {
     stats_.glyphCount = drawn;
     stats_.drawCalls = 1;
     stats_.gpuBytes = textures_.gpuBytes() + verts.size() * sizeof(SlugVertex);
-    stats_.buildMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+    // The build's CPU and GL stages, not the time the result waited between them.
+    stats_.buildMs = p->cpuMs + std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
     return {};
 }
 

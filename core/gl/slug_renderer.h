@@ -37,6 +37,9 @@ public:
     static Result<std::unique_ptr<MethodRenderer>> create(const Settings& settings, bool plain = false);
     std::string id() const override { return "slug"; }
     Result<void> setScene(const Scene& scene) override;
+    /// CPU stage: curve and band data and the vertices; upload() makes the textures and buffer.
+    Result<std::shared_ptr<PreparedScene>> prepare(const Scene& scene, BuildProgress* progress) const override;
+    Result<void> upload(const Scene& scene, std::shared_ptr<PreparedScene> prepared) override;
     void draw(const DrawParams& params) override;
     MethodStats stats() const override { return stats_; }
     bool supports(DebugView view) const override {
