@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include "gpu_test_env.h"
+#include "quality_test_helpers.h"
 #include "offscreen_render.h"
 #include "quality_runner.h"
 #include "scene_reference.h"
@@ -9,30 +10,13 @@
 
 using namespace gs;
 
-namespace {
-
-QualityRun measure(const std::string& method, const Settings& s, const std::string& font, double size,
-                   const std::string& glyphs) {
-    auto f = test::loadFont(font);
-    EXPECT_TRUE(f);
-    auto r = createRenderer(method, s);
-    EXPECT_TRUE(r.ok()) << r.error();
-    ReferenceCache refs;
-    OffscreenTarget target;
-    GlyphSet set = protocolGlyphs(*f, glyphs);
-    auto run = runQuality(*r.value(), f, set, size, refs, target);
-    EXPECT_TRUE(run.ok()) << run.error();
-    return run.value();
-}
-
-}  // namespace
 
 TEST(GpuAtlas, AutoSizeAtIntegerOriginIsTheReference) {
     GS_REQUIRE_GPU();
     // atlas.px=auto at an integer pen copies the exact coverage texel for texel: only the
     // 8-bit rounding remains (≤ 0.5 grey, RMSE well under 0.3).
     for (double size : {12.0, 48.0}) {
-        QualityRun q = measure("atlas", Settings{}, "OpenSans-Regular.ttf", size, "Hamburgefonstiv");
+        QualityRun q = test::measureQuality("atlas", Settings{}, "OpenSans-Regular.ttf", size, "Hamburgefonstiv");
         EXPECT_LT(q.rmse.mean, 0.3) << size;
         for (const auto& g : q.glyphs) EXPECT_LE(g.error.maxAbs, 1.0);
     }
@@ -43,7 +27,7 @@ TEST(GpuAtlas, FixedSizeMagnifiedIsBlurry) {
     // A 24 px atlas drawn at 96 px: bilinear magnification blurs edges (thesis 1.4.1).
     Settings s;
     s.atlas.px = 24;
-    QualityRun q = measure("atlas", s, "OpenSans-Regular.ttf", 96, "Hamburg");
+    QualityRun q = test::measureQuality("atlas", s, "OpenSans-Regular.ttf", 96, "Hamburg");
     EXPECT_GT(q.rmse.mean, 4.0);
     EXPECT_LT(q.rmse.mean, 40.0);  // measured 28.9 (blur, not misplacement: the error is symmetric about the edges)
 }
@@ -52,9 +36,9 @@ TEST(GpuAtlas, FreeTypeSourcesAreCloseButNotExact) {
     GS_REQUIRE_GPU();
     Settings s;
     s.atlas.source = AtlasSource::FreeType;
-    QualityRun unhinted = measure("atlas", s, "OpenSans-Regular.ttf", 24, "Hamburgefonstiv");
+    QualityRun unhinted = test::measureQuality("atlas", s, "OpenSans-Regular.ttf", 24, "Hamburgefonstiv");
     s.atlas.source = AtlasSource::FreeTypeHinted;
-    QualityRun hinted = measure("atlas", s, "OpenSans-Regular.ttf", 24, "Hamburgefonstiv");
+    QualityRun hinted = test::measureQuality("atlas", s, "OpenSans-Regular.ttf", 24, "Hamburgefonstiv");
     // FreeType's 1× flattening costs a little; hinting moves stems to the grid, costing more.
     EXPECT_GT(unhinted.rmse.mean, 0.1);
     EXPECT_LT(unhinted.rmse.mean, 3.0);
@@ -66,7 +50,7 @@ TEST(GpuSdf, MatchesTheThesisBandOnOpenSans) {
     // Thesis Table 7.4, SDF (64 × 64): 2.29, 1.37, 1.95, 2.92 at 24–192 px; issue 2 asks ±25%.
     const std::pair<double, double> rows[] = {{24, 2.29}, {48, 1.37}, {96, 1.95}, {192, 2.92}};
     for (auto [size, thesis] : rows) {
-        QualityRun q = measure("sdf", Settings{}, "OpenSans-Regular.ttf", size, "ascii");
+        QualityRun q = test::measureQuality("sdf", Settings{}, "OpenSans-Regular.ttf", size, "ascii");
         EXPECT_NEAR(q.rmse.mean, thesis, 0.25 * thesis) << size << " px";
     }
 }
@@ -76,8 +60,8 @@ TEST(GpuSdf, LowResolutionRoundsCornersAtLargeSizes) {
     Settings lo, hi;
     lo.sdf.res = 16;
     hi.sdf.res = 128;
-    double eLo = measure("sdf", lo, "Blankenburg_UNZ1A.ttf", 96, "AEHMW").rmse.mean;
-    double eHi = measure("sdf", hi, "Blankenburg_UNZ1A.ttf", 96, "AEHMW").rmse.mean;
+    double eLo = test::measureQuality("sdf", lo, "Blankenburg_UNZ1A.ttf", 96, "AEHMW").rmse.mean;
+    double eHi = test::measureQuality("sdf", hi, "Blankenburg_UNZ1A.ttf", 96, "AEHMW").rmse.mean;
     EXPECT_GT(eLo, 2.0 * eHi);
 }
 

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include "gpu_test_env.h"
+#include "quality_test_helpers.h"
 #include "msdf_generator.h"
 #include "offscreen_render.h"
 #include "quality_runner.h"
@@ -10,23 +11,6 @@
 
 using namespace gs;
 
-namespace {
-
-QualityRun measure(const std::string& method, const Settings& s, const std::string& font, double size,
-                   const std::string& glyphs) {
-    auto f = test::loadFont(font);
-    EXPECT_TRUE(f);
-    auto r = createRenderer(method, s);
-    EXPECT_TRUE(r.ok()) << r.error();
-    ReferenceCache refs;
-    OffscreenTarget target;
-    GlyphSet set = protocolGlyphs(*f, glyphs);
-    auto run = runQuality(*r.value(), f, set, size, refs, target);
-    EXPECT_TRUE(run.ok()) << run.error();
-    return run.value();
-}
-
-}  // namespace
 
 TEST(GpuMsdf, BeatsSdfAtLargeSizesOnOpenSans) {
     GS_REQUIRE_GPU();
@@ -34,8 +18,8 @@ TEST(GpuMsdf, BeatsSdfAtLargeSizesOnOpenSans) {
     // against SDF 64 1.98 / 2.81, and msdfgen's 1.11 / 1.04. Here a subset with many corners,
     // so it stays fast: measured MSDF 1.35 / 1.26, SDF 2.85 / 3.91.
     for (double size : {96.0, 192.0}) {
-        double m = measure("msdf", Settings{}, "OpenSans-Regular.ttf", size, "HMWakgs&@").rmse.mean;
-        double s = measure("sdf", Settings{}, "OpenSans-Regular.ttf", size, "HMWakgs&@").rmse.mean;
+        double m = test::measureQuality("msdf", Settings{}, "OpenSans-Regular.ttf", size, "HMWakgs&@").rmse.mean;
+        double s = test::measureQuality("sdf", Settings{}, "OpenSans-Regular.ttf", size, "HMWakgs&@").rmse.mean;
         EXPECT_LT(m, size == 96 ? 1.6 : 1.5) << size;
         EXPECT_LT(m * 1.5, s) << size;
     }
@@ -43,15 +27,15 @@ TEST(GpuMsdf, BeatsSdfAtLargeSizesOnOpenSans) {
 
 TEST(GpuMsdf, BlankenburgAndInitialsBelowSdf) {
     GS_REQUIRE_GPU();
-    QualityRun m = measure("msdf", Settings{}, "Blankenburg_UNZ1A.ttf", 192, "ABRkx4*");
-    QualityRun s = measure("sdf", Settings{}, "Blankenburg_UNZ1A.ttf", 192, "ABRkx4*");
+    QualityRun m = test::measureQuality("msdf", Settings{}, "Blankenburg_UNZ1A.ttf", 192, "ABRkx4*");
+    QualityRun s = test::measureQuality("sdf", Settings{}, "Blankenburg_UNZ1A.ttf", 192, "ABRkx4*");
     // Measured: MSDF 2.89, SDF 8.23 (hairlines, notches, many corners); initials 3.32 / 3.82.
     EXPECT_LT(m.rmse.mean, 3.4);
     EXPECT_LT(m.rmse.mean * 2, s.rmse.mean);
     Settings hi;
     hi.msdf.res = hi.sdf.res = 128;
-    QualityRun mi = measure("msdf", hi, "EBGaramond-Initials.ttf", 96, "GX");
-    QualityRun si = measure("sdf", hi, "EBGaramond-Initials.ttf", 96, "GX");
+    QualityRun mi = test::measureQuality("msdf", hi, "EBGaramond-Initials.ttf", 96, "GX");
+    QualityRun si = test::measureQuality("sdf", hi, "EBGaramond-Initials.ttf", 96, "GX");
     EXPECT_LT(mi.rmse.mean, si.rmse.mean);
     for (const auto& g : mi.glyphs) EXPECT_EQ(g.error.speckles, 0) << static_cast<char>(g.glyph.codepoint);
 }
@@ -100,10 +84,10 @@ TEST(GpuMsdf, MtsdfUsesTrueDistanceWhenMinified) {
     Settings mt;
     mt.msdf.mtsdf = true;
     const char* glyphs = "Ragk&";
-    double small = measure("msdf", Settings{}, "OpenSans-Regular.ttf", 24, glyphs).rmse.mean;
-    double smallMt = measure("msdf", mt, "OpenSans-Regular.ttf", 24, glyphs).rmse.mean;
-    double large = measure("msdf", Settings{}, "OpenSans-Regular.ttf", 192, glyphs).rmse.mean;
-    double largeMt = measure("msdf", mt, "OpenSans-Regular.ttf", 192, glyphs).rmse.mean;
+    double small = test::measureQuality("msdf", Settings{}, "OpenSans-Regular.ttf", 24, glyphs).rmse.mean;
+    double smallMt = test::measureQuality("msdf", mt, "OpenSans-Regular.ttf", 24, glyphs).rmse.mean;
+    double large = test::measureQuality("msdf", Settings{}, "OpenSans-Regular.ttf", 192, glyphs).rmse.mean;
+    double largeMt = test::measureQuality("msdf", mt, "OpenSans-Regular.ttf", 192, glyphs).rmse.mean;
     EXPECT_LT(smallMt, small - 0.3);
     EXPECT_NEAR(largeMt, large, 1e-9);
 }
