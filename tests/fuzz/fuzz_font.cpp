@@ -106,9 +106,8 @@ void runGenerators(const Outline& outline, uint32_t id, uint8_t knob) {
     // Corners and the hybrids' regions.
     HybridSettings hs;
     hs.sdfRes = 8 + (knob & 7);
-    // Not 180: every rounding-level kink is then a corner, and cornerTriangle's degenerate
-    // triangles are a known bug (test BadInputHybrid.StencilTrianglesStayFiniteAtThetaMax180).
-    hs.thetaMaxDeg = (knob & 64) ? 170.0 : 178.0;
+    // 180 included: near-flat corners must still give bounded triangles (BadInputHybrid tests).
+    hs.thetaMaxDeg = (knob & 64) ? 170.0 : (knob & 128) ? 180.0 : 178.0;
     std::vector<Corner> corners = detectCorners(outline, hs.thetaMaxDeg);
     for (const Corner& c : corners) {
         CHECK(finite(c.position) && finite(c.intoFromPrev) && finite(c.intoFromNext));
@@ -116,7 +115,7 @@ void runGenerators(const Outline& outline, uint32_t id, uint8_t knob) {
     }
     StencilRegions st = buildStencilRegions(corners, hs, 0.5);
     for (const auto& t : st.triangles)
-        for (const Vec2& p : t) CHECK(finite(p));
+        for (const Vec2& p : t) CHECK(finite(p) && std::abs(p.x) < 1e4 && std::abs(p.y) < 1e4);
     Box b = outline.bounds();
     TileRegions tiles = buildTileRegions(b.lo, b.hi, corners, hs, 12.0);
     CHECK(tiles.slugCell.size() == static_cast<std::size_t>(tiles.cols) * tiles.rows);
