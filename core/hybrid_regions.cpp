@@ -209,6 +209,35 @@ Box TileRegions::box(const TileRect& t) const {
     return b;
 }
 
+TileRegions selectorTiles(const FieldGrid& grid, const std::vector<std::vector<uint8_t>>& selectors) {
+    TileRegions t;
+    t.originEm = grid.originEm;
+    t.extentEm = Vec2(grid.width, grid.height) / grid.res;
+    t.cellEm = 1.0 / grid.res;
+    t.cols = grid.width;
+    t.rows = grid.height;
+    const std::size_t n = static_cast<std::size_t>(grid.width) * grid.height;
+    std::vector<uint8_t> hot(n, 0);
+    for (const auto& sel : selectors)
+        for (std::size_t i = 0; i < n && i < sel.size(); ++i) hot[i] |= sel[i] > 127;
+    t.slugCell.assign(n, 0);
+    for (int v = 0; v < grid.height; ++v)
+        for (int u = 0; u < grid.width; ++u) {
+            if (!hot[static_cast<std::size_t>(v) * grid.width + u]) continue;
+            for (int dv = -1; dv <= 1; ++dv)
+                for (int du = -1; du <= 1; ++du) {
+                    int x = u + du, y = v + dv;
+                    if (x >= 0 && y >= 0 && x < grid.width && y < grid.height)
+                        t.slugCell[static_cast<std::size_t>(y) * grid.width + x] = 1;
+                }
+        }
+    std::vector<uint8_t> cold(n);
+    for (std::size_t i = 0; i < n; ++i) cold[i] = !t.slugCell[i];
+    t.slugTiles = mergeTiles(t.slugCell, t.cols, t.rows);
+    t.sdfTiles = mergeTiles(cold, t.cols, t.rows);
+    return t;
+}
+
 TileRegions buildTileRegions(Vec2 loEm, Vec2 hiEm, const std::vector<Corner>& corners, const HybridSettings& settings,
                              double sizePx) {
     TileRegions t;

@@ -2,14 +2,16 @@
 # Runs on the NVIDIA device machine after scripts/gpu-run.sh: Slug (avg) with shader variants that
 # change only speed (SLUG_HEADERS: the cell and both band headers fetched apart) or measure the
 # quads alone (SLUG_FLOOR: no curve work, wrong coverage), and the auto band count with a larger
-# entry budget; each beside its own atlas baseline. See shaders/slug_common.glsl.
+# entry budget; SLUG_PLAIN (the thesis's walk) against the shipped shader; and combined shading
+# and hybrid-error drawn as selector tiles (GS_HYBRID_SELECTOR_TILES=1, core/gl/hybrid_renderer.cpp)
+# against one quad per glyph. Each run has its own atlas baseline. See shaders/slug_common.glsl.
 # Usage: scripts/gpu-slug-variants.sh OUT_DIR   (after `. .gpu-bundle/env.sh`)
 set -uo pipefail
 out=${1:?output folder}
 mkdir -p "$out"
 timing="--frames 40 --warmup 10 --repeats 1 --budget 0.6"
 for f in OpenSans-Regular EBGaramond-Initials; do
-  for v in SLUG_HEADERS SLUG_FLOOR; do
+  for v in SLUG_HEADERS SLUG_FLOOR SLUG_PLAIN; do
     GS_SLUG_DEFINES=$v timeout 40 glyphscope-bench bench --font fonts/$f.ttf --methods slug --set slug.aa=avg \
       $timing --json "$out/$f-$v.json" 2> "$out/$f-$v.log"
     echo "$f $v rc=$?" >> "$out/status.txt"
@@ -19,3 +21,11 @@ GS_SLUG_AUTO_BUDGET=16 timeout 40 glyphscope-bench bench --font fonts/EBGaramond
   --set slug.hbands=auto --set slug.vbands=auto $timing --json "$out/EBGaramond-Initials-auto-budget-16.json" \
   2> "$out/EBGaramond-Initials-auto-budget-16.log"
 echo "auto budget 16 rc=$?" >> "$out/status.txt"
+for f in OpenSans-Regular Blankenburg_UNZ1A; do
+  for tiles in 0 1; do
+    GS_HYBRID_SELECTOR_TILES=$tiles timeout 60 glyphscope-bench bench --font fonts/$f.ttf \
+      --methods slug,hybrid-combined,hybrid-error --set slug.aa=wa $timing --json "$out/$f-selector-tiles-$tiles.json" \
+      2> "$out/$f-selector-tiles-$tiles.log"
+    echo "$f selector tiles $tiles rc=$?" >> "$out/status.txt"
+  done
+done

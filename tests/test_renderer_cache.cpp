@@ -3,6 +3,7 @@
 // The two-stage build (prepare on a worker, upload on the GL thread) gives setScene's pixels.
 #include <gtest/gtest.h>
 
+#include <cstdlib>
 #include <thread>
 
 #include "gpu_test_env.h"
@@ -103,5 +104,42 @@ TEST(RendererStages, PrepareOnAWorkerThenUploadMatchesSetSceneForEveryMethod) {
         auto after = renderRgba(*staged.value(), target, req);
         ASSERT_TRUE(after.ok()) << after.error();
         EXPECT_EQ(after.value(), draw(*direct.value(), second, w, h)) << method << ": upload(prepare()) differs from setScene";
+    }
+}
+
+TEST(HybridSelectorTiles, SplitQuadsDrawTheSamePixelsAsOneQuadPerGlyph) {
+    // GS_HYBRID_SELECTOR_TILES=1 (a GPU timing experiment) draws combined shading and hybrid-error
+    // as selector tiles plus SDF-only tiles. The pixels must be those of one quad per glyph, but
+    // for float rounding of the interpolants across other triangles: measured at most 4 of
+    // 141,440 pixels differing, by at most 3 grey levels.
+    GS_REQUIRE_GPU();
+    for (const char* fontName : {"OpenSans-Regular.ttf", "Blankenburg_UNZ1A.ttf"}) {
+        auto font = test::loadFont(fontName);
+        ASSERT_TRUE(font);
+        for (double size : {12.0, 48.0, 160.0}) {
+            Scene scene = sceneOf(font, size > 100 ? U"Wag" : U"Hamburgefonstiv", size);
+            const int w = size > 100 ? 520 : 40 + static_cast<int>(9 * size), h = static_cast<int>(1.6 * size) + 16;
+            for (const std::string method : {"hybrid-combined", "hybrid-error"}) {
+                unsetenv("GS_HYBRID_SELECTOR_TILES");
+                auto one = createRenderer(method, Settings{});
+                setenv("GS_HYBRID_SELECTOR_TILES", "1", 1);
+                auto tiled = createRenderer(method, Settings{});
+                unsetenv("GS_HYBRID_SELECTOR_TILES");
+                ASSERT_TRUE(one.ok() && tiled.ok()) << method;
+                std::vector<uint8_t> a = draw(*one.value(), scene, w, h), b = draw(*tiled.value(), scene, w, h);
+                ASSERT_EQ(a.size(), b.size());
+                EXPECT_EQ(tiled.value()->stats().drawCalls, 2) << method;
+                int worst = 0, differing = 0;
+                for (std::size_t i = 0; i < a.size(); i += 4) {
+                    int d = std::abs(int(a[i]) - int(b[i]));
+                    worst = std::max(worst, d);
+                    differing += d > 0;
+                }
+                EXPECT_LE(worst, 4) << method << " " << fontName << " " << size << " px";
+                EXPECT_LE(differing, static_cast<int>(a.size() / 4 / 1000)) << method << " " << fontName << " " << size;
+                std::printf("%s %s %g px: %d of %zu pixels differ, worst %d\n", method.c_str(), fontName, size, differing,
+                            a.size() / 4, worst);
+            }
+        }
     }
 }

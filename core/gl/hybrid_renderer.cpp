@@ -2,6 +2,7 @@
 
 #include <atomic>
 #include <chrono>
+#include <cstdlib>
 #include <cstdio>
 #include <set>
 
@@ -53,6 +54,13 @@ Result<std::unique_ptr<MethodRenderer>> HybridRenderer::create(HybridMode mode, 
     std::unique_ptr<HybridRenderer> r(new HybridRenderer());
     r->mode_ = mode;
     r->settings_ = s;
+    // Developer A/B timing on a GPU (like GS_SLUG_DEFINES): GS_HYBRID_SELECTOR_TILES=1 draws
+    // combined shading and hybrid-error as tiles — those where the selector can pick Slug with
+    // the selecting shader, the rest with the plain SDF shader (core/hybrid_regions.h
+    // selectorTiles) — instead of one quad per glyph: the same pixels, two draw calls.
+    const char* tilesEnv = std::getenv("GS_HYBRID_SELECTOR_TILES");
+    r->selectorTiles_ = (mode == HybridMode::Combined || mode == HybridMode::Error) && tilesEnv &&
+                        std::string(tilesEnv) == "1";
     std::vector<std::string> defines = slugDefines(s.hybrid.slugAa, false);
     if (s.sdf.smoothStep) defines.push_back("SMOOTH_STEP");
     if (mode == HybridMode::Error) defines.push_back("HYBRID_ERROR");
@@ -69,7 +77,7 @@ Result<std::unique_ptr<MethodRenderer>> HybridRenderer::create(HybridMode mode, 
     for (bool debug : {false, true}) {
         auto ok = build(slugFrag, debug, debug ? r->slugDebug_ : r->slugProgram_);
         if (!ok.ok()) return makeError(ok.error());
-        if (!split) continue;
+        if (!split && !r->selectorTiles_) continue;
         ok = build("hybrid_sdf.frag", debug, debug ? r->sdfDebug_ : r->sdfProgram_);
         if (!ok.ok()) return makeError(ok.error());
     }
@@ -116,6 +124,7 @@ HybridRenderer::GlyphData HybridRenderer::build(const Outline& outline) const {
         case HybridMode::Combined: {
             auto sel = cornerSelector(d.field.grid, d.corners, h.cornerRadiusTexels);
             d.anySlug = anyAboveHalf(sel);
+            if (selectorTiles_) d.selectorTiles = gs::selectorTiles(d.field.grid, {sel});
             appendSelectors(d.field, {sel});
             break;
         }
@@ -134,6 +143,7 @@ HybridRenderer::GlyphData HybridRenderer::build(const Outline& outline) const {
                 d.anySlug = d.anySlug || anyAboveHalf(selectors.back());
             }
             for (uint8_t v : any) d.markedTexels += v;
+            if (selectorTiles_) d.selectorTiles = gs::selectorTiles(d.field.grid, selectors);
             appendSelectors(d.field, selectors);
             break;
         }
@@ -265,7 +275,16 @@ Result<std::shared_ptr<PreparedScene>> HybridRenderer::prepare(const Scene& scen
                 break;
             }
             case HybridMode::Combined:
-            case HybridMode::Error: out->slugBatch.addBox(p, d.emBox.lo, d.emBox.hi, true); break;
+            case HybridMode::Error:
+                if (!selectorTiles_) {
+                    out->slugBatch.addBox(p, d.emBox.lo, d.emBox.hi, true);
+                    break;
+                }
+                for (const TileRect& r : d.selectorTiles.sdfTiles)
+                    out->sdfBatch.addBox(p, d.selectorTiles.box(r).lo, d.selectorTiles.box(r).hi);
+                for (const TileRect& r : d.selectorTiles.slugTiles)
+                    (p.slug ? out->slugBatch : out->sdfBatch).addBox(p, d.selectorTiles.box(r).lo, d.selectorTiles.box(r).hi);
+                break;
         }
         ++out->drawn;
     }
@@ -311,7 +330,7 @@ Result<void> HybridRenderer::upload(const Scene& scene, std::shared_ptr<Prepared
     slugBatch_.upload();
     sizePx_ = static_cast<float>(p->sizePx);
     stats_.glyphCount = p->drawn;
-    stats_.drawCalls = mode_ == HybridMode::Stencil || mode_ == HybridMode::Tiles ? 2 : 1;
+    stats_.drawCalls = mode_ == HybridMode::Stencil || mode_ == HybridMode::Tiles || selectorTiles_ ? 2 : 1;
     stats_.gpuBytes = p->pixels.size() * sizeof(uint16_t) + slugTextures_.gpuBytes() + sdfBatch_.gpuBytes() + slugBatch_.gpuBytes();
     // The build's CPU and GL stages, not the time the result waited between them.
     stats_.buildMs = p->cpuMs + std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
@@ -368,6 +387,10 @@ void HybridRenderer::draw(const DrawParams& p) {
         case HybridMode::Error:
             useProgram(slugProg, p, true);
             slugBatch_.draw();
+            if (selectorTiles_) {
+                useProgram(sdfProg, p, false);
+                sdfBatch_.draw();
+            }
             break;
     }
     if (debug) glDisable(GL_DEPTH_TEST);

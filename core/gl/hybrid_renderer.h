@@ -7,6 +7,7 @@
 #include <map>
 
 #include "corner_detection.h"
+#include "hybrid_regions.h"
 #include "hybrid_regions_field.h"
 #include "gl_objects.h"
 #include "hybrid_batch.h"
@@ -58,11 +59,13 @@ public:
         std::vector<Corner> corners;
         bool anySlug = false;
         int markedTexels = 0;         // error: texels marked at any scale
+        TileRegions selectorTiles;    // combined, error with GS_HYBRID_SELECTOR_TILES: see create()
     };
     const GlyphData* glyph(uint32_t index) const;
 
 private:
     HybridMode mode_ = HybridMode::Stencil;
+    bool selectorTiles_ = false;  // combined, error: quads split into selector and SDF-only tiles
     Settings settings_;
     Program sdfProgram_, slugProgram_, sdfDebug_, slugDebug_;  // stencil, tiles; combined uses slug*
     std::map<uint32_t, GlyphData> glyphs_;
