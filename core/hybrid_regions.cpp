@@ -1,6 +1,7 @@
 #include "hybrid_regions.h"
 
 #include <algorithm>
+#include <cassert>
 #include <cmath>
 #include <limits>
 
@@ -218,8 +219,10 @@ TileRegions selectorTiles(const FieldGrid& grid, const std::vector<std::vector<u
     t.rows = grid.height;
     const std::size_t n = static_cast<std::size_t>(grid.width) * grid.height;
     std::vector<uint8_t> hot(n, 0);
-    for (const auto& sel : selectors)
-        for (std::size_t i = 0; i < n && i < sel.size(); ++i) hot[i] |= sel[i] > 127;
+    for (const auto& sel : selectors) {
+        assert(sel.size() == n && "a selector has one byte per texel of the grid");
+        for (std::size_t i = 0; i < n; ++i) hot[i] |= sel[i] > 127;
+    }
     t.slugCell.assign(n, 0);
     for (int v = 0; v < grid.height; ++v)
         for (int u = 0; u < grid.width; ++u) {

@@ -81,7 +81,8 @@ TileRegions buildTileRegions(Vec2 loEm, Vec2 hiEm, const std::vector<Corner>& co
 /// `grid` (one texel) is a selector tile when any texel of its 3 × 3 neighbourhood — all that a
 /// bilinear sample inside it can read — has a byte of any of `selectors` above 127. Elsewhere
 /// the filtered selector stays at or below 127/255 < 1/2, so the plain SDF shader draws those
-/// cells with the same pixels as the selecting shader. Both kinds merged as Listing 5.1.
+/// cells with the same pixels as the selecting shader. Both kinds merged as Listing 5.1. At the
+/// grid's edge a sample reads the atlas padding, which must be at least one texel of zeros.
 TileRegions selectorTiles(const FieldGrid& grid, const std::vector<std::vector<uint8_t>>& selectors);
 
 // [SECTION] Selector field (5.4)

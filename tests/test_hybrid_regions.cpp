@@ -278,4 +278,40 @@ TEST(HybridRegions, ErrorMaskMarksAThinStem) {
 }
 
 }  // namespace
+
+TEST(HybridRegions, SelectorTilesCoverEveryCellABilinearSampleCouldPickSlugIn) {
+    // A 6 × 5 grid; selector bytes above 127 at a corner texel and one inside. Each marks its
+    // 3 × 3 neighbourhood (clipped to the grid); a byte of exactly 127 marks nothing.
+    FieldGrid grid;
+    grid.width = 6;
+    grid.height = 5;
+    grid.res = 10;
+    grid.originEm = Vec2(-0.1, -0.2);
+    std::vector<uint8_t> a(30, 0), b(30, 0);
+    a[0] = 200;          // texel (0, 0)
+    b[2 * 6 + 4] = 128;  // texel (4, 2)
+    b[4 * 6 + 0] = 127;  // texel (0, 4): not above 127
+    TileRegions t = selectorTiles(grid, {a, b});
+    ASSERT_EQ(t.slugCell.size(), 30u);
+    for (int v = 0; v < 5; ++v)
+        for (int u = 0; u < 6; ++u) {
+            bool expect = (u <= 1 && v <= 1) || (std::abs(u - 4) <= 1 && std::abs(v - 2) <= 1);
+            EXPECT_EQ(t.slugCell[static_cast<std::size_t>(v * 6 + u)] != 0, expect) << u << ", " << v;
+        }
+    // The merged tiles of both kinds cover the grid exactly once, and only their own cells.
+    std::vector<int> covered(30, 0);
+    for (const auto* list : {&t.slugTiles, &t.sdfTiles})
+        for (const TileRect& r : *list)
+            for (int v = r.row; v < r.row + r.rows; ++v)
+                for (int u = r.col; u < r.col + r.cols; ++u) {
+                    ++covered[static_cast<std::size_t>(v * 6 + u)];
+                    EXPECT_EQ(t.slugCell[static_cast<std::size_t>(v * 6 + u)] != 0, list == &t.slugTiles);
+                }
+    for (int c : covered) EXPECT_EQ(c, 1);
+    // Tile boxes are texel cells in em.
+    Box whole = t.box(TileRect{0, 0, 6, 5});
+    EXPECT_NEAR(whole.lo.x, -0.1, 1e-12);
+    EXPECT_NEAR(whole.hi.y, -0.2 + 0.5, 1e-12);
+}
+
 }  // namespace gs

@@ -486,9 +486,11 @@ TEST_F(SlugGpu, CellShortcutsAndTwoWayRaysChangeNoPixel) {
         SlugAa aa;
         bool evenOdd;
         int bands;
-    } modes[] = {{SlugAa::Avg, false, 16}, {SlugAa::Avg, true, 0}, {SlugAa::Ss, false, 16}, {SlugAa::Wa, false, 0}};
-    for (const auto& [aa, evenOdd, bands] : modes) {
-                auto fast = makeSlug(aa, 16, evenOdd, false, bands), plain = makeSlug(aa, 16, evenOdd, true, bands);
+        int precision;  // 32: the cells' inline texels at stride 2
+    } modes[] = {{SlugAa::Avg, false, 16, 16}, {SlugAa::Avg, true, 0, 16}, {SlugAa::Ss, false, 16, 16},
+                 {SlugAa::Wa, false, 0, 16},   {SlugAa::Avg, false, 16, 32}, {SlugAa::Wa, false, 0, 32}};
+    for (const auto& [aa, evenOdd, bands, precision] : modes) {
+                auto fast = makeSlug(aa, precision, evenOdd, false, bands), plain = makeSlug(aa, precision, evenOdd, true, bands);
                 ASSERT_TRUE(fast && plain);
                 for (const auto& c : cases) {
                     ASSERT_TRUE(c.font);

@@ -24,6 +24,7 @@ Result<std::unique_ptr<MethodRenderer>> AtlasRenderer::create(const Settings& s)
 struct AtlasRenderer::Prepared : PreparedScene {
     double sizePx = 0;                                 // the bitmaps' size, px per em
     std::vector<std::pair<uint32_t, Bitmap>> made;     // bitmaps the renderer did not have
+    bool reusesCache = false;                          // the rest are expected in the cache (this size and font)
     double cpuMs = 0;
 };
 
@@ -96,6 +97,7 @@ Result<std::shared_ptr<PreparedScene>> AtlasRenderer::prepare(const Scene& scene
         if (!e.empty()) return makeError(e);
     auto out = std::make_shared<Prepared>();
     out->sizePx = S;
+    out->reusesCache = reuse;
     for (std::size_t i = 0; i < missing.size(); ++i) out->made.emplace_back(missing[i], std::move(made[i]));
     out->cpuMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
     return std::shared_ptr<PreparedScene>(std::move(out));
@@ -107,6 +109,8 @@ Result<void> AtlasRenderer::upload(const Scene& scene, std::shared_ptr<PreparedS
     auto* p = dynamic_cast<Prepared*>(prepared.get());
     if (!p) return makeError(id() + ": upload() was given another renderer's prepared scene.");
     const double S = p->sizePx;
+    // The cache changed since prepare() counted on it: build the scene again, whole.
+    if (p->reusesCache && (S != bitmapSizePx_ || scene.font != bitmapsFont_)) return setScene(scene);
     if (S != bitmapSizePx_ || scene.font != bitmapsFont_) bitmaps_.clear();
     bitmapSizePx_ = S;
     bitmapsFont_ = scene.font;
@@ -119,7 +123,13 @@ Result<void> AtlasRenderer::upload(const Scene& scene, std::shared_ptr<PreparedS
     // Pack the scene's glyphs and upload one texture.
     std::vector<uint32_t> order(wanted.begin(), wanted.end());
     std::vector<AtlasRect> sizes;
-    for (uint32_t g : order) sizes.push_back({0, 0, bitmaps_[g].w, bitmaps_[g].h});
+    for (uint32_t g : order) {
+        auto it = bitmaps_.find(g);
+        if (it == bitmaps_.end())
+            return makeError("atlas: glyph " + std::to_string(g) +
+                             " has no bitmap; the scene changed between prepare() and upload().");
+        sizes.push_back({0, 0, it->second.w, it->second.h});
+    }
     AtlasPacking pack = packAtlas(sizes, 1, 1024, maxTex);
     if (pack.width > maxTex || pack.height > maxTex)
         return makeError("atlas: the glyph atlas needs " + std::to_string(pack.width) + "×" +

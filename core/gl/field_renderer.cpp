@@ -34,6 +34,8 @@ namespace {
 
 struct FieldPrepared : PreparedScene {
     std::vector<std::pair<uint32_t, DistanceField>> made;  // fields the renderer did not have
+    bool reusesCache = false;      // the rest are expected in the cache of `cacheFont`
+    const Font* cacheFont = nullptr;
     double cpuMs = 0;
 };
 
@@ -70,6 +72,8 @@ Result<std::shared_ptr<PreparedScene>> FieldRenderer::prepare(const Scene& scene
         if (!e.empty()) return makeError(e);
     auto out = std::make_shared<FieldPrepared>();
     for (std::size_t i = 0; i < missing.size(); ++i) out->made.emplace_back(missing[i], std::move(made[i]));
+    out->reusesCache = sameFont;
+    out->cacheFont = fieldsFont_.get();
     out->cpuMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
     return std::shared_ptr<PreparedScene>(std::move(out));
 }
@@ -79,6 +83,8 @@ Result<void> FieldRenderer::upload(const Scene& scene, std::shared_ptr<PreparedS
     auto start = std::chrono::steady_clock::now();
     auto* p = dynamic_cast<FieldPrepared*>(prepared.get());
     if (!p) return makeError(id() + ": upload() was given another renderer's prepared scene.");
+    // The cache changed since prepare() counted on it: build the scene again, whole.
+    if (p->reusesCache && p->cacheFont != fieldsFont_.get()) return setScene(scene);
     if (scene.font != fieldsFont_) fields_.clear();
     fieldsFont_ = scene.font;
     for (auto& [g, f] : p->made) fields_[g] = std::move(f);
@@ -90,7 +96,11 @@ Result<void> FieldRenderer::upload(const Scene& scene, std::shared_ptr<PreparedS
     std::vector<AtlasRect> sizes;
     int channels = 1;
     for (uint32_t g : wanted) {
-        const DistanceField& f = fields_[g];
+        auto it = fields_.find(g);
+        if (it == fields_.end())
+            return makeError(id() + ": glyph " + std::to_string(g) +
+                             " has no field; the scene changed between prepare() and upload().");
+        const DistanceField& f = it->second;
         if (f.grid.width == 0) continue;
         order.push_back(g);
         sizes.push_back({0, 0, f.grid.width, f.grid.height});

@@ -2,6 +2,7 @@
 
 #include <atomic>
 #include <chrono>
+#include <cmath>
 #include <cstdlib>
 #include <cstdio>
 #include <set>
@@ -54,6 +55,7 @@ Result<std::unique_ptr<MethodRenderer>> HybridRenderer::create(HybridMode mode, 
     std::unique_ptr<HybridRenderer> r(new HybridRenderer());
     r->mode_ = mode;
     r->settings_ = s;
+    glGetIntegerv(GL_MAX_TEXTURE_SIZE, &r->maxTexture_);  // for prepare(), which makes no GL call
     // Developer A/B timing on a GPU (like GS_SLUG_DEFINES): GS_HYBRID_SELECTOR_TILES=1 draws
     // combined shading and hybrid-error as tiles — those where the selector can pick Slug with
     // the selecting shader, the rest with the plain SDF shader (core/hybrid_regions.h
@@ -218,7 +220,7 @@ Result<std::shared_ptr<PreparedScene>> HybridRenderer::prepare(const Scene& scen
     std::vector<AtlasRect> sizes;
     for (uint32_t g : wanted)
         if (data[g]->field.grid.width > 0) order.push_back(g), sizes.push_back({0, 0, data[g]->field.grid.width, data[g]->field.grid.height});
-    AtlasPacking pack = packAtlas(sizes);
+    AtlasPacking pack = packAtlas(sizes, 1, 1024, maxTexture_);  // padding 1 of zeros: selectorTiles relies on it
     const int channels = mode_ == HybridMode::Combined ? 2 : mode_ == HybridMode::Error ? 4 : 1;
     out->atlasW = pack.width;
     out->atlasH = pack.height;
@@ -276,7 +278,10 @@ Result<std::shared_ptr<PreparedScene>> HybridRenderer::prepare(const Scene& scen
             }
             case HybridMode::Combined:
             case HybridMode::Error:
-                if (!selectorTiles_) {
+                // Tiles cover the field's box; the one quad is the outline box dilated by half a
+                // pixel. They draw the same pixels while the field's margin (spread + 1 texels)
+                // is at least a pixel; below that, one quad.
+                if (!selectorTiles_ || (std::ceil(kHybridSpreadTexels) + 1) * s / fg.res < 1.0) {
                     out->slugBatch.addBox(p, d.emBox.lo, d.emBox.hi, true);
                     break;
                 }
@@ -299,6 +304,11 @@ Result<void> HybridRenderer::upload(const Scene& scene, std::shared_ptr<Prepared
     auto start = std::chrono::steady_clock::now();
     auto* p = dynamic_cast<Prepared*>(prepared.get());
     if (!p) return makeError(id() + ": upload() was given another renderer's prepared scene.");
+    // Refused before anything changes, so the last scene still draws as it was.
+    const int maxTex = maxTexture_;
+    if (p->atlasW > maxTex || p->atlasH > maxTex)
+        return makeError(id() + ": the field atlas needs " + std::to_string(p->atlasW) + "×" + std::to_string(p->atlasH) +
+                         " texels, past this GPU's limit of " + std::to_string(maxTex) + "; lower hybrid.sdf_res or the text.");
     if (scene.font != glyphsFont_) glyphs_.clear();
     glyphsFont_ = scene.font;
     for (auto& [g, d] : p->made) glyphs_[g] = std::move(d);
@@ -306,11 +316,6 @@ Result<void> HybridRenderer::upload(const Scene& scene, std::shared_ptr<Prepared
     slugData_ = std::move(p->slug);
     auto up = slugTextures_.upload(slugData_);
     if (!up.ok()) return up;
-    GLint maxTex = 0;
-    glGetIntegerv(GL_MAX_TEXTURE_SIZE, &maxTex);
-    if (p->atlasW > maxTex || p->atlasH > maxTex)
-        return makeError(id() + ": the field atlas needs " + std::to_string(p->atlasW) + "×" + std::to_string(p->atlasH) +
-                         " texels, past this GPU's limit of " + std::to_string(maxTex) + "; lower hybrid.sdf_res or the text.");
     atlasW_ = p->atlasW;
     atlasH_ = p->atlasH;
     const int channels = p->channels;

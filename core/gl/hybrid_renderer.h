@@ -66,6 +66,7 @@ public:
 private:
     HybridMode mode_ = HybridMode::Stencil;
     bool selectorTiles_ = false;  // combined, error: quads split into selector and SDF-only tiles
+    int maxTexture_ = 0;          // GL_MAX_TEXTURE_SIZE, read at create()
     Settings settings_;
     Program sdfProgram_, slugProgram_, sdfDebug_, slugDebug_;  // stencil, tiles; combined uses slug*
     std::map<uint32_t, GlyphData> glyphs_;

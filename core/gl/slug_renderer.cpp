@@ -64,8 +64,13 @@ SlugBandOptions slugBandOptions(const SlugSettings& s) {
     o.vbands = s.vbands;
     o.precision = s.precision;
     o.expandEm = s.aa == SlugAa::Ss ? 0.5 / s.ssMinPx : 0.0;
-    // Developer experiment: the auto band count's entry budget (core/slug_bands.h), default 4.
-    if (const char* b = std::getenv("GS_SLUG_AUTO_BUDGET")) o.autoBudget = std::max(1.0, std::atof(b));
+    // Developer experiment: the auto band count's entry budget (core/slug_bands.h), default 4;
+    // read once per process (builds run on worker threads, where getenv must not race setenv).
+    static const double budget = [] {
+        const char* b = std::getenv("GS_SLUG_AUTO_BUDGET");
+        return b ? std::max(1.0, std::atof(b)) : SlugBandOptions{}.autoBudget;
+    }();
+    o.autoBudget = budget;
     return o;
 }
 
