@@ -93,7 +93,7 @@ struct PaneStatus {
     int buildFrames = 0;             // frames drawn while the last finished build ran
     int builds = 0;                  // renderers built so far (tests check the view was rebuilt)
     MethodStats stats;
-    double rebuildMs = 0;            // wall time of the last rebuild (shader compile + setScene)
+    double rebuildMs = 0;            // wall time of the last build job (prepare on the worker to upload), shaders excluded
     double drawMs = 0;               // smoothed time of the text draw
     bool supports[4] = {true, false, false, false};  // by DebugView
     double errorRmse = -1;           // grey levels, when the error overlay is on

@@ -33,7 +33,7 @@ void drawStatsPanel(const InspectorState& s, const InspectorStatus& status) {
     });
     row("pane px", [](const PaneStatus& p) { ImGui::Text("%d×%d", p.width, p.height); });
     ImGui::EndTable();
-    ImGui::TextDisabled("build ms: the renderer's own (setScene); rebuild ms: shaders and all");
+    ImGui::TextDisabled("build ms: the renderer's CPU and GL stages; rebuild ms: the whole job, waits included");
 }
 
 }  // namespace gs::ui
