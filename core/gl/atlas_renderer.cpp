@@ -1,6 +1,5 @@
 #include "atlas_renderer.h"
 
-#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <set>
@@ -28,11 +27,7 @@ struct AtlasRenderer::Prepared : PreparedScene {
     double cpuMs = 0;
 };
 
-Result<void> AtlasRenderer::setScene(const Scene& scene) {
-    auto prepared = prepare(scene, nullptr);
-    if (!prepared.ok()) return makeError(prepared.error());
-    return upload(scene, std::move(prepared.value()));
-}
+Result<void> AtlasRenderer::setScene(const Scene& scene) { return setSceneInStages(*this, scene); }
 
 Result<std::shared_ptr<PreparedScene>> AtlasRenderer::prepare(const Scene& scene, BuildProgress* progress) const {
     auto start = std::chrono::steady_clock::now();
@@ -50,11 +45,7 @@ Result<std::shared_ptr<PreparedScene>> AtlasRenderer::prepare(const Scene& scene
     if (!fits.ok()) return makeError("atlas: " + fits.error());
     std::vector<Bitmap> made(missing.size());
     std::vector<std::string> errors(missing.size());
-    std::atomic<std::size_t> done{0};
-    if (progress) progress->report("bitmaps", 0);
-    parallelFor(missing.size(), [&](std::size_t i) {
-        if (progress && progress->cancelled()) return;
-        if (progress) progress->report("bitmaps", static_cast<double>(++done) / static_cast<double>(missing.size()));
+    bool finished = parallelForWithProgress(missing.size(), progress, "bitmaps", [&](std::size_t i) {
         auto glyph = font.glyph(missing[i]);
         if (!glyph.ok()) {
             errors[i] = glyph.error();
@@ -92,7 +83,7 @@ Result<std::shared_ptr<PreparedScene>> AtlasRenderer::prepare(const Scene& scene
                     bm.coverage[static_cast<std::size_t>(y + 1) * bm.w + x + 1] = f.pixels[static_cast<std::size_t>(y) * f.width + x];
         }
     });
-    if (progress && progress->cancelled()) return makeError(id() + ": the build was cancelled.");
+    if (!finished) return makeError(id() + ": the build was cancelled.");
     for (const auto& e : errors)
         if (!e.empty()) return makeError(e);
     auto out = std::make_shared<Prepared>();

@@ -1,6 +1,5 @@
 #include "field_renderer.h"
 
-#include <atomic>
 #include <chrono>
 #include <set>
 
@@ -41,11 +40,7 @@ struct FieldPrepared : PreparedScene {
 
 }  // namespace
 
-Result<void> FieldRenderer::setScene(const Scene& scene) {
-    auto prepared = prepare(scene, nullptr);
-    if (!prepared.ok()) return makeError(prepared.error());
-    return upload(scene, std::move(prepared.value()));
-}
+Result<void> FieldRenderer::setScene(const Scene& scene) { return setSceneInStages(*this, scene); }
 
 Result<std::shared_ptr<PreparedScene>> FieldRenderer::prepare(const Scene& scene, BuildProgress* progress) const {
     auto start = std::chrono::steady_clock::now();
@@ -58,16 +53,12 @@ Result<std::shared_ptr<PreparedScene>> FieldRenderer::prepare(const Scene& scene
         if (!sameFont || !fields_.count(g)) missing.push_back(g);
     std::vector<DistanceField> made(missing.size());
     std::vector<std::string> errors(missing.size());
-    std::atomic<std::size_t> done{0};
-    if (progress) progress->report("fields", 0);
-    parallelFor(missing.size(), [&](std::size_t i) {
-        if (progress && progress->cancelled()) return;
+    bool finished = parallelForWithProgress(missing.size(), progress, "fields", [&](std::size_t i) {
         auto glyph = scene.font->glyph(missing[i]);
         if (!glyph.ok()) errors[i] = glyph.error();
         else if (!glyph.value()->outline.empty()) made[i] = method_.generate(glyph.value()->outline);
-        if (progress) progress->report("fields", static_cast<double>(++done) / static_cast<double>(missing.size()));
     });
-    if (progress && progress->cancelled()) return makeError(id() + ": the build was cancelled.");
+    if (!finished) return makeError(id() + ": the build was cancelled.");
     for (const auto& e : errors)
         if (!e.empty()) return makeError(e);
     auto out = std::make_shared<FieldPrepared>();

@@ -1,6 +1,5 @@
 #include "hybrid_renderer.h"
 
-#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <cstdlib>
@@ -166,11 +165,7 @@ struct HybridRenderer::Prepared : PreparedScene {
     double cpuMs = 0;
 };
 
-Result<void> HybridRenderer::setScene(const Scene& scene) {
-    auto prepared = prepare(scene, nullptr);
-    if (!prepared.ok()) return makeError(prepared.error());
-    return upload(scene, std::move(prepared.value()));
-}
+Result<void> HybridRenderer::setScene(const Scene& scene) { return setSceneInStages(*this, scene); }
 
 Result<std::shared_ptr<PreparedScene>> HybridRenderer::prepare(const Scene& scene, BuildProgress* progress) const {
     auto start = std::chrono::steady_clock::now();
@@ -184,16 +179,12 @@ Result<std::shared_ptr<PreparedScene>> HybridRenderer::prepare(const Scene& scen
         if (!cached || !glyphs_.count(g)) missing.push_back(g);
     std::vector<GlyphData> made(missing.size());
     std::vector<std::string> errors(missing.size());
-    std::atomic<std::size_t> done{0};
-    if (progress) progress->report("fields and regions", 0);
-    parallelFor(missing.size(), [&](std::size_t i) {
-        if (progress && progress->cancelled()) return;
+    bool finished = parallelForWithProgress(missing.size(), progress, "fields and regions", [&](std::size_t i) {
         auto glyph = scene.font->glyph(missing[i]);
         if (!glyph.ok()) errors[i] = glyph.error();
         else if (!glyph.value()->outline.empty()) made[i] = build(glyph.value()->outline);
-        if (progress) progress->report("fields and regions", static_cast<double>(++done) / static_cast<double>(missing.size()));
     });
-    if (progress && progress->cancelled()) return makeError(id() + ": the build was cancelled.");
+    if (!finished) return makeError(id() + ": the build was cancelled.");
     for (const auto& e : errors)
         if (!e.empty()) return makeError(e);
     std::map<uint32_t, const GlyphData*> data;

@@ -2,6 +2,8 @@
 // glyphs, cached by the parameters they depend on), then draw it with a transform.
 // Renderers output premultiplied coverage × colour; blending and the target are the caller's.
 #pragma once
+#include <atomic>
+
 #include <glm/mat4x4.hpp>
 #include <glm/vec2.hpp>
 #include <glm/vec4.hpp>
@@ -11,6 +13,7 @@
 #include <vector>
 
 #include "font_loader.h"
+#include "parallel.h"
 #include "result.h"
 #include "settings.h"
 
@@ -81,6 +84,27 @@ public:
     /// Whether draw() honours this debug view (regions: hybrids; cost and bands: Slug-based).
     virtual bool supports(DebugView view) const { return view == DebugView::None; }
 };
+
+/// setScene() for a renderer with both stages: prepare() then upload() on this thread.
+inline Result<void> setSceneInStages(MethodRenderer& renderer, const Scene& scene) {
+    auto prepared = renderer.prepare(scene, nullptr);
+    if (!prepared.ok()) return makeError(prepared.error());
+    return renderer.upload(scene, std::move(prepared.value()));
+}
+
+/// parallelFor over a prepare() stage's `n` items, reporting `stage` to `progress` (may be
+/// null) as items finish and skipping the rest once it is cancelled. False when cancelled.
+template <class F>
+bool parallelForWithProgress(std::size_t n, BuildProgress* progress, const char* stage, F&& fn) {
+    std::atomic<std::size_t> done{0};
+    if (progress) progress->report(stage, 0);
+    parallelFor(n, [&](std::size_t i) {
+        if (progress && progress->cancelled()) return;
+        fn(i);
+        if (progress) progress->report(stage, static_cast<double>(++done) / static_cast<double>(n));
+    });
+    return !(progress && progress->cancelled());
+}
 
 /// Creates the renderer of method `id` (DESIGN.md ids) with its settings; compiles its shaders.
 Result<std::unique_ptr<MethodRenderer>> createRenderer(const std::string& id, const Settings& settings);

@@ -133,11 +133,7 @@ struct SlugPrepared : PreparedScene {
 
 }  // namespace
 
-Result<void> SlugRenderer::setScene(const Scene& scene) {
-    auto prepared = prepare(scene, nullptr);
-    if (!prepared.ok()) return makeError(prepared.error());
-    return upload(scene, std::move(prepared.value()));
-}
+Result<void> SlugRenderer::setScene(const Scene& scene) { return setSceneInStages(*this, scene); }
 
 Result<std::shared_ptr<PreparedScene>> SlugRenderer::prepare(const Scene& scene, BuildProgress* progress) const {
     auto start = std::chrono::steady_clock::now();
