@@ -113,6 +113,22 @@ TEST(HybridSelectorTiles, SplitQuadsDrawTheSamePixelsAsOneQuadPerGlyph) {
     // for float rounding of the interpolants across other triangles: measured at most 4 of
     // 141,440 pixels differing, by at most 3 grey levels.
     GS_REQUIRE_GPU();
+    {
+        // A fine field at a small size: the field's margin is under a pixel, so each glyph falls
+        // back to one quad (the tiles would miss the dilated fringe).
+        auto font = test::loadFont("OpenSans-Regular.ttf");
+        ASSERT_TRUE(font);
+        Scene scene = sceneOf(font, U"Hamburgefonstiv", 12);
+        Settings fine;
+        fine.hybrid.sdfRes = 256;
+        unsetenv("GS_HYBRID_SELECTOR_TILES");
+        auto one = createRenderer("hybrid-combined", fine);
+        setenv("GS_HYBRID_SELECTOR_TILES", "1", 1);
+        auto tiled = createRenderer("hybrid-combined", fine);
+        unsetenv("GS_HYBRID_SELECTOR_TILES");
+        ASSERT_TRUE(one.ok() && tiled.ok());
+        EXPECT_EQ(draw(*one.value(), scene, 160, 36), draw(*tiled.value(), scene, 160, 36));
+    }
     for (const char* fontName : {"OpenSans-Regular.ttf", "Blankenburg_UNZ1A.ttf"}) {
         auto font = test::loadFont(fontName);
         ASSERT_TRUE(font);
