@@ -26,9 +26,8 @@ Scene sceneOf(const std::shared_ptr<Font>& font, const std::u32string& text, dou
     return s;
 }
 
-std::vector<uint8_t> draw(MethodRenderer& r, const Scene& scene, int w, int h) {
-    auto set = r.setScene(scene);
-    EXPECT_TRUE(set.ok()) << set.error();
+// What the renderer draws now, as RGBA8 (its scene as it stands).
+std::vector<uint8_t> shot(MethodRenderer& r, int w, int h) {
     OffscreenTarget target;
     RenderRequest req;
     req.width = w;
@@ -37,6 +36,12 @@ std::vector<uint8_t> draw(MethodRenderer& r, const Scene& scene, int w, int h) {
     auto px = renderRgba(r, target, req);
     EXPECT_TRUE(px.ok()) << px.error();
     return px.ok() ? px.value() : std::vector<uint8_t>{};
+}
+
+std::vector<uint8_t> draw(MethodRenderer& r, const Scene& scene, int w, int h) {
+    auto set = r.setScene(scene);
+    EXPECT_TRUE(set.ok()) << set.error();
+    return shot(r, w, h);
 }
 
 }  // namespace
@@ -91,19 +96,11 @@ TEST(RendererStages, PrepareOnAWorkerThenUploadMatchesSetSceneForEveryMethod) {
         worker.join();
         ASSERT_TRUE(prepared.ok()) << method << ": " << prepared.error();
         EXPECT_TRUE(prepared.value()) << method << " has no CPU stage: its whole build would run on the GL thread";
-        OffscreenTarget target;
-        RenderRequest req;
-        req.width = w;
-        req.height = h;
-        req.transform = imageTransform(w, h);
-        auto during = renderRgba(*staged.value(), target, req);
-        ASSERT_TRUE(during.ok()) << during.error();
-        EXPECT_EQ(during.value(), before) << method << ": prepare() changed what draw() shows";
+        EXPECT_EQ(shot(*staged.value(), w, h), before) << method << ": prepare() changed what draw() shows";
         auto up = staged.value()->upload(second, prepared.value());
         ASSERT_TRUE(up.ok()) << method << ": " << up.error();
-        auto after = renderRgba(*staged.value(), target, req);
-        ASSERT_TRUE(after.ok()) << after.error();
-        EXPECT_EQ(after.value(), draw(*direct.value(), second, w, h)) << method << ": upload(prepare()) differs from setScene";
+        EXPECT_EQ(shot(*staged.value(), w, h), draw(*direct.value(), second, w, h))
+            << method << ": upload(prepare()) differs from setScene";
     }
 }
 
