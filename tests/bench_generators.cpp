@@ -8,38 +8,20 @@
 #include <cmath>
 #include <string>
 
+#include "bench_fonts.h"
 #include "msdf_generator.h"
 #include "reference_rasterizer.h"
-#include "quality_protocol.h"
 #include "sdf_generator.h"
 
 namespace {
 
 using namespace gs;
 
-std::string fontPath(const char* name) {
-    std::string here = __FILE__;  // …/tests/bench_generators.cpp
-    return here.substr(0, here.rfind("/tests/")) + "/fonts/" + name;
-}
-
-const char* const kFonts[] = {"OpenSans-Regular.ttf", "Blankenburg_UNZ1A.ttf", "EBGaramond-Initials.ttf"};
-
-const std::vector<const Outline*>& outlines(int fontIndex) {
-    static std::shared_ptr<Font> fonts[3];
-    static std::vector<const Outline*> cache[3];
-    if (!fonts[fontIndex]) {
-        auto f = Font::load(fontPath(kFonts[fontIndex]));
-        if (!f.ok()) return cache[fontIndex];
-        fonts[fontIndex] = f.value();
-        for (const auto& g : protocolGlyphs(*f.value(), "").glyphs)
-            cache[fontIndex].push_back(&f.value()->glyph(g.glyph).value()->outline);
-    }
-    return cache[fontIndex];
-}
+using bench::kFonts;
 
 template <class Generate>
 void runPerGlyph(benchmark::State& state, Generate generate) {
-    const auto& glyphs = outlines(static_cast<int>(state.range(0)));
+    const auto& glyphs = bench::benchFont(static_cast<int>(state.range(0))).outlines;
     if (glyphs.empty()) {
         state.SkipWithError("font not found");
         return;

@@ -6,21 +6,16 @@
 
 #include <string>
 
+#include "bench_fonts.h"
 #include "hybrid_regions.h"
 #include "hybrid_regions_error.h"
 #include "hybrid_regions_field.h"
-#include "quality_protocol.h"
 
 namespace {
 
 using namespace gs;
 
-std::string fontPath(const char* name) {
-    std::string here = __FILE__;  // …/tests/bench_hybrid.cpp
-    return here.substr(0, here.rfind("/tests/")) + "/fonts/" + name;
-}
-
-const char* const kFonts[] = {"OpenSans-Regular.ttf", "Blankenburg_UNZ1A.ttf", "EBGaramond-Initials.ttf"};
+using bench::kFonts;
 
 struct Glyphs {
     std::shared_ptr<Font> font;
@@ -33,11 +28,10 @@ const Glyphs& glyphs(int fontIndex) {
     static Glyphs cache[3];
     Glyphs& g = cache[fontIndex];
     if (!g.font) {
-        auto f = Font::load(fontPath(kFonts[fontIndex]));
-        if (!f.ok()) return g;
-        g.font = f.value();
-        for (const auto& p : protocolGlyphs(*g.font, "").glyphs) {
-            const Outline* o = &g.font->glyph(p.glyph).value()->outline;
+        const bench::BenchFont& b = bench::benchFont(fontIndex);
+        if (!b.font) return g;
+        g.font = b.font;
+        for (const Outline* o : b.outlines) {
             g.outlines.push_back(o);
             g.corners.push_back(detectCorners(*o, HybridSettings{}.thetaMaxDeg));
             g.fields.push_back(generateHybridSdf(*o, HybridSettings{}.sdfRes, 4));

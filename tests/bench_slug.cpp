@@ -5,7 +5,7 @@
 
 #include <string>
 
-#include "quality_protocol.h"
+#include "bench_fonts.h"
 #include "slug_bands.h"
 #include "slug_cells.h"
 
@@ -13,37 +13,11 @@ namespace {
 
 using namespace gs;
 
-std::string fontPath(const char* name) {
-    std::string here = __FILE__;  // …/tests/bench_slug.cpp
-    return here.substr(0, here.rfind("/tests/")) + "/fonts/" + name;
-}
-
-const char* const kFonts[] = {"OpenSans-Regular.ttf", "Blankenburg_UNZ1A.ttf", "EBGaramond-Initials.ttf"};
-
-struct Loaded {
-    std::shared_ptr<Font> font;
-    std::vector<uint32_t> glyphs;
-    std::vector<const Outline*> outlines;
-};
-
-const Loaded& loaded(int fontIndex) {
-    static Loaded cache[3];
-    Loaded& l = cache[fontIndex];
-    if (!l.font) {
-        auto f = Font::load(fontPath(kFonts[fontIndex]));
-        if (!f.ok()) return l;
-        l.font = f.value();
-        for (const auto& g : protocolGlyphs(*l.font, "").glyphs) {
-            l.glyphs.push_back(g.glyph);
-            l.outlines.push_back(&l.font->glyph(g.glyph).value()->outline);
-        }
-    }
-    return l;
-}
+using bench::kFonts;
 
 // Per glyph: the work of one glyph in buildSlugData, without texture packing.
 void BM_SlugBandsPerGlyph(benchmark::State& state) {
-    const Loaded& l = loaded(static_cast<int>(state.range(0)));
+    const bench::BenchFont& l = bench::benchFont(static_cast<int>(state.range(0)));
     if (!l.font) {
         state.SkipWithError("font not found");
         return;
@@ -86,7 +60,7 @@ BENCHMARK(BM_SlugBandsPerGlyph)
 
 // The whole build for the protocol set (in parallel over glyphs), textures included.
 void BM_SlugBuildData(benchmark::State& state) {
-    const Loaded& l = loaded(static_cast<int>(state.range(0)));
+    const bench::BenchFont& l = bench::benchFont(static_cast<int>(state.range(0)));
     if (!l.font) {
         state.SkipWithError("font not found");
         return;

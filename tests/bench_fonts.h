@@ -1,0 +1,37 @@
+// The CPU benchmarks' fonts (the thesis's three, by index 0–2) and each one's protocol glyph
+// set (quality_protocol), loaded once per process.
+#pragma once
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "font_loader.h"
+#include "quality_protocol.h"
+
+namespace gs::bench {
+
+inline const char* const kFonts[] = {"OpenSans-Regular.ttf", "Blankenburg_UNZ1A.ttf", "EBGaramond-Initials.ttf"};
+
+struct BenchFont {
+    std::shared_ptr<Font> font;            // null when the file did not load
+    std::vector<uint32_t> glyphs;          // the protocol set's glyph indices
+    std::vector<const Outline*> outlines;  // their outlines, in the same order
+};
+
+inline const BenchFont& benchFont(int index) {
+    static BenchFont cache[3];
+    BenchFont& b = cache[index];
+    if (!b.font) {
+        std::string here = __FILE__;  // …/tests/bench_fonts.h
+        auto f = Font::load(here.substr(0, here.rfind("/tests/")) + "/fonts/" + kFonts[index]);
+        if (!f.ok()) return b;
+        b.font = f.value();
+        for (const auto& g : protocolGlyphs(*b.font, "").glyphs) {
+            b.glyphs.push_back(g.glyph);
+            b.outlines.push_back(&b.font->glyph(g.glyph).value()->outline);
+        }
+    }
+    return b;
+}
+
+}  // namespace gs::bench
