@@ -1,10 +1,10 @@
 #include "inspector_chart.h"
 
-#include <algorithm>
-#include <chrono>
 #include <cstdio>
+#include <limits>
 
 #include "bench_scene.h"
+#include "bench_timing.h"
 #include "chart_data.h"
 #include "cli_args.h"
 #include "report.h"
@@ -15,12 +15,6 @@ namespace gs::inspector {
 namespace {
 
 bool isBaseline(const ChartVariant& v) { return v.method == "atlas" && v.settings.atlas.px == 0; }
-
-double median(std::vector<double> v) {
-    std::sort(v.begin(), v.end());
-    std::size_t n = v.size();
-    return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
-}
 
 }  // namespace
 
@@ -76,42 +70,11 @@ MethodRenderer* ChartRun::rendererFor(int variant, Result<void>& made) {
 }
 
 Result<double> ChartRun::timeDraws(MethodRenderer& r) {
-    // As `bench`: the text's draws alone, every frame finished; CPU clock on a software renderer.
-    benchTarget_.bind();
-    DrawParams p;
-    p.viewportPx = glm::vec2(benchTarget_.width(), benchTarget_.height());
-    p.transform = imageTransform(benchTarget_.width(), benchTarget_.height());
-    GLuint q = 0;
-    glGenQueries(1, &q);
-    Query query(q);
-    glEnable(GL_BLEND);
-    glBlendFunc(GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
-    std::vector<double> ms;
-    for (int f = 0; f < opt_.benchWarmup + opt_.benchFrames; ++f) {
-        glClearColor(1, 1, 1, 1);
-        glClear(GL_COLOR_BUFFER_BIT | GL_STENCIL_BUFFER_BIT);
-        auto c0 = std::chrono::steady_clock::now();
-        if (!device_.software) glBeginQuery(GL_TIME_ELAPSED, q);
-        r.draw(p);
-        if (!device_.software) glEndQuery(GL_TIME_ELAPSED);
-        glFinish();
-        auto c1 = std::chrono::steady_clock::now();
-        double t = std::chrono::duration<double, std::milli>(c1 - c0).count();
-        if (!device_.software) {
-            GLint ready = 0;
-            glGetQueryObjectiv(q, GL_QUERY_RESULT_AVAILABLE, &ready);
-            if (!ready) return makeError(r.id() + ": timer query result not available after glFinish.");
-            GLuint64 ns = 0;
-            glGetQueryObjectui64v(q, GL_QUERY_RESULT, &ns);
-            t = static_cast<double>(ns) / 1e6;
-            if (!(t > 0.0) || t > 10000.0) return makeError(r.id() + ": implausible timer query result.");
-        }
-        if (f >= opt_.benchWarmup) ms.push_back(t);
-    }
-    glDisable(GL_BLEND);
-    std::string err = glErrorText();
-    if (!err.empty()) return makeError(r.id() + ": " + err + " during the benchmark.");
-    return median(ms);
+    // As `bench`, one repeat of the panel's frames with no time budget.
+    auto t = cli::timeDraws(r, benchTarget_, device_, opt_.benchWarmup, opt_.benchFrames, 1,
+                            std::numeric_limits<double>::infinity());
+    if (!t.ok()) return makeError(t.error());
+    return cli::median(t.value().frameMs);
 }
 
 Result<void> ChartRun::run(const Step& s) {
