@@ -11,6 +11,7 @@
 #include "inspector_overlays.h"
 #include "overlays.h"
 #include "scene_reference.h"
+#include "stopwatch.h"
 
 namespace gs::inspector {
 
@@ -20,8 +21,6 @@ using Clock = std::chrono::steady_clock;
 
 // How often an unchanged pane is drawn again to refresh its draw time.
 constexpr double kRetimeMs = 250;
-
-double msSince(Clock::time_point t) { return std::chrono::duration<double, std::milli>(Clock::now() - t).count(); }
 
 // Colours go through 8 bits, so the view matches the `--fg/--bg rrggbb` of its command.
 glm::vec4 quantised(const std::array<float, 3>& c) {

@@ -8,6 +8,7 @@
 #include "hybrid_regions.h"
 #include "reference_rasterizer.h"
 #include "slug_bands.h"
+#include "stopwatch.h"
 
 namespace gs {
 
@@ -202,7 +203,7 @@ ErrorMask measureSdfError(const Outline& outline, const HybridField& field, cons
         double es = std::sqrt(sdfSq[k] / count[k]), el = std::sqrt(slugSq[k] / count[k]);
         if (es - el > options.maxErrorGrey) mask.marked[k] = 1, ++mask.markedTexels;
     }
-    mask.buildMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+    mask.buildMs = msSince(start);
     return mask;
 }
 

@@ -6,6 +6,7 @@
 
 #include "curve_math.h"
 #include "sdf_generator.h"
+#include "stopwatch.h"
 
 namespace gs {
 
@@ -37,7 +38,7 @@ HybridField generateHybridSdf(const Outline& outline, double res, double spreadT
         double d = std::clamp(sign[i] * dist[i] * g.res, -spreadTexels, spreadTexels);
         f.texels[i] = static_cast<uint16_t>(std::lround((d + spreadTexels) / (2.0 * spreadTexels) * 65535.0));
     }
-    f.buildMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+    f.buildMs = msSince(start);
     return f;
 }
 

@@ -11,6 +11,7 @@
 #include "msdf_distance.h"
 #include "msdf_error_correction.h"
 #include "sdf_generator.h"
+#include "stopwatch.h"
 
 namespace gs {
 
@@ -160,7 +161,7 @@ DistanceField generateMsdf(const Outline& outline, const MsdfSettings& settings,
         st.correctedTexels = fit.correctedTexels;
         st.refinedTexels = fit.refinedTexels;
     }
-    field.buildMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+    field.buildMs = msSince(start);
     if (stats) *stats = st;
     return field;
 }

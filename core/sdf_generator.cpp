@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "curve_math.h"
+#include "stopwatch.h"
 
 namespace gs {
 
@@ -90,7 +91,7 @@ DistanceField generateSdf(const Outline& outline, const SdfSettings& settings) {
     field.texels.resize(dist.size());
     for (std::size_t i = 0; i < dist.size(); ++i)
         field.texels[i] = encodeDistance(sign[i] * dist[i] * g.res, g.spreadTexels);
-    field.buildMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+    field.buildMs = msSince(start);
     return field;
 }
 

@@ -6,6 +6,7 @@
 #include <cstdio>
 
 #include "parallel.h"
+#include "stopwatch.h"
 
 namespace gs::cli {
 
@@ -93,7 +94,7 @@ Result<std::vector<ShotResults>> measureShots(const ShotSet& set, std::vector<Me
                 res.errors[i] = compareStable(img.value(), refs[i]);
             }
         }
-        res.measureMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+        res.measureMs = msSince(start);
     }
     return out;
 }

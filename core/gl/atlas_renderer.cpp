@@ -7,6 +7,7 @@
 #include "glyph_atlas.h"
 #include "parallel.h"
 #include "reference_rasterizer.h"
+#include "stopwatch.h"
 
 namespace gs {
 
@@ -90,7 +91,7 @@ Result<std::shared_ptr<PreparedScene>> AtlasRenderer::prepare(const Scene& scene
     out->sizePx = S;
     out->reusesCache = reuse;
     for (std::size_t i = 0; i < missing.size(); ++i) out->made.emplace_back(missing[i], std::move(made[i]));
-    out->cpuMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+    out->cpuMs = msSince(start);
     return std::shared_ptr<PreparedScene>(std::move(out));
 }
 
@@ -166,7 +167,7 @@ Result<void> AtlasRenderer::upload(const Scene& scene, std::shared_ptr<PreparedS
     stats_.glyphCount = drawn;
     stats_.gpuBytes = pixels.size() * (levels > 1 ? 4 : 3) / 3 + quads_.gpuBytes();
     // The build's CPU and GL stages, not the time the result waited between them.
-    stats_.buildMs = p->cpuMs + std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+    stats_.buildMs = p->cpuMs + msSince(start);
     return {};
 }
 

@@ -5,6 +5,7 @@
 
 #include "glyph_atlas.h"
 #include "parallel.h"
+#include "stopwatch.h"
 
 namespace gs {
 
@@ -65,7 +66,7 @@ Result<std::shared_ptr<PreparedScene>> FieldRenderer::prepare(const Scene& scene
     for (std::size_t i = 0; i < missing.size(); ++i) out->made.emplace_back(missing[i], std::move(made[i]));
     out->reusesCache = sameFont;
     out->cacheFont = fieldsFont_.get();
-    out->cpuMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+    out->cpuMs = msSince(start);
     return std::shared_ptr<PreparedScene>(std::move(out));
 }
 
@@ -152,7 +153,7 @@ Result<void> FieldRenderer::upload(const Scene& scene, std::shared_ptr<PreparedS
     stats_.glyphCount = drawn;
     stats_.gpuBytes = pixels.size() + quads_.gpuBytes();
     // The build's CPU and GL stages, not the time the result waited between them.
-    stats_.buildMs = p->cpuMs + std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+    stats_.buildMs = p->cpuMs + msSince(start);
     return {};
 }
 

@@ -11,6 +11,7 @@
 #include "hybrid_regions_error.h"
 #include "parallel.h"
 #include "sdf_generator.h"
+#include "stopwatch.h"
 
 namespace gs {
 
@@ -286,7 +287,7 @@ Result<std::shared_ptr<PreparedScene>> HybridRenderer::prepare(const Scene& scen
     }
     for (std::size_t i = 0; i < missing.size(); ++i) out->made.emplace_back(missing[i], std::move(made[i]));
     out->sizePx = s;
-    out->cpuMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+    out->cpuMs = msSince(start);
     return std::shared_ptr<PreparedScene>(std::move(out));
 }
 
@@ -329,7 +330,7 @@ Result<void> HybridRenderer::upload(const Scene& scene, std::shared_ptr<Prepared
     stats_.drawCalls = mode_ == HybridMode::Stencil || mode_ == HybridMode::Tiles || selectorTiles_ ? 2 : 1;
     stats_.gpuBytes = p->pixels.size() * sizeof(uint16_t) + slugTextures_.gpuBytes() + sdfBatch_.gpuBytes() + slugBatch_.gpuBytes();
     // The build's CPU and GL stages, not the time the result waited between them.
-    stats_.buildMs = p->cpuMs + std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+    stats_.buildMs = p->cpuMs + msSince(start);
     return {};
 }
 

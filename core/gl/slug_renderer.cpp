@@ -7,6 +7,8 @@
 #include <map>
 #include <set>
 
+#include "stopwatch.h"
+
 namespace gs {
 
 // [SECTION] textures
@@ -177,7 +179,7 @@ Result<std::shared_ptr<PreparedScene>> SlugRenderer::prepare(const Scene& scene,
         verts.insert(verts.end(), {tl, tr, br, tl, br, bl});
         ++out->drawn;
     }
-    out->cpuMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+    out->cpuMs = msSince(start);
     return std::shared_ptr<PreparedScene>(std::move(out));
 }
 
@@ -214,7 +216,7 @@ Result<void> SlugRenderer::upload(const Scene& scene, std::shared_ptr<PreparedSc
     stats_.drawCalls = 1;
     stats_.gpuBytes = textures_.gpuBytes() + verts.size() * sizeof(SlugVertex);
     // The build's CPU and GL stages, not the time the result waited between them.
-    stats_.buildMs = p->cpuMs + std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+    stats_.buildMs = p->cpuMs + msSince(start);
     return {};
 }
 
