@@ -213,6 +213,11 @@ Result<std::shared_ptr<PreparedScene>> HybridRenderer::prepare(const Scene& scen
     for (uint32_t g : wanted)
         if (data[g]->field.grid.width > 0) order.push_back(g), sizes.push_back({0, 0, data[g]->field.grid.width, data[g]->field.grid.height});
     AtlasPacking pack = packAtlas(sizes, 1, 1024, maxTexture_);  // padding 1 of zeros: selectorTiles relies on it
+    // Refused before the pixels are filled, and before upload() changes anything.
+    if (pack.width > maxTexture_ || pack.height > maxTexture_)
+        return makeError(id() + ": the field atlas needs " + std::to_string(pack.width) + "×" + std::to_string(pack.height) +
+                         " texels, past this GPU's limit of " + std::to_string(maxTexture_) +
+                         "; lower hybrid.sdf_res or the text.");
     const int channels = mode_ == HybridMode::Combined ? 2 : mode_ == HybridMode::Error ? 4 : 1;
     out->atlasW = pack.width;
     out->atlasH = pack.height;
@@ -296,11 +301,6 @@ Result<void> HybridRenderer::upload(const Scene& scene, std::shared_ptr<Prepared
     auto start = std::chrono::steady_clock::now();
     auto* p = dynamic_cast<Prepared*>(prepared.get());
     if (!p) return makeError(id() + ": upload() was given another renderer's prepared scene.");
-    // Refused before anything changes, so the last scene still draws as it was.
-    const int maxTex = maxTexture_;
-    if (p->atlasW > maxTex || p->atlasH > maxTex)
-        return makeError(id() + ": the field atlas needs " + std::to_string(p->atlasW) + "×" + std::to_string(p->atlasH) +
-                         " texels, past this GPU's limit of " + std::to_string(maxTex) + "; lower hybrid.sdf_res or the text.");
     if (scene.font != glyphsFont_) glyphs_.clear();
     glyphsFont_ = scene.font;
     for (auto& [g, d] : p->made) glyphs_[g] = std::move(d);
