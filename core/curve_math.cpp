@@ -138,6 +138,19 @@ int splitYMonotone(const QuadCurve& c, std::array<QuadCurve, 2>& pieces) {
     return 1;
 }
 
+double monotoneCrossingX(const QuadCurve& c, double y) {
+    // Solve y(t) = y on [0, 1]: (y0 − 2y1 + y2)t² + 2(y1 − y0)t + (y0 − y) = 0.
+    double a = c.p0.y - 2.0 * c.p1.y + c.p2.y, b = 2.0 * (c.p1.y - c.p0.y), cc = c.p0.y - y;
+    std::array<double, 2> r{};
+    int n = solveQuadratic(a, b, cc, r);
+    double t = (y - c.p0.y) / (c.p2.y - c.p0.y), bestErr = 1e300;
+    for (int i = 0; i < n; ++i) {
+        double ti = std::clamp(r[i], 0.0, 1.0);
+        if (std::abs(r[i] - ti) < bestErr) bestErr = std::abs(r[i] - ti), t = ti;
+    }
+    return c.eval(t).x;
+}
+
 namespace {
 
 // Crossing of the ray with one y-monotone quadratic, half-open: [ymin, ymax).
@@ -147,26 +160,7 @@ int monotoneCrossing(const QuadCurve& c, Vec2 p) {
     bool up = y2 > y0;
     double ylo = up ? y0 : y2, yhi = up ? y2 : y0;
     if (p.y < ylo || p.y >= yhi) return 0;
-    // Solve y(t) = p.y on [0, 1]: (y0 − 2y1 + y2)t² + 2(y1 − y0)t + (y0 − p.y) = 0.
-    double a = y0 - 2.0 * c.p1.y + y2;
-    double b = 2.0 * (c.p1.y - y0);
-    double cc = y0 - p.y;
-    double t;
-    std::array<double, 2> r{};
-    int n = solveQuadratic(a, b, cc, r);
-    t = 0.5;
-    double bestErr = 1e300;
-    for (int i = 0; i < n; ++i) {
-        double ti = std::clamp(r[i], 0.0, 1.0);
-        double err = std::abs(r[i] - ti);
-        if (err < bestErr) {
-            bestErr = err;
-            t = ti;
-        }
-    }
-    if (n == 0) t = (p.y - y0) / (y2 - y0);
-    double x = c.eval(t).x;
-    if (x <= p.x) return 0;
+    if (monotoneCrossingX(c, p.y) <= p.x) return 0;
     return up ? 1 : -1;
 }
 

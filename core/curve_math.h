@@ -24,6 +24,11 @@ CurveDistance distanceToCurve(const QuadCurve& c, Vec2 p);
 /// upwards, −1 downwards, half-open in y so a shared end point counts once.
 int crossingWinding(const QuadCurve& c, Vec2 p);
 
+/// Where the y-monotone curve c (c.p0.y ≠ c.p2.y) meets the line at height y, for y in its
+/// y range: x at the root of C_y(t) = y nearest to [0, 1], clamped to it; at the chord's
+/// parameter when rounding leaves the quadratic without a root.
+double monotoneCrossingX(const QuadCurve& c, double y);
+
 /// Splits curve c into y-monotone pieces (1 or 2), by parameter.
 int splitYMonotone(const QuadCurve& c, std::array<QuadCurve, 2>& pieces);
 

@@ -69,15 +69,7 @@ private:
             bool up = c.p2.y > c.p0.y;
             double ylo = up ? c.p0.y : c.p2.y, yhi = up ? c.p2.y : c.p0.y;
             if (y < ylo || y >= yhi) continue;  // half-open, as insideMask
-            double a = c.p0.y - 2.0 * c.p1.y + c.p2.y, b = 2.0 * (c.p1.y - c.p0.y), cc = c.p0.y - y;
-            std::array<double, 2> roots{};
-            int n = solveQuadratic(a, b, cc, roots);
-            double t = (y - c.p0.y) / (c.p2.y - c.p0.y), err = 1e300;
-            for (int i = 0; i < n; ++i) {
-                double ti = std::clamp(roots[i], 0.0, 1.0);
-                if (std::abs(ti - roots[i]) < err) err = std::abs(ti - roots[i]), t = ti;
-            }
-            xs.push_back({c.eval(t).x, up ? 1 : -1});
+            xs.push_back({monotoneCrossingX(c, y), up ? 1 : -1});
         }
         std::sort(xs.begin(), xs.end());
         Row r;

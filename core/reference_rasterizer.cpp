@@ -173,15 +173,7 @@ void rasterizeSupersampled(const Outline& outline, Vec2 penPx, double sizePx, in
             for (const auto& c : pieces) {
                 double ylo = std::min(c.p0.y, c.p2.y), yhi = std::max(c.p0.y, c.p2.y);
                 if (y < ylo || y >= yhi) continue;
-                double a = c.p0.y - 2.0 * c.p1.y + c.p2.y, b = 2.0 * (c.p1.y - c.p0.y), cc = c.p0.y - y;
-                std::array<double, 2> r{};
-                int m = solveQuadratic(a, b, cc, r);
-                double t = (y - c.p0.y) / (c.p2.y - c.p0.y), best = 1e300;
-                for (int i = 0; i < m; ++i) {
-                    double ti = std::clamp(r[i], 0.0, 1.0);
-                    if (std::abs(ti - r[i]) < best) best = std::abs(ti - r[i]), t = ti;
-                }
-                xs.push_back({c.eval(t).x, c.p2.y > c.p0.y ? 1 : -1});
+                xs.push_back({monotoneCrossingX(c, y), c.p2.y > c.p0.y ? 1 : -1});
             }
             if (xs.empty()) continue;
             std::sort(xs.begin(), xs.end(), [](const Crossing& p, const Crossing& q) { return p.x < q.x; });

@@ -39,15 +39,7 @@ std::vector<int8_t> insideMask(const Outline& outline, const FieldGrid& grid) {
             bool up = c.p2.y > c.p0.y;
             double ylo = up ? c.p0.y : c.p2.y, yhi = up ? c.p2.y : c.p0.y;
             if (y < ylo || y >= yhi) continue;  // half-open, so a shared end point counts once
-            double a = c.p0.y - 2.0 * c.p1.y + c.p2.y, b = 2.0 * (c.p1.y - c.p0.y), cc = c.p0.y - y;
-            std::array<double, 2> r{};
-            int n = solveQuadratic(a, b, cc, r);
-            double t = (y - c.p0.y) / (c.p2.y - c.p0.y), err = 1e300;
-            for (int i = 0; i < n; ++i) {
-                double ti = std::clamp(r[i], 0.0, 1.0);
-                if (std::abs(ti - r[i]) < err) err = std::abs(ti - r[i]), t = ti;
-            }
-            xs.push_back({c.eval(t).x, up ? 1 : -1});
+            xs.push_back({monotoneCrossingX(c, y), up ? 1 : -1});
         }
         if (xs.empty()) continue;
         std::sort(xs.begin(), xs.end(), [](const Crossing& p, const Crossing& q) { return p.x < q.x; });
