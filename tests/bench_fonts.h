@@ -1,6 +1,8 @@
 // The CPU benchmarks' fonts (the thesis's three, by index 0–2) and each one's protocol glyph
 // set (quality_protocol), loaded once per process.
 #pragma once
+#include <benchmark/benchmark.h>
+
 #include <memory>
 #include <string>
 #include <vector>
@@ -32,6 +34,14 @@ inline const BenchFont& benchFont(int index) {
         }
     }
     return b;
+}
+
+/// The font of the run's first argument, or null after marking the run skipped.
+inline const BenchFont* benchFontOf(benchmark::State& state) {
+    const BenchFont& b = benchFont(static_cast<int>(state.range(0)));
+    if (b.font) return &b;
+    state.SkipWithError("font not found");
+    return nullptr;
 }
 
 }  // namespace gs::bench

@@ -21,11 +21,9 @@ using bench::kFonts;
 
 template <class Generate>
 void runPerGlyph(benchmark::State& state, Generate generate) {
-    const auto& glyphs = bench::benchFont(static_cast<int>(state.range(0))).outlines;
-    if (glyphs.empty()) {
-        state.SkipWithError("font not found");
-        return;
-    }
+    const bench::BenchFont* font = bench::benchFontOf(state);
+    if (!font) return;
+    const auto& glyphs = font->outlines;
     const int res = static_cast<int>(state.range(1));
     for (auto _ : state)
         for (const Outline* o : glyphs) benchmark::DoNotOptimize(generate(*o, res).texels.data());

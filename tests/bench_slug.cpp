@@ -17,11 +17,8 @@ using bench::kFonts;
 
 // Per glyph: the work of one glyph in buildSlugData, without texture packing.
 void BM_SlugBandsPerGlyph(benchmark::State& state) {
-    const bench::BenchFont& l = bench::benchFont(static_cast<int>(state.range(0)));
-    if (!l.font) {
-        state.SkipWithError("font not found");
-        return;
-    }
+    const bench::BenchFont* font = bench::benchFontOf(state);
+    if (!font) return;
     SlugBandOptions o;
     o.hbands = o.vbands = static_cast<int>(state.range(1));
     double lists = 0, entries = 0;
@@ -29,7 +26,7 @@ void BM_SlugBandsPerGlyph(benchmark::State& state) {
     for (auto _ : state) {
         lists = entries = 0;
         largest = 0;
-        for (const Outline* outline : l.outlines) {
+        for (const Outline* outline : font->outlines) {
             std::vector<QuadCurve> flat;
             for (const auto& c : quantiseOutline(*outline, 16)) flat.insert(flat.end(), c.begin(), c.end());
             Box box;
@@ -49,7 +46,7 @@ void BM_SlugBandsPerGlyph(benchmark::State& state) {
             benchmark::DoNotOptimize(b);
         }
     }
-    state.SetItemsProcessed(state.iterations() * static_cast<int64_t>(l.outlines.size()));
+    state.SetItemsProcessed(state.iterations() * static_cast<int64_t>(font->outlines.size()));
     state.counters["curves_per_band_mean"] = lists > 0 ? entries / lists : 0;
     state.counters["curves_per_band_max"] = largest;
     state.SetLabel(std::string(kFonts[state.range(0)]) + (state.range(1) == 0 ? " auto" : " 16"));
@@ -60,20 +57,17 @@ BENCHMARK(BM_SlugBandsPerGlyph)
 
 // The whole build for the protocol set (in parallel over glyphs), textures included.
 void BM_SlugBuildData(benchmark::State& state) {
-    const bench::BenchFont& l = bench::benchFont(static_cast<int>(state.range(0)));
-    if (!l.font) {
-        state.SkipWithError("font not found");
-        return;
-    }
+    const bench::BenchFont* font = bench::benchFontOf(state);
+    if (!font) return;
     SlugBandOptions o;
     o.hbands = o.vbands = static_cast<int>(state.range(1));
     std::size_t bytes = 0;
     for (auto _ : state) {
-        auto d = buildSlugData(l.outlines, l.glyphs, o, kFonts[state.range(0)]);
+        auto d = buildSlugData(font->outlines, font->glyphs, o, kFonts[state.range(0)]);
         bytes = d.ok() ? d.value().gpuBytes() : 0;
         benchmark::DoNotOptimize(d);
     }
-    state.SetItemsProcessed(state.iterations() * static_cast<int64_t>(l.outlines.size()));
+    state.SetItemsProcessed(state.iterations() * static_cast<int64_t>(font->outlines.size()));
     state.counters["gpu_bytes"] = static_cast<double>(bytes);
     state.SetLabel(std::string(kFonts[state.range(0)]) + (state.range(1) == 0 ? " auto" : " 16"));
 }
