@@ -158,6 +158,25 @@ double SlugModel::coverage(Vec2 p, double pxPerEm, SlugAa aa) const {
 
 // [SECTION] Error mask
 
+PhasedReference::PhasedReference(const Outline& outline, Vec2 pen0, double sizePx, int width, int height, int phases)
+    : n_(phases), stride_(phases * width + phases + 1) {
+    // A margin of n cells low, so that phase (a, b) of pixel (i, j) is cells [n·i − a + n, +n) × [n·j − b + n, +n).
+    const int Wf = n_ * width + n_, Hf = n_ * height + n_;
+    CoverageImage fine(Wf, Hf);
+    rasterizeReference(outline, placeGlyph(pen0 * static_cast<double>(n_) + static_cast<double>(n_), n_ * sizePx), n_ * sizePx, fine);
+    sat_.assign(static_cast<std::size_t>(stride_) * (Hf + 1), 0.0);
+    for (int y = 0; y < Hf; ++y)
+        for (int x = 0; x < Wf; ++x) sat_[index(x + 1, y + 1)] = fine.at(x, y) + sat_[index(x, y + 1)] + sat_[index(x + 1, y)] - sat_[index(x, y)];
+}
+
+double PhasedReference::at(int a, int b, int i, int j) const {
+    const int x0 = n_ * i - a + n_, y0 = n_ * j - b + n_;
+    double sum = sat_[index(x0 + n_, y0 + n_)] - sat_[index(x0, y0 + n_)] - sat_[index(x0 + n_, y0)] + sat_[index(x0, y0)];
+    double r = sum / (static_cast<double>(n_) * n_);
+    // The sums' round-off must not turn an empty or a full pixel into an edge one.
+    return r < 1e-9 ? 0.0 : r > 1 - 1e-9 ? 1.0 : r;
+}
+
 ErrorMask measureSdfError(const Outline& outline, const HybridField& field, const ErrorMaskOptions& options) {
     auto start = std::chrono::steady_clock::now();
     ErrorMask mask;
@@ -174,30 +193,35 @@ ErrorMask measureSdfError(const Outline& outline, const HybridField& field, cons
     const Vec2 extentEm = Vec2(g.width, g.height) / g.res;
     std::vector<double> sdfSq(texels, 0.0), slugSq(texels, 0.0);
     std::vector<int> count(texels, 0);
-    for (double scale : options.scales)
-        for (double phase : {0.0, 0.5}) {
-            // Pixel centres on texel centres (phase 0 at 1×) and on texel corners (phase ½).
-            const double S = scale * g.res;
-            Vec2 pen(-g.originEm.x * S + phase, (g.originEm.y + extentEm.y) * S + phase);
-            int W = static_cast<int>(std::ceil(extentEm.x * S)) + 1, H = static_cast<int>(std::ceil(extentEm.y * S)) + 1;
-            CoverageImage ref(W, H);
-            rasterizeReference(outline, placeGlyph(pen, S), S, ref);
-            for (int j = 0; j < H; ++j)
-                for (int i = 0; i < W; ++i) {
-                    Vec2 p((i + 0.5 - pen.x) / S, (pen.y - (j + 0.5)) / S);
-                    Vec2 t = (p - g.originEm) * g.res;
-                    if (t.x < 0 || t.y < 0 || t.x >= g.width || t.y >= g.height) continue;
-                    std::size_t k = static_cast<std::size_t>(t.y) * g.width + static_cast<std::size_t>(t.x);
-                    ++count[k];
-                    ++mask.samples;
-                    double r = ref.at(i, j), cs = sdfModelCoverage(field, p, S, options.smoothStep);
-                    // Far from any edge both are exactly empty or full: Slug has nothing to win.
-                    if ((r == 0 || r == 1) && cs == r) continue;
-                    double es = 255.0 * (cs - r), el = 255.0 * (slug.coverage(p, S, options.slugAa) - r);
-                    sdfSq[k] += es * es;
-                    slugSq[k] += el * el;
-                }
-        }
+    for (double scale : options.scales) {
+        // Pixel grids at n × n sub-pixel phases (a/n, b/n), a, b < n: the protocol's and the
+        // user's text sits anywhere, so a mask fitted to one phase misleads at the others.
+        const int n = errorMaskPhases(scale);
+        const double S = scale * g.res;
+        const Vec2 pen0(-g.originEm.x * S, (g.originEm.y + extentEm.y) * S);
+        const int W = static_cast<int>(std::ceil(extentEm.x * S)) + 1, H = static_cast<int>(std::ceil(extentEm.y * S)) + 1;
+        const PhasedReference ref(outline, pen0, S, W, H, n);
+        for (int a = 0; a < n; ++a)
+            for (int b = 0; b < n; ++b) {
+                const Vec2 pen = pen0 + Vec2(a, b) / static_cast<double>(n);
+                for (int j = 0; j < H; ++j)
+                    for (int i = 0; i < W; ++i) {
+                        Vec2 p((i + 0.5 - pen.x) / S, (pen.y - (j + 0.5)) / S);
+                        Vec2 t = (p - g.originEm) * g.res;
+                        if (t.x < 0 || t.y < 0 || t.x >= g.width || t.y >= g.height) continue;
+                        std::size_t k = static_cast<std::size_t>(t.y) * g.width + static_cast<std::size_t>(t.x);
+                        ++count[k];
+                        ++mask.samples;
+                        const double r = ref.at(a, b, i, j);
+                        double cs = sdfModelCoverage(field, p, S, options.smoothStep);
+                        // Far from any edge both are exactly empty or full: Slug has nothing to win.
+                        if ((r == 0 || r == 1) && cs == r) continue;
+                        double es = 255.0 * (cs - r), el = 255.0 * (slug.coverage(p, S, options.slugAa) - r);
+                        sdfSq[k] += es * es;
+                        slugSq[k] += el * el;
+                    }
+            }
+    }
     for (std::size_t k = 0; k < texels; ++k) {
         if (count[k] == 0) continue;
         double es = std::sqrt(sdfSq[k] / count[k]), el = std::sqrt(slugSq[k] / count[k]);
@@ -206,6 +230,8 @@ ErrorMask measureSdfError(const Outline& outline, const HybridField& field, cons
     mask.buildMs = msSince(start);
     return mask;
 }
+
+int errorMaskPhases(double scale) { return std::max(2, static_cast<int>(std::ceil(4.0 / scale - 1e-9))); }
 
 std::vector<uint8_t> errorSelector(const ErrorMask& mask) {
     std::vector<Vec2> seeds;

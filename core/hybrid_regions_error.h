@@ -33,6 +33,20 @@ private:
     std::vector<std::vector<int>> rows_, cols_;  // curve indices whose control points meet a bin
 };
 
+/// Exact reference coverage of `outline` drawn at `sizePx` on a width × height pixel grid whose
+/// pen is pen0 + (a, b) / n, for every phase a, b < n, from one rasterization at n × the size:
+/// the pixel at a phase is an n × n block of the fine cells, and coverage (area) adds.
+class PhasedReference {
+public:
+    PhasedReference(const Outline& outline, Vec2 pen0, double sizePx, int width, int height, int phases);
+    double at(int a, int b, int i, int j) const;  // pixel (i, j), row 0 at the top, of phase (a, b)
+
+private:
+    std::size_t index(int x, int y) const { return static_cast<std::size_t>(y) * stride_ + x; }
+    int n_, stride_;
+    std::vector<double> sat_;  // summed-area table of the fine coverage, (n·w + n + 1) wide
+};
+
 struct ErrorMaskOptions {
     double maxErrorGrey = 2;             // hybrid.max_error
     std::vector<double> scales{1, 2, 4}; // display sizes measured, × the SDF resolution (px/em)
@@ -49,8 +63,15 @@ struct ErrorMask {
     double buildMs = 0;
 };
 
-/// Measures `field` (the SDF of `outline`) at each scale and at two sub-pixel phases (pixel
-/// centres on texel centres and on texel corners). Over the pixel centres that fall in a texel,
+/// Sub-pixel phases per axis the error mask measures at `scale` (× the SDF resolution): enough
+/// that a texel sees at least four pixel centres across, and never fewer than two.
+/// Two diagonal phases (centres on texel centres and on texel corners) fitted the mask to the
+/// one alignment where pixels and texels line up and misled elsewhere: on Open Sans at 48 px it
+/// drew Slug where it lost (1.31 grey RMSE against 1.24 with no Slug at all; this grid: 1.16).
+int errorMaskPhases(double scale);
+
+/// Measures `field` (the SDF of `outline`) at each scale, over errorMaskPhases(scale)² sub-pixel
+/// phases of the pixel grid. Over the pixel centres that fall in a texel,
 /// the RMS error against the exact reference is taken for the SDF and for Slug; the texel is
 /// marked when the SDF's exceeds Slug's by more than maxErrorGrey (grey levels, 0–255). Per
 /// texel rather than per pixel, because both methods' errors along a curve alternate in sign
@@ -60,8 +81,8 @@ ErrorMask measureSdfError(const Outline& outline, const HybridField& field, cons
 /// Radius of the selector around a marked texel's centre, texels: just past its half-diagonal,
 /// so the marked cell itself goes to Slug. The filter's reach (bilinear, one-pixel step) is
 /// already inside the measurement, taken at pixel centres through the shader's own filter; a
-/// further 3 × 3 dilation (radius 1.5) measured worse on Open Sans (48/96/192 px: 1.46/1.05/0.73
-/// against 1.31/0.97/0.69 grey RMSE) for 2.7 times the Slug pixels.
+/// further 3 × 3 dilation (radius 1.5) measured worse on Open Sans (48/96/192 px: 1.34/0.98/0.71
+/// against 1.16/0.94/0.67 grey RMSE, llvmpipe) for more Slug pixels.
 constexpr double kErrorReachTexels = 0.75;
 
 /// A selector channel of `hybrid-error`: seedSelector over the marked texels' centres with

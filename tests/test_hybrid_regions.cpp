@@ -6,6 +6,7 @@
 
 #include "hybrid_regions_error.h"
 #include "hybrid_regions_field.h"
+#include "reference_rasterizer.h"
 #include "sdf_generator.h"
 #include "test_helpers.h"
 
@@ -275,6 +276,35 @@ TEST(HybridRegions, ErrorMaskMarksAThinStem) {
     // The stem is 0.6 em = 38 texels long: most of its rows must be marked.
     EXPECT_GT(m.markedTexels, 30);
     EXPECT_EQ(detectCorners(stem, 170).size(), 4u);  // the corner rule would only take its ends
+}
+
+// The error mask's reference at n × n phases comes from one rasterization at n × the size and
+// box sums; each phase must equal rasterizing that phase directly: exactly for a polygon, within
+// the reference's own flattening bound (0.05 grey levels) for curves, which flatten finer at n ×.
+TEST(HybridRegions, PhasedReferenceEqualsRasterizingEachPhase) {
+    Outline triangle;
+    triangle.contours.push_back(test::polygon({{0.1, 0.1}, {0.9, 0.2}, {0.3, 0.85}}));
+    Outline disc = test::circle({0.45, 0.55}, 0.3);
+    const double S = 37;
+    const int W = 40, H = 41, n = 3;
+    const Vec2 pen0(1.3, 38.6);
+    for (auto [shape, bound] : {std::pair{&triangle, 1e-9}, std::pair{&disc, 0.05 / 255}}) {
+        PhasedReference phased(*shape, pen0, S, W, H, n);
+        double worst = 0;
+        int edge = 0;
+        for (int a = 0; a < n; ++a)
+            for (int b = 0; b < n; ++b) {
+                CoverageImage direct(W, H);
+                rasterizeReference(*shape, placeGlyph(pen0 + Vec2(a, b) / double(n), S), S, direct);
+                for (int j = 0; j < H; ++j)
+                    for (int i = 0; i < W; ++i) {
+                        worst = std::max(worst, std::abs(phased.at(a, b, i, j) - direct.at(i, j)));
+                        edge += direct.at(i, j) > 0.01 && direct.at(i, j) < 0.99;
+                    }
+            }
+        EXPECT_LT(worst, bound);
+        EXPECT_GT(edge, 9 * 60);  // the phases cross real edges, not only empty or full pixels
+    }
 }
 
 }  // namespace
