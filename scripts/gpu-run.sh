@@ -4,7 +4,7 @@
 #   PARTS: comma-separated, any of bench,auto,quality,stability (default bench,auto,quality)
 #   bench:     every method, Slug in each AA mode, default bands
 #   auto:      Slug (avg, wa) with slug.hbands=auto, slug.vbands=auto, beside its own atlas baseline
-#   quality:   the RMSE protocol on the NVIDIA GPU, every method, each font
+#   quality:   the RMSE protocol on the NVIDIA GPU, every method (SDF at 64 and 128), each font
 #   stability: the stability suite on the NVIDIA GPU, each font
 set -uo pipefail
 out=${1:?output folder}; parts=${2:-bench,auto,quality}; mode=${3:-full}
@@ -31,7 +31,7 @@ done
 for f in $fonts; do
   base=${f%.ttf}
   has quality && step "quality-$base" 120 glyphscope-bench quality --font fonts/$f --methods all \
-    --set slug.aa=avg,ss,wa --json "$out/quality-$base.json"
+    --set slug.aa=avg,ss,wa --set sdf.res=64,128 --json "$out/quality-$base.json"
 done
 for f in $fonts; do
   base=${f%.ttf}
