@@ -201,6 +201,24 @@ ErrorMask measureSdfError(const Outline& outline, const HybridField& field, cons
         const Vec2 pen0(-g.originEm.x * S, (g.originEm.y + extentEm.y) * S);
         const int W = static_cast<int>(std::ceil(extentEm.x * S)) + 1, H = static_cast<int>(std::ceil(extentEm.y * S)) + 1;
         const PhasedReference ref(outline, pen0, S, W, H, n);
+        // Per bilinear cell (the four texel centres around a point; clamped at the border): 0 or 1
+        // where all four corners already give that coverage at this size, so that every point
+        // blended from them does too; -1 otherwise. Most pixels are far from the outline, and this
+        // spares them the filter.
+        const int CW = g.width + 1, CH = g.height + 1;
+        std::vector<int8_t> settled(static_cast<std::size_t>(CW) * CH);
+        for (int cv = 0; cv < CH; ++cv)
+            for (int cu = 0; cu < CW; ++cu) {
+                int state = -2;
+                for (int dv = 0; dv < 2; ++dv)
+                    for (int du = 0; du < 2; ++du) {
+                        int u = std::clamp(cu - 1 + du, 0, g.width - 1), v = std::clamp(cv - 1 + dv, 0, g.height - 1);
+                        double dPx = (field.value(u, v) - 0.5) * 2.0 * g.spreadTexels * S / g.res;
+                        int corner = dPx <= -0.5 ? 0 : dPx >= 0.5 ? 1 : -1;
+                        state = state == -2 || state == corner ? corner : -1;
+                    }
+                settled[static_cast<std::size_t>(cv) * CW + cu] = static_cast<int8_t>(state);
+            }
         for (int a = 0; a < n; ++a)
             for (int b = 0; b < n; ++b) {
                 const Vec2 pen = pen0 + Vec2(a, b) / static_cast<double>(n);
@@ -213,8 +231,11 @@ ErrorMask measureSdfError(const Outline& outline, const HybridField& field, cons
                         ++count[k];
                         ++mask.samples;
                         const double r = ref.at(a, b, i, j);
-                        double cs = sdfModelCoverage(field, p, S, options.smoothStep);
                         // Far from any edge both are exactly empty or full: Slug has nothing to win.
+                        int cu = static_cast<int>(std::floor(t.x - 0.5)) + 1, cv = static_cast<int>(std::floor(t.y - 0.5)) + 1;
+                        int state = settled[static_cast<std::size_t>(cv) * CW + cu];
+                        if ((r == 0 || r == 1) && state == static_cast<int>(r)) continue;
+                        double cs = state >= 0 ? state : sdfModelCoverage(field, p, S, options.smoothStep);
                         if ((r == 0 || r == 1) && cs == r) continue;
                         double es = 255.0 * (cs - r), el = 255.0 * (slug.coverage(p, S, options.slugAa) - r);
                         sdfSq[k] += es * es;
