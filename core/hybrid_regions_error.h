@@ -71,8 +71,8 @@ struct ErrorMask {
 int errorMaskPhases(double scale);
 
 /// Measures `field` (the SDF of `outline`) at each scale, over errorMaskPhases(scale)² sub-pixel
-/// phases of the pixel grid. Over the pixel centres that fall in a texel,
-/// the RMS error against the exact reference is taken for the SDF and for Slug; the texel is
+/// phases of the pixel grid. Over the pixel centres that fall in a texel, the RMS error
+/// against the exact reference is taken for the SDF and for Slug; the texel is
 /// marked when the SDF's exceeds Slug's by more than maxErrorGrey (grey levels, 0–255). Per
 /// texel rather than per pixel, because both methods' errors along a curve alternate in sign
 /// from pixel to pixel, and single pixels where Slug happens to win would scatter Slug everywhere.
