@@ -158,23 +158,42 @@ double SlugModel::coverage(Vec2 p, double pxPerEm, SlugAa aa) const {
 
 // [SECTION] Error mask
 
-PhasedReference::PhasedReference(const Outline& outline, Vec2 pen0, double sizePx, int width, int height, int phases)
-    : n_(phases), stride_(phases * width + phases + 1) {
+PhasedReference::PhasedReference(const Outline& outline, Vec2 pen0, double sizePx, int width, int height, int phases,
+                                 std::size_t maxSummedCells)
+    : outline_(outline), pen0_(pen0), size_(sizePx), n_(phases), image_(width, height) {
     // A margin of n cells low, so that phase (a, b) of pixel (i, j) is cells [n·i − a + n, +n) × [n·j − b + n, +n).
     const int Wf = n_ * width + n_, Hf = n_ * height + n_;
+    if (static_cast<std::size_t>(Wf) * Hf > maxSummedCells) return;  // phase() rasterizes each phase
     CoverageImage fine(Wf, Hf);
     rasterizeReference(outline, placeGlyph(pen0 * static_cast<double>(n_) + static_cast<double>(n_), n_ * sizePx), n_ * sizePx, fine);
-    sat_.assign(static_cast<std::size_t>(stride_) * (Hf + 1), 0.0);
+    // In place: cell (x, y) becomes the sum over [0, x] × [0, y].
+    sat_ = std::move(fine.coverage);
+    stride_ = Wf;
     for (int y = 0; y < Hf; ++y)
-        for (int x = 0; x < Wf; ++x) sat_[index(x + 1, y + 1)] = fine.at(x, y) + sat_[index(x, y + 1)] + sat_[index(x + 1, y)] - sat_[index(x, y)];
+        for (int x = 0; x < Wf; ++x) {
+            double& c = sat_[static_cast<std::size_t>(y) * Wf + x];
+            if (x > 0) c += sat_[static_cast<std::size_t>(y) * Wf + x - 1];
+            if (y > 0) c += sat_[static_cast<std::size_t>(y - 1) * Wf + x];
+            if (x > 0 && y > 0) c -= sat_[static_cast<std::size_t>(y - 1) * Wf + x - 1];
+        }
 }
 
-double PhasedReference::at(int a, int b, int i, int j) const {
-    const int x0 = n_ * i - a + n_, y0 = n_ * j - b + n_;
-    double sum = sat_[index(x0 + n_, y0 + n_)] - sat_[index(x0, y0 + n_)] - sat_[index(x0 + n_, y0)] + sat_[index(x0, y0)];
-    double r = sum / (static_cast<double>(n_) * n_);
-    // The sums' round-off must not turn an empty or a full pixel into an edge one.
-    return r < 1e-9 ? 0.0 : r > 1 - 1e-9 ? 1.0 : r;
+const CoverageImage& PhasedReference::phase(int a, int b) {
+    if (sat_.empty()) {
+        rasterizeReference(outline_, placeGlyph(pen0_ + Vec2(a, b) / static_cast<double>(n_), size_), size_, image_);
+        return image_;
+    }
+    auto S = [&](int x, int y) { return sat_[static_cast<std::size_t>(y) * stride_ + x]; };
+    const double cell = 1.0 / (static_cast<double>(n_) * n_);
+    for (int j = 0; j < image_.height; ++j)
+        for (int i = 0; i < image_.width; ++i) {
+            // The block's low corner is at least one cell in (the margin), so x0 − 1, y0 − 1 ≥ 0.
+            const int x0 = n_ * i - a + n_, y0 = n_ * j - b + n_, x1 = x0 + n_ - 1, y1 = y0 + n_ - 1;
+            double r = (S(x1, y1) - S(x0 - 1, y1) - S(x1, y0 - 1) + S(x0 - 1, y0 - 1)) * cell;
+            // The sums' round-off must not turn an empty or a full pixel into an edge one.
+            image_.at(i, j) = r < 1e-9 ? 0.0 : r > 1 - 1e-9 ? 1.0 : r;
+        }
+    return image_;
 }
 
 ErrorMask measureSdfError(const Outline& outline, const HybridField& field, const ErrorMaskOptions& options) {
@@ -200,7 +219,7 @@ ErrorMask measureSdfError(const Outline& outline, const HybridField& field, cons
         const double S = scale * g.res;
         const Vec2 pen0(-g.originEm.x * S, (g.originEm.y + extentEm.y) * S);
         const int W = static_cast<int>(std::ceil(extentEm.x * S)) + 1, H = static_cast<int>(std::ceil(extentEm.y * S)) + 1;
-        const PhasedReference ref(outline, pen0, S, W, H, n);
+        PhasedReference ref(outline, pen0, S, W, H, n);
         // Per bilinear cell (the four texel centres around a point; clamped at the border): 0 or 1
         // where all four corners already give that coverage at this size, so that every point
         // blended from them does too; -1 otherwise. Most pixels are far from the outline, and this
@@ -222,6 +241,7 @@ ErrorMask measureSdfError(const Outline& outline, const HybridField& field, cons
         for (int a = 0; a < n; ++a)
             for (int b = 0; b < n; ++b) {
                 const Vec2 pen = pen0 + Vec2(a, b) / static_cast<double>(n);
+                const CoverageImage& reference = ref.phase(a, b);
                 for (int j = 0; j < H; ++j)
                     for (int i = 0; i < W; ++i) {
                         Vec2 p((i + 0.5 - pen.x) / S, (pen.y - (j + 0.5)) / S);
@@ -230,7 +250,7 @@ ErrorMask measureSdfError(const Outline& outline, const HybridField& field, cons
                         std::size_t k = static_cast<std::size_t>(t.y) * g.width + static_cast<std::size_t>(t.x);
                         ++count[k];
                         ++mask.samples;
-                        const double r = ref.at(a, b, i, j);
+                        const double r = reference.at(i, j);
                         // Far from any edge both are exactly empty or full: Slug has nothing to win.
                         int cu = static_cast<int>(std::floor(t.x - 0.5)) + 1, cv = static_cast<int>(std::floor(t.y - 0.5)) + 1;
                         int state = settled[static_cast<std::size_t>(cv) * CW + cu];

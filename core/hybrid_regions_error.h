@@ -3,8 +3,10 @@
 // worse than Slug's by more than hybrid.max_error grey levels. CPU models of both shaders
 // (hybrid_sdf.frag, slug_common.glsl) live here; it draws nothing and touches no GL.
 #pragma once
+#include <cstddef>
 #include <vector>
 
+#include "coverage_image.h"
 #include "hybrid_regions_field.h"
 #include "settings.h"
 
@@ -34,17 +36,27 @@ private:
 };
 
 /// Exact reference coverage of `outline` drawn at `sizePx` on a width × height pixel grid whose
-/// pen is pen0 + (a, b) / n, for every phase a, b < n, from one rasterization at n × the size:
-/// the pixel at a phase is an n × n block of the fine cells, and coverage (area) adds.
+/// pen is pen0 + (a, b) / n, for each phase a, b < n. Up to maxSummedCells cells at n × the
+/// size, from one rasterization there: the pixel at a phase is an n × n block of those cells
+/// and coverage (area) adds, so every phase is box sums of one summed-area table (n² times fewer
+/// rasterizations; the initials' error mask 9.96 → 6.78 s). Past that, each phase is rasterized
+/// on its own, so memory stays at one image of the grid (hybrid.sdf_res up to 1024 measures at
+/// 4096 px per em).
 class PhasedReference {
 public:
-    PhasedReference(const Outline& outline, Vec2 pen0, double sizePx, int width, int height, int phases);
-    double at(int a, int b, int i, int j) const;  // pixel (i, j), row 0 at the top, of phase (a, b)
+    static constexpr std::size_t kMaxSummedCells = std::size_t(1) << 22;  // 32 MB of doubles
+    PhasedReference(const Outline& outline, Vec2 pen0, double sizePx, int width, int height, int phases,
+                    std::size_t maxSummedCells = kMaxSummedCells);
+    /// Phase (a, b), row 0 at the top; valid until the next call.
+    const CoverageImage& phase(int a, int b);
 
 private:
-    std::size_t index(int x, int y) const { return static_cast<std::size_t>(y) * stride_ + x; }
-    int n_, stride_;
-    std::vector<double> sat_;  // summed-area table of the fine coverage, (n·w + n + 1) wide
+    const Outline& outline_;
+    Vec2 pen0_;
+    double size_;
+    int n_, stride_ = 0;
+    CoverageImage image_;
+    std::vector<double> sat_;  // inclusive prefix sums of the cells at n × the size, stride_ wide; empty past the limit
 };
 
 struct ErrorMaskOptions {

@@ -281,6 +281,7 @@ TEST(HybridRegions, ErrorMaskMarksAThinStem) {
 // The error mask's reference at n × n phases comes from one rasterization at n × the size and
 // box sums; each phase must equal rasterizing that phase directly: exactly for a polygon, within
 // the reference's own flattening bound (0.05 grey levels) for curves, which flatten finer at n ×.
+// Past the cell limit (here forced to 0) each phase is rasterized directly: exact.
 TEST(HybridRegions, PhasedReferenceEqualsRasterizingEachPhase) {
     Outline triangle;
     triangle.contours.push_back(test::polygon({{0.1, 0.1}, {0.9, 0.2}, {0.3, 0.85}}));
@@ -288,21 +289,28 @@ TEST(HybridRegions, PhasedReferenceEqualsRasterizingEachPhase) {
     const double S = 37;
     const int W = 40, H = 41, n = 3;
     const Vec2 pen0(1.3, 38.6);
-    for (auto [shape, bound] : {std::pair{&triangle, 1e-9}, std::pair{&disc, 0.05 / 255}}) {
-        PhasedReference phased(*shape, pen0, S, W, H, n);
+    struct Case {
+        const Outline* shape;
+        std::size_t maxCells;
+        double bound;
+    };
+    for (Case c : {Case{&triangle, PhasedReference::kMaxSummedCells, 1e-9}, Case{&disc, PhasedReference::kMaxSummedCells, 0.05 / 255},
+                   Case{&disc, 0, 1e-12}}) {
+        PhasedReference phased(*c.shape, pen0, S, W, H, n, c.maxCells);
         double worst = 0;
         int edge = 0;
         for (int a = 0; a < n; ++a)
             for (int b = 0; b < n; ++b) {
                 CoverageImage direct(W, H);
-                rasterizeReference(*shape, placeGlyph(pen0 + Vec2(a, b) / double(n), S), S, direct);
+                rasterizeReference(*c.shape, placeGlyph(pen0 + Vec2(a, b) / double(n), S), S, direct);
+                const CoverageImage& p = phased.phase(a, b);
                 for (int j = 0; j < H; ++j)
                     for (int i = 0; i < W; ++i) {
-                        worst = std::max(worst, std::abs(phased.at(a, b, i, j) - direct.at(i, j)));
+                        worst = std::max(worst, std::abs(p.at(i, j) - direct.at(i, j)));
                         edge += direct.at(i, j) > 0.01 && direct.at(i, j) < 0.99;
                     }
             }
-        EXPECT_LT(worst, bound);
+        EXPECT_LT(worst, c.bound);
         EXPECT_GT(edge, 9 * 60);  // the phases cross real edges, not only empty or full pixels
     }
 }
