@@ -8,7 +8,10 @@
 #include <backends/imgui_impl_opengl3.h>
 
 #include <cstdio>
+#include <fstream>
+#include <iterator>
 #include <optional>
+#include <vector>
 
 #include "cli_args.h"
 #include "commands.h"
@@ -27,6 +30,28 @@ void onGlfwError(int code, const char* text) { std::fprintf(stderr, "glyphscope:
 void onDrop(GLFWwindow* w, int count, const char** paths) {
     auto* app = static_cast<inspector::InspectorApp*>(glfwGetWindowUserPointer(w));
     if (app && count > 0) app->dropFile(paths[0]);
+}
+
+// ImGui's built-in font (ProggyClean) has Latin-1 only, and our labels, ranges and messages also
+// use dashes, θ, ≤ and the like, which it would draw as '?'. Those few glyphs are merged in from
+// the bundled Open Sans at the same pixel size, so every layout keeps the built-in font's metrics.
+// Without the file the built-in font stays as it is.
+void addUiFonts(ImGuiIO& io) {
+    io.Fonts->AddFontDefault();
+    static std::vector<char> data;  // the atlas reads it until it is built; kept for the process
+    std::ifstream in(std::string(GS_SOURCE_DIR) + "/fonts/OpenSans-Regular.ttf", std::ios::binary);
+    data.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+    if (data.empty()) return;
+    static const ImWchar ranges[] = {0x0391, 0x03C9,  // Greek (θ, π, Δ)
+                                     0x2010, 0x2027,  // dashes, quotes, bullet, ellipsis
+                                     0x2190, 0x21FF,  // arrows
+                                     0x2200, 0x22FF,  // mathematical operators (≤, ≥, −, √, ≈)
+                                     0};
+    ImFontConfig cfg;
+    cfg.MergeMode = true;
+    cfg.FontDataOwnedByAtlas = false;
+    cfg.PixelSnapH = true;
+    io.Fonts->AddFontFromMemoryTTF(data.data(), static_cast<int>(data.size()), 13.0f, &cfg, ranges);
 }
 
 }  // namespace
@@ -74,6 +99,7 @@ int runInspectorWindow(const std::vector<std::string>& argv, const std::string& 
     std::string dir = configDir();
     std::string ini = dir.empty() || run.noSave ? "" : dir + "/imgui.ini";
     io.IniFilename = ini.empty() ? nullptr : ini.c_str();
+    addUiFonts(io);
     ImGui::StyleColorsDark();
     ImGui::GetStyle().WindowRounding = 0;
     ImGui_ImplGlfw_InitForOpenGL(window, true);
