@@ -14,6 +14,20 @@ namespace gs {
 
 // [SECTION] SDF model (hybrid_sdf.frag)
 
+namespace {
+
+// Channel 0 of texel (u, v), clamped to the grid as GL's CLAMP_TO_EDGE reads it.
+double clampedValue(const HybridField& field, int u, int v) {
+    return field.value(std::clamp(u, 0, field.grid.width - 1), std::clamp(v, 0, field.grid.height - 1));
+}
+
+// A (filtered) field value decoded to a signed distance in pixels at `pxPerEm`, inside positive.
+double valueToPx(const FieldGrid& g, double value, double pxPerEm) {
+    return (value - 0.5) * 2.0 * g.spreadTexels * pxPerEm / g.res;
+}
+
+}  // namespace
+
 double sdfModelCoverage(const HybridField& field, Vec2 p, double pxPerEm, bool smoothStep) {
     const FieldGrid& g = field.grid;
     // Texel-centre coordinates: GL's bilinear filter blends the four centres around p.
@@ -21,15 +35,10 @@ double sdfModelCoverage(const HybridField& field, Vec2 p, double pxPerEm, bool s
     double fu = std::floor(t.x), fv = std::floor(t.y);
     double ax = t.x - fu, ay = t.y - fv;
     int u0 = static_cast<int>(fu), v0 = static_cast<int>(fv);
-    auto at = [&](int u, int v) {
-        u = std::clamp(u, 0, g.width - 1);
-        v = std::clamp(v, 0, g.height - 1);
-        return field.value(u, v);
-    };
+    auto at = [&](int u, int v) { return clampedValue(field, u, v); };
     double e = (1 - ay) * ((1 - ax) * at(u0, v0) + ax * at(u0 + 1, v0)) +
                ay * ((1 - ax) * at(u0, v0 + 1) + ax * at(u0 + 1, v0 + 1));
-    double dTexels = (e - 0.5) * 2.0 * g.spreadTexels;
-    double dPx = dTexels * pxPerEm / g.res;
+    double dPx = valueToPx(g, e, pxPerEm);
     if (smoothStep) {
         double x = std::clamp(dPx + 0.5, 0.0, 1.0);
         return x * x * (3 - 2 * x);
@@ -231,8 +240,7 @@ ErrorMask measureSdfError(const Outline& outline, const HybridField& field, cons
                 int state = -2;
                 for (int dv = 0; dv < 2; ++dv)
                     for (int du = 0; du < 2; ++du) {
-                        int u = std::clamp(cu - 1 + du, 0, g.width - 1), v = std::clamp(cv - 1 + dv, 0, g.height - 1);
-                        double dPx = (field.value(u, v) - 0.5) * 2.0 * g.spreadTexels * S / g.res;
+                        double dPx = valueToPx(g, clampedValue(field, cu - 1 + du, cv - 1 + dv), S);
                         int corner = dPx <= -0.5 ? 0 : dPx >= 0.5 ? 1 : -1;
                         state = state == -2 || state == corner ? corner : -1;
                     }
