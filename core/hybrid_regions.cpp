@@ -210,32 +210,32 @@ Box TileRegions::box(const TileRect& t) const {
     return b;
 }
 
-TileRegions selectorTiles(const FieldGrid& grid, const std::vector<std::vector<uint8_t>>& selectors) {
-    TileRegions t;
-    t.originEm = grid.originEm;
-    t.extentEm = Vec2(grid.width, grid.height) / grid.res;
-    t.cellEm = 1.0 / grid.res;
-    t.cols = grid.width;
-    t.rows = grid.height;
+TileRegions selectorTiles(const FieldGrid& grid, const std::vector<std::vector<uint8_t>>& selectors, int cellTexels) {
+    assert(cellTexels >= 1 && "a selector tile is at least one texel");
     const std::size_t n = static_cast<std::size_t>(grid.width) * grid.height;
     std::vector<uint8_t> hot(n, 0);
     for (const auto& sel : selectors) {
         assert(sel.size() == n && "a selector has one byte per texel of the grid");
         for (std::size_t i = 0; i < n; ++i) hot[i] |= sel[i] > 127;
     }
-    t.slugCell.assign(n, 0);
+    TileRegions t;
+    t.originEm = grid.originEm;
+    t.extentEm = Vec2(grid.width, grid.height) / grid.res;
+    t.cellEm = static_cast<double>(cellTexels) / grid.res;
+    t.cols = (grid.width + cellTexels - 1) / cellTexels;
+    t.rows = (grid.height + cellTexels - 1) / cellTexels;
+    t.slugCell.assign(static_cast<std::size_t>(t.cols) * t.rows, 0);
+    // A hot texel makes every texel of its 3 × 3 neighbourhood a selector texel, and the cell
+    // that holds a selector texel a selector tile.
     for (int v = 0; v < grid.height; ++v)
         for (int u = 0; u < grid.width; ++u) {
             if (!hot[static_cast<std::size_t>(v) * grid.width + u]) continue;
-            for (int dv = -1; dv <= 1; ++dv)
-                for (int du = -1; du <= 1; ++du) {
-                    int x = u + du, y = v + dv;
-                    if (x >= 0 && y >= 0 && x < grid.width && y < grid.height)
-                        t.slugCell[static_cast<std::size_t>(y) * grid.width + x] = 1;
-                }
+            for (int y = std::max(0, v - 1); y <= std::min(grid.height - 1, v + 1); ++y)
+                for (int x = std::max(0, u - 1); x <= std::min(grid.width - 1, u + 1); ++x)
+                    t.slugCell[static_cast<std::size_t>(y / cellTexels) * t.cols + x / cellTexels] = 1;
         }
-    std::vector<uint8_t> cold(n);
-    for (std::size_t i = 0; i < n; ++i) cold[i] = !t.slugCell[i];
+    std::vector<uint8_t> cold(t.slugCell.size());
+    for (std::size_t i = 0; i < cold.size(); ++i) cold[i] = !t.slugCell[i];
     t.slugTiles = mergeTiles(t.slugCell, t.cols, t.rows);
     t.sdfTiles = mergeTiles(cold, t.cols, t.rows);
     return t;

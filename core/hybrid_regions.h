@@ -77,13 +77,16 @@ struct TileRegions {
 TileRegions buildTileRegions(Vec2 loEm, Vec2 hiEm, const std::vector<Corner>& corners, const HybridSettings& settings,
                              double sizePx);
 
-/// The tiles of a per-pixel selector (combined shading's, or hybrid-error's masks): a cell of
-/// `grid` (one texel) is a selector tile when any texel of its 3 × 3 neighbourhood — all that a
-/// bilinear sample inside it can read — has a byte of any of `selectors` above 127. Elsewhere
-/// the filtered selector stays at or below 127/255 < 1/2, so the plain SDF shader draws those
-/// cells with the same pixels as the selecting shader. Both kinds merged as Listing 5.1. At the
-/// grid's edge a sample reads the atlas padding, which must be at least one texel of zeros.
-TileRegions selectorTiles(const FieldGrid& grid, const std::vector<std::vector<uint8_t>>& selectors);
+/// The tiles of a per-pixel selector (combined shading's, or hybrid-error's masks), in cells of
+/// `cellTexels` × `cellTexels` texels of `grid` (the last row and column clipped to it): a cell
+/// is a selector tile when any of its texels has, in its 3 × 3 neighbourhood — all that a
+/// bilinear sample inside the texel can read — a byte of any of `selectors` above 127.
+/// Elsewhere the filtered selector stays at or below 127/255 < 1/2, so the plain SDF shader
+/// draws those cells with the same pixels as the selecting shader. Both kinds merged as
+/// Listing 5.1. At the grid's edge a sample reads the atlas padding, which must be at least one
+/// texel of zeros.
+TileRegions selectorTiles(const FieldGrid& grid, const std::vector<std::vector<uint8_t>>& selectors,
+                          int cellTexels = 1);
 
 // [SECTION] Selector field (5.4)
 

@@ -64,7 +64,9 @@ TEST(Cli, BadFontFilesAreRuntimeErrorsOnOneLine) {
         EXPECT_EQ(lines(r.err), 1) << r.err;
         EXPECT_NE(r.err.find("glyphscope: "), std::string::npos);
         std::string name = std::filesystem::path(path).filename().string();
-        if (!name.empty()) EXPECT_NE(r.err.find(name), std::string::npos) << r.err;
+        if (!name.empty()) {
+            EXPECT_NE(r.err.find(name), std::string::npos) << r.err;
+        }
     }
 }
 

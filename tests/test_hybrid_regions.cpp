@@ -350,6 +350,18 @@ TEST(HybridRegions, SelectorTilesCoverEveryCellABilinearSampleCouldPickSlugIn) {
     Box whole = t.box(TileRect{0, 0, 6, 5});
     EXPECT_NEAR(whole.lo.x, -0.1, 1e-12);
     EXPECT_NEAR(whole.hi.y, -0.2 + 0.5, 1e-12);
+
+    // Cells of 4 × 4 texels: 2 × 2 cells, the last row and column clipped to the grid. The
+    // marked texels (rows 0–3) all lie in the bottom row of cells; the top row (texel row 4)
+    // is SDF-only.
+    TileRegions coarse = selectorTiles(grid, {a, b}, 4);
+    ASSERT_EQ(coarse.cols, 2);
+    ASSERT_EQ(coarse.rows, 2);
+    EXPECT_EQ(coarse.slugCell, (std::vector<uint8_t>{1, 1, 0, 0}));
+    Box corner = coarse.box(TileRect{1, 1, 1, 1});
+    EXPECT_NEAR(corner.lo.x, -0.1 + 0.4, 1e-12);
+    EXPECT_NEAR(corner.hi.x, -0.1 + 0.6, 1e-12);
+    EXPECT_NEAR(corner.hi.y, -0.2 + 0.5, 1e-12);
 }
 
 }  // namespace gs

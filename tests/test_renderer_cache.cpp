@@ -132,12 +132,16 @@ TEST(HybridSelectorTiles, SplitQuadsDrawTheSamePixelsAsOneQuadPerGlyph) {
         for (double size : {12.0, 48.0, 160.0}) {
             Scene scene = sceneOf(font, size > 100 ? U"Wag" : U"Hamburgefonstiv", size);
             const int w = size > 100 ? 520 : 40 + static_cast<int>(9 * size), h = static_cast<int>(1.6 * size) + 16;
-            for (const std::string method : {"hybrid-combined", "hybrid-error"}) {
+            // Tiles of one texel, and of at least 8 pixels (coarser levels of the same grid).
+            for (const std::string method : {"hybrid-combined", "hybrid-error", "hybrid-error:8"}) {
+                const std::string tilePx = method.back() == '8' ? "8" : "0";
                 unsetenv("GS_HYBRID_SELECTOR_TILES");
-                auto one = createRenderer(method, Settings{});
+                auto one = createRenderer(method.substr(0, method.find(':')), Settings{});
                 setenv("GS_HYBRID_SELECTOR_TILES", "1", 1);
-                auto tiled = createRenderer(method, Settings{});
+                setenv("GS_HYBRID_SELECTOR_TILE_PX", tilePx.c_str(), 1);
+                auto tiled = createRenderer(method.substr(0, method.find(':')), Settings{});
                 unsetenv("GS_HYBRID_SELECTOR_TILES");
+                unsetenv("GS_HYBRID_SELECTOR_TILE_PX");
                 ASSERT_TRUE(one.ok() && tiled.ok()) << method;
                 std::vector<uint8_t> a = draw(*one.value(), scene, w, h), b = draw(*tiled.value(), scene, w, h);
                 ASSERT_EQ(a.size(), b.size());

@@ -15,6 +15,14 @@
 
 namespace gs {
 
+namespace {
+
+/// Selector tiles smaller than this many pixels a side cost more in quads and their edges than
+/// the plain SDF shader saves inside them (GS_HYBRID_SELECTOR_TILE_PX overrides it).
+constexpr double kSelectorTilePx = 8.0;
+
+}  // namespace
+
 // [SECTION] region counts
 
 double RegionCounts::slugFraction() const {
@@ -63,6 +71,9 @@ Result<std::unique_ptr<MethodRenderer>> HybridRenderer::create(HybridMode mode, 
     const char* tilesEnv = std::getenv("GS_HYBRID_SELECTOR_TILES");
     r->selectorTiles_ = (mode == HybridMode::Combined || mode == HybridMode::Error) && tilesEnv &&
                         std::string(tilesEnv) == "1";
+    // GS_HYBRID_SELECTOR_TILE_PX: the smallest side of a tile in pixels (0: one texel).
+    const char* tilePxEnv = std::getenv("GS_HYBRID_SELECTOR_TILE_PX");
+    r->selectorTilePx_ = tilePxEnv ? std::max(0.0, std::atof(tilePxEnv)) : kSelectorTilePx;
     std::vector<std::string> defines = slugDefines(s.hybrid.slugAa, false);
     if (s.sdf.smoothStep) defines.push_back("SMOOTH_STEP");
     if (mode == HybridMode::Error) defines.push_back("HYBRID_ERROR");
@@ -111,6 +122,23 @@ bool anyAboveHalf(const std::vector<uint8_t>& selector) {
     return false;
 }
 
+/// The selector tiles in cells of 1, 2, 4, … texels, up to one cell for the whole grid.
+std::vector<TileRegions> selectorTileLevels(const FieldGrid& grid, const std::vector<std::vector<uint8_t>>& selectors) {
+    std::vector<TileRegions> levels;
+    for (int cell = 1;; cell *= 2) {
+        levels.push_back(selectorTiles(grid, selectors, cell));
+        if (levels.back().cols == 1 && levels.back().rows == 1) return levels;
+    }
+}
+
+/// The finest level whose cell is at least `minPx` pixels at `texelPx` pixels per texel (the
+/// coarsest there is when none is).
+const TileRegions& selectorTileLevel(const std::vector<TileRegions>& levels, double texelPx, double minPx) {
+    std::size_t level = 0;
+    while (level + 1 < levels.size() && static_cast<double>(1 << level) * texelPx < minPx) ++level;
+    return levels[level];
+}
+
 }  // namespace
 
 HybridRenderer::GlyphData HybridRenderer::build(const Outline& outline) const {
@@ -126,7 +154,7 @@ HybridRenderer::GlyphData HybridRenderer::build(const Outline& outline) const {
         case HybridMode::Combined: {
             auto sel = cornerSelector(d.field.grid, d.corners, h.cornerRadiusTexels);
             d.anySlug = anyAboveHalf(sel);
-            if (selectorTiles_) d.selectorTiles = gs::selectorTiles(d.field.grid, {sel});
+            if (selectorTiles_) d.selectorTiles = selectorTileLevels(d.field.grid, {sel});
             appendSelectors(d.field, {sel});
             break;
         }
@@ -145,7 +173,7 @@ HybridRenderer::GlyphData HybridRenderer::build(const Outline& outline) const {
                 d.anySlug = d.anySlug || anyAboveHalf(selectors.back());
             }
             for (uint8_t v : any) d.markedTexels += v;
-            if (selectorTiles_) d.selectorTiles = gs::selectorTiles(d.field.grid, selectors);
+            if (selectorTiles_) d.selectorTiles = selectorTileLevels(d.field.grid, selectors);
             appendSelectors(d.field, selectors);
             break;
         }
@@ -274,19 +302,22 @@ Result<std::shared_ptr<PreparedScene>> HybridRenderer::prepare(const Scene& scen
                 break;
             }
             case HybridMode::Combined:
-            case HybridMode::Error:
+            case HybridMode::Error: {
                 // Tiles cover the field's box; the one quad is the outline box dilated by half a
                 // pixel. They draw the same pixels while the field's margin (spread + 1 texels)
-                // is at least a pixel; below that, one quad.
-                if (!selectorTiles_ || (std::ceil(kHybridSpreadTexels) + 1) * s / fg.res < 1.0) {
+                // is at least a pixel; below that, and where no tile is SDF-only, one quad.
+                const TileRegions* t = nullptr;
+                if (selectorTiles_ && (std::ceil(kHybridSpreadTexels) + 1) * s / fg.res >= 1.0)
+                    t = &selectorTileLevel(d.selectorTiles, s / fg.res, selectorTilePx_);
+                if (!t || t->sdfTiles.empty()) {
                     out->slugBatch.addBox(p, d.emBox.lo, d.emBox.hi, true);
                     break;
                 }
-                for (const TileRect& r : d.selectorTiles.sdfTiles)
-                    out->sdfBatch.addBox(p, d.selectorTiles.box(r).lo, d.selectorTiles.box(r).hi);
-                for (const TileRect& r : d.selectorTiles.slugTiles)
-                    (p.slug ? out->slugBatch : out->sdfBatch).addBox(p, d.selectorTiles.box(r).lo, d.selectorTiles.box(r).hi);
+                for (const TileRect& r : t->sdfTiles) out->sdfBatch.addBox(p, t->box(r).lo, t->box(r).hi);
+                for (const TileRect& r : t->slugTiles)
+                    (p.slug ? out->slugBatch : out->sdfBatch).addBox(p, t->box(r).lo, t->box(r).hi);
                 break;
+            }
         }
         ++out->drawn;
     }

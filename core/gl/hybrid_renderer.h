@@ -59,13 +59,16 @@ public:
         std::vector<Corner> corners;
         bool anySlug = false;
         int markedTexels = 0;         // error: texels marked at any scale
-        TileRegions selectorTiles;    // combined, error with GS_HYBRID_SELECTOR_TILES: see create()
+        // Combined, error with selector tiles (see create()): level L in cells of 2^L texels,
+        // up to the level of one cell.
+        std::vector<TileRegions> selectorTiles;
     };
     const GlyphData* glyph(uint32_t index) const;
 
 private:
     HybridMode mode_ = HybridMode::Stencil;
     bool selectorTiles_ = false;  // combined, error: quads split into selector and SDF-only tiles
+    double selectorTilePx_ = 0;   // the smallest side of a selector tile, pixels (see create())
     int maxTexture_ = 0;          // GL_MAX_TEXTURE_SIZE, read at create()
     Settings settings_;
     Program sdfProgram_, slugProgram_, sdfDebug_, slugDebug_;  // stencil, tiles; combined uses slug*
