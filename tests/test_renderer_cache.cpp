@@ -104,11 +104,28 @@ TEST(RendererStages, PrepareOnAWorkerThenUploadMatchesSetSceneForEveryMethod) {
     }
 }
 
+namespace {
+
+/// A renderer made with GS_HYBRID_SELECTOR_TILES and GS_HYBRID_SELECTOR_TILE_PX set to the
+/// given values (null: unset), both unset again after.
+Result<std::unique_ptr<MethodRenderer>> withSelectorTiles(const std::string& method, const Settings& settings,
+                                                          const char* tiles, const char* tilePx) {
+    if (tiles) setenv("GS_HYBRID_SELECTOR_TILES", tiles, 1);
+    if (tilePx) setenv("GS_HYBRID_SELECTOR_TILE_PX", tilePx, 1);
+    auto r = createRenderer(method, settings);
+    unsetenv("GS_HYBRID_SELECTOR_TILES");
+    unsetenv("GS_HYBRID_SELECTOR_TILE_PX");
+    return r;
+}
+
+}  // namespace
+
 TEST(HybridSelectorTiles, SplitQuadsDrawTheSamePixelsAsOneQuadPerGlyph) {
-    // GS_HYBRID_SELECTOR_TILES=1 (a GPU timing experiment) draws combined shading and hybrid-error
-    // as selector tiles plus SDF-only tiles. The pixels must be those of one quad per glyph, but
-    // for float rounding of the interpolants across other triangles: measured at most 4 of
-    // 141,440 pixels differing, by at most 3 grey levels.
+    // Selector tiles (hybrid-error's default where a texel covers 1.5 px or more; either method
+    // at every size with GS_HYBRID_SELECTOR_TILES=1) draw combined shading and hybrid-error as
+    // selector tiles plus SDF-only tiles. The pixels must be those of one quad per glyph
+    // (GS_HYBRID_SELECTOR_TILES=0), but for float rounding of the interpolants across other
+    // triangles: measured at most 4 of 141,440 pixels differing, by at most 3 grey levels.
     GS_REQUIRE_GPU();
     {
         // A fine field at a small size: the field's margin is under a pixel, so each glyph falls
@@ -118,34 +135,41 @@ TEST(HybridSelectorTiles, SplitQuadsDrawTheSamePixelsAsOneQuadPerGlyph) {
         Scene scene = sceneOf(font, U"Hamburgefonstiv", 12);
         Settings fine;
         fine.hybrid.sdfRes = 256;
-        unsetenv("GS_HYBRID_SELECTOR_TILES");
-        auto one = createRenderer("hybrid-combined", fine);
-        setenv("GS_HYBRID_SELECTOR_TILES", "1", 1);
-        auto tiled = createRenderer("hybrid-combined", fine);
-        unsetenv("GS_HYBRID_SELECTOR_TILES");
+        auto one = withSelectorTiles("hybrid-combined", fine, "0", nullptr);
+        auto tiled = withSelectorTiles("hybrid-combined", fine, "1", nullptr);
         ASSERT_TRUE(one.ok() && tiled.ok());
         EXPECT_EQ(draw(*one.value(), scene, 160, 36), draw(*tiled.value(), scene, 160, 36));
+        EXPECT_EQ(tiled.value()->stats().drawCalls, 1);
     }
+    struct Variant {
+        const char* method;
+        const char* tiles;   // GS_HYBRID_SELECTOR_TILES
+        const char* tilePx;  // GS_HYBRID_SELECTOR_TILE_PX
+    };
+    // Forced tiles of one texel and of at least 8 pixels (coarser levels of the same grid), and
+    // hybrid-error's default.
+    const Variant variants[] = {{"hybrid-combined", "1", "0"},
+                                {"hybrid-error", "1", "0"},
+                                {"hybrid-error", "1", "8"},
+                                {"hybrid-error", nullptr, nullptr}};
     for (const char* fontName : {"OpenSans-Regular.ttf", "Blankenburg_UNZ1A.ttf"}) {
         auto font = test::loadFont(fontName);
         ASSERT_TRUE(font);
         for (double size : {12.0, 48.0, 160.0}) {
             Scene scene = sceneOf(font, size > 100 ? U"Wag" : U"Hamburgefonstiv", size);
             const int w = size > 100 ? 520 : 40 + static_cast<int>(9 * size), h = static_cast<int>(1.6 * size) + 16;
-            // Tiles of one texel, and of at least 8 pixels (coarser levels of the same grid).
-            for (const std::string method : {"hybrid-combined", "hybrid-error", "hybrid-error:8"}) {
-                const std::string tilePx = method.back() == '8' ? "8" : "0";
-                unsetenv("GS_HYBRID_SELECTOR_TILES");
-                auto one = createRenderer(method.substr(0, method.find(':')), Settings{});
-                setenv("GS_HYBRID_SELECTOR_TILES", "1", 1);
-                setenv("GS_HYBRID_SELECTOR_TILE_PX", tilePx.c_str(), 1);
-                auto tiled = createRenderer(method.substr(0, method.find(':')), Settings{});
-                unsetenv("GS_HYBRID_SELECTOR_TILES");
-                unsetenv("GS_HYBRID_SELECTOR_TILE_PX");
+            for (const Variant& v : variants) {
+                const std::string method = std::string(v.method) + (v.tiles ? std::string(" tiles=") + v.tiles : "") +
+                                           (v.tilePx ? std::string(" px=") + v.tilePx : "");
+                auto one = withSelectorTiles(v.method, Settings{}, "0", nullptr);
+                auto tiled = withSelectorTiles(v.method, Settings{}, v.tiles, v.tilePx);
                 ASSERT_TRUE(one.ok() && tiled.ok()) << method;
+                // Tiles from 16 px (a margin of 4 texels of 1/64 em reaches a pixel); by
+                // default from 1.5 px a texel, 96 px.
+                const bool split = v.tiles ? size >= 16 : size >= 96;
                 std::vector<uint8_t> a = draw(*one.value(), scene, w, h), b = draw(*tiled.value(), scene, w, h);
+                EXPECT_EQ(tiled.value()->stats().drawCalls, split ? 2 : 1) << method << " " << size << " px";
                 ASSERT_EQ(a.size(), b.size());
-                EXPECT_EQ(tiled.value()->stats().drawCalls, 2) << method;
                 int worst = 0, differing = 0;
                 for (std::size_t i = 0; i < a.size(); i += 4) {
                     int d = std::abs(int(a[i]) - int(b[i]));

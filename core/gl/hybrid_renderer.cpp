@@ -17,9 +17,14 @@ namespace gs {
 
 namespace {
 
-/// Selector tiles smaller than this many pixels a side cost more in quads and their edges than
-/// the plain SDF shader saves inside them (GS_HYBRID_SELECTOR_TILE_PX overrides it).
-constexpr double kSelectorTilePx = 8.0;
+/// hybrid-error draws selector tiles (see create()) where one field texel covers at least this
+/// many pixels, and one quad per glyph below. Measured on the H100 (Open Sans, one-texel tiles
+/// against one quad, Slug + WA = 1): 0.642 against 0.563 at 48 px (0.75 px a texel), 0.412
+/// against 0.600 at 96 px (1.5 px), 0.417 against 0.694 at 192 px (3 px); at 24 px tiles of
+/// 0.375 px took 2.6 times as long. It is also the smallest side of a tile in pixels when tiles
+/// are forced at every size (GS_HYBRID_SELECTOR_TILES=1): the finest level of 2^L texels that
+/// reaches it.
+constexpr double kSelectorTilePx = 1.5;
 
 }  // namespace
 
@@ -64,14 +69,20 @@ Result<std::unique_ptr<MethodRenderer>> HybridRenderer::create(HybridMode mode, 
     r->mode_ = mode;
     r->settings_ = s;
     glGetIntegerv(GL_MAX_TEXTURE_SIZE, &r->maxTexture_);  // for prepare(), which makes no GL call
-    // Developer A/B timing on a GPU (like GS_SLUG_DEFINES): GS_HYBRID_SELECTOR_TILES=1 draws
-    // combined shading and hybrid-error as tiles — those where the selector can pick Slug with
-    // the selecting shader, the rest with the plain SDF shader (core/hybrid_regions.h
-    // selectorTiles) — instead of one quad per glyph: the same pixels, two draw calls.
+    // Selector tiles: the quads of combined shading and hybrid-error split into tiles where the
+    // selector can pick Slug, drawn with the selecting shader, and the rest, drawn with the plain
+    // SDF shader (core/hybrid_regions.h selectorTiles): the same pixels, two draw calls.
+    // hybrid-error uses them where a texel covers kSelectorTilePx pixels or more; combined
+    // shading keeps the thesis's one quad per glyph. For A/B timing on a GPU (like
+    // GS_SLUG_DEFINES): GS_HYBRID_SELECTOR_TILES=0 never, =1 at every size (both methods), and
+    // GS_HYBRID_SELECTOR_TILE_PX the smallest tile side in pixels.
     const char* tilesEnv = std::getenv("GS_HYBRID_SELECTOR_TILES");
-    r->selectorTiles_ = (mode == HybridMode::Combined || mode == HybridMode::Error) && tilesEnv &&
-                        std::string(tilesEnv) == "1";
-    // GS_HYBRID_SELECTOR_TILE_PX: the smallest side of a tile in pixels (0: one texel).
+    const std::string tiles = tilesEnv ? tilesEnv : "";
+    const bool selecting = mode == HybridMode::Combined || mode == HybridMode::Error;
+    r->selectorTiles_ = !selecting || tiles == "0" ? SelectorTiles::Never
+                        : tiles == "1"             ? SelectorTiles::Always
+                        : mode == HybridMode::Error ? SelectorTiles::Large
+                                                    : SelectorTiles::Never;
     const char* tilePxEnv = std::getenv("GS_HYBRID_SELECTOR_TILE_PX");
     r->selectorTilePx_ = tilePxEnv ? std::max(0.0, std::atof(tilePxEnv)) : kSelectorTilePx;
     std::vector<std::string> defines = slugDefines(s.hybrid.slugAa, false);
@@ -90,7 +101,7 @@ Result<std::unique_ptr<MethodRenderer>> HybridRenderer::create(HybridMode mode, 
     for (bool debug : {false, true}) {
         auto ok = build(slugFrag, debug, debug ? r->slugDebug_ : r->slugProgram_);
         if (!ok.ok()) return makeError(ok.error());
-        if (!split && !r->selectorTiles_) continue;
+        if (!split && r->selectorTiles_ == SelectorTiles::Never) continue;
         ok = build("hybrid_sdf.frag", debug, debug ? r->sdfDebug_ : r->sdfProgram_);
         if (!ok.ok()) return makeError(ok.error());
     }
@@ -154,7 +165,7 @@ HybridRenderer::GlyphData HybridRenderer::build(const Outline& outline) const {
         case HybridMode::Combined: {
             auto sel = cornerSelector(d.field.grid, d.corners, h.cornerRadiusTexels);
             d.anySlug = anyAboveHalf(sel);
-            if (selectorTiles_) d.selectorTiles = selectorTileLevels(d.field.grid, {sel});
+            if (selectorTiles_ != SelectorTiles::Never) d.selectorTiles = selectorTileLevels(d.field.grid, {sel});
             appendSelectors(d.field, {sel});
             break;
         }
@@ -173,7 +184,7 @@ HybridRenderer::GlyphData HybridRenderer::build(const Outline& outline) const {
                 d.anySlug = d.anySlug || anyAboveHalf(selectors.back());
             }
             for (uint8_t v : any) d.markedTexels += v;
-            if (selectorTiles_) d.selectorTiles = selectorTileLevels(d.field.grid, selectors);
+            if (selectorTiles_ != SelectorTiles::Never) d.selectorTiles = selectorTileLevels(d.field.grid, selectors);
             appendSelectors(d.field, selectors);
             break;
         }
@@ -306,9 +317,12 @@ Result<std::shared_ptr<PreparedScene>> HybridRenderer::prepare(const Scene& scen
                 // Tiles cover the field's box; the one quad is the outline box dilated by half a
                 // pixel. They draw the same pixels while the field's margin (spread + 1 texels)
                 // is at least a pixel; below that, and where no tile is SDF-only, one quad.
+                const double texelPx = s / fg.res;
+                const bool tiled = selectorTiles_ == SelectorTiles::Always ||
+                                   (selectorTiles_ == SelectorTiles::Large && texelPx >= selectorTilePx_);
                 const TileRegions* t = nullptr;
-                if (selectorTiles_ && (std::ceil(kHybridSpreadTexels) + 1) * s / fg.res >= 1.0)
-                    t = &selectorTileLevel(d.selectorTiles, s / fg.res, selectorTilePx_);
+                if (tiled && (std::ceil(kHybridSpreadTexels) + 1) * texelPx >= 1.0)
+                    t = &selectorTileLevel(d.selectorTiles, texelPx, selectorTilePx_);
                 if (!t || t->sdfTiles.empty()) {
                     out->slugBatch.addBox(p, d.emBox.lo, d.emBox.hi, true);
                     break;
@@ -358,7 +372,7 @@ Result<void> HybridRenderer::upload(const Scene& scene, std::shared_ptr<Prepared
     slugBatch_.upload();
     sizePx_ = static_cast<float>(p->sizePx);
     stats_.glyphCount = p->drawn;
-    stats_.drawCalls = mode_ == HybridMode::Stencil || mode_ == HybridMode::Tiles || selectorTiles_ ? 2 : 1;
+    stats_.drawCalls = mode_ == HybridMode::Stencil || mode_ == HybridMode::Tiles || sdfBatch_.vertexCount() > 0 ? 2 : 1;
     stats_.gpuBytes = p->pixels.size() * sizeof(uint16_t) + slugTextures_.gpuBytes() + sdfBatch_.gpuBytes() + slugBatch_.gpuBytes();
     // The build's CPU and GL stages, not the time the result waited between them.
     stats_.buildMs = p->cpuMs + msSince(start);
@@ -415,7 +429,7 @@ void HybridRenderer::draw(const DrawParams& p) {
         case HybridMode::Error:
             useProgram(slugProg, p, true);
             slugBatch_.draw();
-            if (selectorTiles_) {
+            if (sdfBatch_.vertexCount() > 0) {
                 useProgram(sdfProg, p, false);
                 sdfBatch_.draw();
             }

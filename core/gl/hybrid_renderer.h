@@ -67,8 +67,10 @@ public:
 
 private:
     HybridMode mode_ = HybridMode::Stencil;
-    bool selectorTiles_ = false;  // combined, error: quads split into selector and SDF-only tiles
-    double selectorTilePx_ = 0;   // the smallest side of a selector tile, pixels (see create())
+    // Combined, error: where quads are split into selector and SDF-only tiles (see create()).
+    enum class SelectorTiles { Never, Large, Always };
+    SelectorTiles selectorTiles_ = SelectorTiles::Never;
+    double selectorTilePx_ = 0;  // Large: the smallest texel in pixels; the smallest tile side
     int maxTexture_ = 0;          // GL_MAX_TEXTURE_SIZE, read at create()
     Settings settings_;
     Program sdfProgram_, slugProgram_, sdfDebug_, slugDebug_;  // stencil, tiles; combined uses slug*
