@@ -84,7 +84,7 @@ Result<std::unique_ptr<MethodRenderer>> HybridRenderer::create(HybridMode mode, 
                         : mode == HybridMode::Error ? SelectorTiles::Large
                                                     : SelectorTiles::Never;
     const char* tilePxEnv = std::getenv("GS_HYBRID_SELECTOR_TILE_PX");
-    r->selectorTilePx_ = tilePxEnv ? std::max(0.0, std::atof(tilePxEnv)) : kSelectorTilePx;
+    r->selectorTilePx_ = tilePxEnv && *tilePxEnv ? std::max(0.0, std::atof(tilePxEnv)) : kSelectorTilePx;
     std::vector<std::string> defines = slugDefines(s.hybrid.slugAa, false);
     if (s.sdf.smoothStep) defines.push_back("SMOOTH_STEP");
     if (mode == HybridMode::Error) defines.push_back("HYBRID_ERROR");
