@@ -83,7 +83,9 @@ TEST_F(HybridGpu, EachHybridMatchesTheReference) {
                 EXPECT_LT(2.5 * run.value().rmse.mean, sdf192.value().rmse.mean) << id;
             }
         }
-        EXPECT_EQ(r->stats().drawCalls, std::string(id) == "hybrid-stencil" || std::string(id) == "hybrid-tiles" ? 2 : 1);
+        // Last drawn at 192 px: hybrid-error's selector tiles (3 px a texel) make it two too.
+        const std::string m = id;
+        EXPECT_EQ(r->stats().drawCalls, m == "hybrid-stencil" || m == "hybrid-tiles" || m == "hybrid-error" ? 2 : 1) << m;
     }
 }
 
