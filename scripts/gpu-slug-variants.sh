@@ -3,8 +3,8 @@
 # change only speed (SLUG_HEADERS: the cell and both band headers fetched apart) or measure the
 # quads alone (SLUG_FLOOR: no curve work, wrong coverage), and the auto band count with a larger
 # entry budget; SLUG_PLAIN (the thesis's walk) against the shipped shader; and combined shading
-# and hybrid-error drawn as selector tiles (GS_HYBRID_SELECTOR_TILES=1, core/gl/hybrid_renderer.cpp)
-# against one quad per glyph. Each run has its own atlas baseline. See shaders/slug_common.glsl.
+# and hybrid-error drawn as one quad per glyph (GS_HYBRID_SELECTOR_TILES=0), by the shipped rule
+# and as selector tiles at every size (=1; core/gl/hybrid_renderer.cpp). Each run has its own atlas baseline. See shaders/slug_common.glsl.
 # Usage: scripts/gpu-slug-variants.sh OUT_DIR [PARTS]   (after `. .gpu-bundle/env.sh`)
 #   PARTS: comma-separated, any of variants (HEADERS, FLOOR), plain, budget, tiles (default all).
 #   plain runs the shipped shader (SHIPPED) and SLUG_PLAIN back to back on three fonts.
@@ -34,8 +34,8 @@ has budget && GS_SLUG_AUTO_BUDGET=16 timeout 40 glyphscope-bench bench --font fo
   2> "$out/EBGaramond-Initials-auto-budget-16.log"
 has budget && echo "auto budget 16 rc=$?" >> "$out/status.txt"
 has tiles && for f in OpenSans-Regular Blankenburg_UNZ1A; do
-  for tiles in 0 1; do
-    GS_HYBRID_SELECTOR_TILES=$tiles timeout 60 glyphscope-bench bench --font fonts/$f.ttf \
+  for tiles in 0 default 1; do  # one quad per glyph, the shipped rule, tiles at every size
+    GS_HYBRID_SELECTOR_TILES=${tiles#default} timeout 60 glyphscope-bench bench --font fonts/$f.ttf \
       --methods slug,hybrid-combined,hybrid-error --set slug.aa=wa $timing --json "$out/$f-selector-tiles-$tiles.json" \
       2> "$out/$f-selector-tiles-$tiles.log"
     echo "$f selector tiles $tiles rc=$?" >> "$out/status.txt"
