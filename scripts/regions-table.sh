@@ -4,6 +4,10 @@
 # the share of the pixels with ink, then (in brackets) of all pixels the glyph quads cover.
 # Usage: scripts/regions-table.sh [glyphscope binary]   (run from the repository root)
 set -euo pipefail
+# hybrid-error draws selector tiles from 96 px (their SDF-only tiles cover the whole field box,
+# so the bracket's denominator grows while the pixels with ink stay the same): one quad per
+# glyph here, so that the brackets compare the rules, not the draw paths.
+export GS_HYBRID_SELECTOR_TILES=${GS_HYBRID_SELECTOR_TILES:-0}
 G=${1:-./build/glyphscope}
 out=$(mktemp -d)
 trap 'rm -rf "$out"' EXIT
