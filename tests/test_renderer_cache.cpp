@@ -6,6 +6,8 @@
 #include <cstdlib>
 #include <thread>
 
+#include <glm/gtc/matrix_transform.hpp>
+
 #include "gpu_test_env.h"
 #include "offscreen_render.h"
 #include "settings.h"
@@ -184,3 +186,54 @@ TEST(HybridSelectorTiles, SplitQuadsDrawTheSamePixelsAsOneQuadPerGlyph) {
         }
     }
 }
+
+namespace gs {
+namespace {
+
+std::vector<uint8_t> shotWith(MethodRenderer& r, int w, int h, const glm::mat4& transform) {
+    OffscreenTarget target;
+    RenderRequest req;
+    req.width = w;
+    req.height = h;
+    req.transform = transform;
+    auto px = renderRgba(r, target, req);
+    EXPECT_TRUE(px.ok()) << px.error();
+    return px.ok() ? px.value() : std::vector<uint8_t>{};
+}
+
+}  // namespace
+
+TEST(HybridSelectorTiles, ViewsThatTilesCannotMatchDrawOneQuadPerGlyph) {
+    // hybrid-error tiles "WagHE" at 160 px (2.5 px a texel, a margin of 12.5 px past the outline
+    // box). Views where tiles would not draw the one quad's pixels draw one quad per glyph: shrunk
+    // 32 times (a margin of 0.39 px, under the quad's half-pixel dilation: tiles clipped the
+    // fringe, 40 pixels over 8 offsets), rotated, and in perspective (T-junctions between tiles
+    // left hairline cracks: a full-ink pixel drawn empty). Each must equal one quad exactly.
+    GS_REQUIRE_GPU();
+    auto font = test::loadFont("OpenSans-Regular.ttf");
+    ASSERT_TRUE(font);
+    Scene scene = sceneOf(font, U"WagHE", 160);
+    const int w = 820, h = 272;
+    auto one = withSelectorTiles("hybrid-error", Settings{}, "0", nullptr);
+    auto tiled = withSelectorTiles("hybrid-error", Settings{}, nullptr, nullptr);
+    ASSERT_TRUE(one.ok() && tiled.ok());
+    ASSERT_TRUE(one.value()->setScene(scene).ok());
+    ASSERT_TRUE(tiled.value()->setScene(scene).ok());
+    EXPECT_EQ(tiled.value()->stats().drawCalls, 2);
+    std::vector<std::pair<std::string, glm::mat4>> views;
+    for (int k = 0; k < 8; ++k)  // layout px scaled by 1/32 at sub-pixel offsets
+        views.emplace_back("shrunk " + std::to_string(k),
+                           imageTransform(w, h) * glm::translate(glm::mat4(1.0f), glm::vec3(20 + k / 8.0f, 20 + k / 8.0f, 0)) *
+                               glm::scale(glm::mat4(1.0f), glm::vec3(1.0f / 32, 1.0f / 32, 1.0f)));
+    views.emplace_back("rotated", imageTransform(w, h, 17));
+    views.emplace_back("tilted", cameraTransform(w, h, 35, 50, 1.6));
+    for (const auto& [name, transform] : views) {
+        std::vector<uint8_t> a = shotWith(*one.value(), w, h, transform), b = shotWith(*tiled.value(), w, h, transform);
+        int ink = 0;
+        for (std::size_t i = 0; i < a.size(); i += 4) ink += a[i] < 128;
+        EXPECT_GT(ink, name == "tilted" || name == "rotated" ? 1000 : 10) << name << ": the text must be in view";
+        EXPECT_TRUE(a == b) << name;
+    }
+}
+
+}  // namespace gs

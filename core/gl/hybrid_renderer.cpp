@@ -150,6 +150,18 @@ const TileRegions& selectorTileLevel(const std::vector<TileRegions>& levels, dou
     return levels[level];
 }
 
+/// Whether selector tiles draw the one quad's pixels under `p`. The view must keep layout axes on
+/// screen axes: then a tile's corner on a neighbour's edge lands exactly on that edge, whatever
+/// the rounding (rotated or in perspective, such T-junctions left hairline cracks, measured on
+/// llvmpipe). And the tiles' margin past the outline box, `marginPx` layout px, must stay a pixel
+/// on screen, past the one quad's half-pixel dilation.
+bool tilesDrawTheQuadsPixels(const DrawParams& p, double marginPx) {
+    const glm::mat4& m = p.transform;
+    if (m[0].y != 0.0f || m[1].x != 0.0f || m[0].w != 0.0f || m[1].w != 0.0f || m[3].w <= 0.0f) return false;
+    double sx = std::abs(m[0].x) * 0.5 * p.viewportPx.x / m[3].w, sy = std::abs(m[1].y) * 0.5 * p.viewportPx.y / m[3].w;
+    return marginPx * std::min(sx, sy) >= 1.0;
+}
+
 }  // namespace
 
 HybridRenderer::GlyphData HybridRenderer::build(const Outline& outline) const {
@@ -200,6 +212,10 @@ struct HybridRenderer::Prepared : PreparedScene {
     int atlasW = 0, atlasH = 0, channels = 1;
     std::vector<uint16_t> pixels;                       // the field atlas, `channels` a texel
     HybridBatch sdfBatch, slugBatch;                    // vertices only
+    // Where glyphs are tiled: one quad per glyph of the whole scene, for views in which tiles
+    // would not draw its pixels (see draw()), and the tiles' margin past the outline box.
+    HybridBatch quadBatch;
+    double tileMarginPx = 0;
     int drawn = 0;
     double sizePx = 1;
     double cpuMs = 0;
@@ -323,10 +339,12 @@ Result<std::shared_ptr<PreparedScene>> HybridRenderer::prepare(const Scene& scen
                 const TileRegions* t = nullptr;
                 if (tiled && (std::ceil(kHybridSpreadTexels) + 1) * texelPx >= 1.0)
                     t = &selectorTileLevel(d.selectorTiles, texelPx, selectorTilePx_);
+                if (selectorTiles_ != SelectorTiles::Never) out->quadBatch.addBox(p, d.emBox.lo, d.emBox.hi, true);
                 if (!t || t->sdfTiles.empty()) {
                     out->slugBatch.addBox(p, d.emBox.lo, d.emBox.hi, true);
                     break;
                 }
+                out->tileMarginPx = (std::ceil(kHybridSpreadTexels) + 1) * texelPx;
                 for (const TileRect& r : t->sdfTiles) out->sdfBatch.addBox(p, t->box(r).lo, t->box(r).hi);
                 for (const TileRect& r : t->slugTiles)
                     (p.slug ? out->slugBatch : out->sdfBatch).addBox(p, t->box(r).lo, t->box(r).hi);
@@ -368,12 +386,17 @@ Result<void> HybridRenderer::upload(const Scene& scene, std::shared_ptr<Prepared
     glTextureParameteri(field_.get(), GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
     sdfBatch_.takeVertices(p->sdfBatch);
     slugBatch_.takeVertices(p->slugBatch);
+    if (p->tileMarginPx == 0) p->quadBatch.clear();  // nothing tiled: slugBatch_ is one quad per glyph
+    quadBatch_.takeVertices(p->quadBatch);
     sdfBatch_.upload();
     slugBatch_.upload();
+    quadBatch_.upload();
+    tileMarginPx_ = p->tileMarginPx;
     sizePx_ = static_cast<float>(p->sizePx);
     stats_.glyphCount = p->drawn;
     stats_.drawCalls = mode_ == HybridMode::Stencil || mode_ == HybridMode::Tiles || sdfBatch_.vertexCount() > 0 ? 2 : 1;
-    stats_.gpuBytes = p->pixels.size() * sizeof(uint16_t) + slugTextures_.gpuBytes() + sdfBatch_.gpuBytes() + slugBatch_.gpuBytes();
+    stats_.gpuBytes = p->pixels.size() * sizeof(uint16_t) + slugTextures_.gpuBytes() + sdfBatch_.gpuBytes() +
+                      slugBatch_.gpuBytes() + quadBatch_.gpuBytes();
     // The build's CPU and GL stages, not the time the result waited between them.
     stats_.buildMs = p->cpuMs + msSince(start);
     return {};
@@ -428,6 +451,10 @@ void HybridRenderer::draw(const DrawParams& p) {
         case HybridMode::Combined:
         case HybridMode::Error:
             useProgram(slugProg, p, true);
+            if (sdfBatch_.vertexCount() > 0 && !tilesDrawTheQuadsPixels(p, tileMarginPx_)) {
+                quadBatch_.draw();
+                break;
+            }
             slugBatch_.draw();
             if (sdfBatch_.vertexCount() > 0) {
                 useProgram(sdfProg, p, false);
