@@ -28,17 +28,20 @@ Scene sceneOf(const std::shared_ptr<Font>& font, const std::u32string& text, dou
     return s;
 }
 
-// What the renderer draws now, as RGBA8 (its scene as it stands).
-std::vector<uint8_t> shot(MethodRenderer& r, int w, int h) {
+// What the renderer draws now, as RGBA8 (its scene as it stands), under `transform`.
+std::vector<uint8_t> shotWith(MethodRenderer& r, int w, int h, const glm::mat4& transform) {
     OffscreenTarget target;
     RenderRequest req;
     req.width = w;
     req.height = h;
-    req.transform = imageTransform(w, h);
+    req.transform = transform;
     auto px = renderRgba(r, target, req);
     EXPECT_TRUE(px.ok()) << px.error();
     return px.ok() ? px.value() : std::vector<uint8_t>{};
 }
+
+// The same, upright.
+std::vector<uint8_t> shot(MethodRenderer& r, int w, int h) { return shotWith(r, w, h, imageTransform(w, h)); }
 
 std::vector<uint8_t> draw(MethodRenderer& r, const Scene& scene, int w, int h) {
     auto set = r.setScene(scene);
@@ -187,22 +190,6 @@ TEST(HybridSelectorTiles, SplitQuadsDrawTheSamePixelsAsOneQuadPerGlyph) {
     }
 }
 
-namespace gs {
-namespace {
-
-std::vector<uint8_t> shotWith(MethodRenderer& r, int w, int h, const glm::mat4& transform) {
-    OffscreenTarget target;
-    RenderRequest req;
-    req.width = w;
-    req.height = h;
-    req.transform = transform;
-    auto px = renderRgba(r, target, req);
-    EXPECT_TRUE(px.ok()) << px.error();
-    return px.ok() ? px.value() : std::vector<uint8_t>{};
-}
-
-}  // namespace
-
 TEST(HybridSelectorTiles, ViewsThatTilesCannotMatchDrawOneQuadPerGlyph) {
     // hybrid-error tiles "WagHE" at 160 px (2.5 px a texel, a margin of 12.5 px past the outline
     // box). Views where tiles would not draw the one quad's pixels draw one quad per glyph: shrunk
@@ -235,5 +222,3 @@ TEST(HybridSelectorTiles, ViewsThatTilesCannotMatchDrawOneQuadPerGlyph) {
         EXPECT_TRUE(a == b) << name;
     }
 }
-
-}  // namespace gs
