@@ -394,6 +394,8 @@ Result<void> HybridRenderer::upload(const Scene& scene, std::shared_ptr<Prepared
     tileMarginPx_ = p->tileMarginPx;
     sizePx_ = static_cast<float>(p->sizePx);
     stats_.glyphCount = p->drawn;
+    // Tiled glyphs take two calls in upright views (a view that rotates, tilts or shrinks them
+    // takes one: see draw()).
     stats_.drawCalls = mode_ == HybridMode::Stencil || mode_ == HybridMode::Tiles || sdfBatch_.vertexCount() > 0 ? 2 : 1;
     stats_.gpuBytes = p->pixels.size() * sizeof(uint16_t) + slugTextures_.gpuBytes() + sdfBatch_.gpuBytes() +
                       slugBatch_.gpuBytes() + quadBatch_.gpuBytes();
