@@ -150,6 +150,10 @@ const TileRegions& selectorTileLevel(const std::vector<TileRegions>& levels, dou
     return levels[level];
 }
 
+/// How far past the outline box the selector tiles reach, in layout px at `texelPx` px a texel:
+/// they cover the field's box, whose margin is the spread + 1 texels.
+double tileMarginPx(double texelPx) { return (std::ceil(kHybridSpreadTexels) + 1) * texelPx; }
+
 /// Whether selector tiles draw the one quad's pixels under `p`. The view must keep layout axes on
 /// screen axes: then a tile's corner on a neighbour's edge lands exactly on that edge, whatever
 /// the rounding (rotated or in perspective, such T-junctions left hairline cracks, measured on
@@ -213,9 +217,8 @@ struct HybridRenderer::Prepared : PreparedScene {
     std::vector<uint16_t> pixels;                       // the field atlas, `channels` a texel
     HybridBatch sdfBatch, slugBatch;                    // vertices only
     // Where glyphs are tiled: one quad per glyph of the whole scene, for views in which tiles
-    // would not draw its pixels (see draw()), and the tiles' margin past the outline box.
+    // would not draw its pixels (see draw()).
     HybridBatch quadBatch;
-    double tileMarginPx = 0;
     int drawn = 0;
     double sizePx = 1;
     double cpuMs = 0;
@@ -337,14 +340,13 @@ Result<std::shared_ptr<PreparedScene>> HybridRenderer::prepare(const Scene& scen
                 const bool tiled = selectorTiles_ == SelectorTiles::Always ||
                                    (selectorTiles_ == SelectorTiles::Large && texelPx >= selectorTilePx_);
                 const TileRegions* t = nullptr;
-                if (tiled && (std::ceil(kHybridSpreadTexels) + 1) * texelPx >= 1.0)
+                if (tiled && tileMarginPx(texelPx) >= 1.0)
                     t = &selectorTileLevel(d.selectorTiles, texelPx, selectorTilePx_);
                 if (selectorTiles_ != SelectorTiles::Never) out->quadBatch.addBox(p, d.emBox.lo, d.emBox.hi, true);
                 if (!t || t->sdfTiles.empty()) {
                     out->slugBatch.addBox(p, d.emBox.lo, d.emBox.hi, true);
                     break;
                 }
-                out->tileMarginPx = (std::ceil(kHybridSpreadTexels) + 1) * texelPx;
                 for (const TileRect& r : t->sdfTiles) out->sdfBatch.addBox(p, t->box(r).lo, t->box(r).hi);
                 for (const TileRect& r : t->slugTiles)
                     (p.slug ? out->slugBatch : out->sdfBatch).addBox(p, t->box(r).lo, t->box(r).hi);
@@ -386,12 +388,11 @@ Result<void> HybridRenderer::upload(const Scene& scene, std::shared_ptr<Prepared
     glTextureParameteri(field_.get(), GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
     sdfBatch_.takeVertices(p->sdfBatch);
     slugBatch_.takeVertices(p->slugBatch);
-    if (p->tileMarginPx == 0) p->quadBatch.clear();  // nothing tiled: slugBatch_ is one quad per glyph
-    quadBatch_.takeVertices(p->quadBatch);
     sdfBatch_.upload();
     slugBatch_.upload();
+    if (sdfBatch_.vertexCount() == 0) p->quadBatch.clear();  // nothing tiled: slugBatch_ is one quad per glyph
+    quadBatch_.takeVertices(p->quadBatch);
     quadBatch_.upload();
-    tileMarginPx_ = p->tileMarginPx;
     sizePx_ = static_cast<float>(p->sizePx);
     stats_.glyphCount = p->drawn;
     // Tiled glyphs take two calls in upright views (a view that rotates, tilts or shrinks them
@@ -453,7 +454,8 @@ void HybridRenderer::draw(const DrawParams& p) {
         case HybridMode::Combined:
         case HybridMode::Error:
             useProgram(slugProg, p, true);
-            if (sdfBatch_.vertexCount() > 0 && !tilesDrawTheQuadsPixels(p, tileMarginPx_)) {
+            if (sdfBatch_.vertexCount() > 0 &&
+                !tilesDrawTheQuadsPixels(p, tileMarginPx(static_cast<double>(sizePx_) / settings_.hybrid.sdfRes))) {
                 quadBatch_.draw();
                 break;
             }

@@ -82,7 +82,6 @@ private:
     SlugData slugData_;
     HybridBatch sdfBatch_, slugBatch_;  // combined and error draw everything from slugBatch_
     HybridBatch quadBatch_;             // combined, error with tiles: one quad per glyph (see draw())
-    double tileMarginPx_ = 0;           // the tiles' margin past the outline box, layout px (0: none)
     float sizePx_ = 1;
     MethodStats stats_;
 
