@@ -16,8 +16,8 @@ int runChart(const std::vector<std::string>& argv, const std::string&) {
     if (a.positional.empty()) return fail(kExitUsage, "chart: give one font's bench (and quality, stability) JSON files.");
     if (!a.has("--out")) return fail(kExitUsage, "chart: --out OUT.png is required.");
     ChartStyle style;
-    auto w = parseInt("--width", a.get("--width", std::to_string(style.width)), 900, 8000);
-    auto h = parseInt("--height", a.get("--height", std::to_string(style.height)), 400, 8000);
+    auto w = parseInteger("--width", a.get("--width", std::to_string(style.width)), 900, 8000);
+    auto h = parseInteger("--height", a.get("--height", std::to_string(style.height)), 400, 8000);
     if (!w.ok()) return fail(kExitUsage, w.error());
     if (!h.ok()) return fail(kExitUsage, h.error());
     style.width = w.value();

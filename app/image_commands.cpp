@@ -65,11 +65,11 @@ int runRender(const std::vector<std::string>& argv, const std::string&) {
     if (!settings.ok()) return fail(kExitUsage, settings.error());
     auto text = readTextOptions(a);
     if (!text.ok()) return fail(kExitUsage, text.error());
-    auto face = parseInt("--face", a.get("--face", "0"), 0, 1 << 16);
+    auto face = parseInteger("--face", a.get("--face", "0"), 0, 1 << 16);
     if (!face.ok()) return fail(kExitUsage, face.error());
     double rotate = 0;
     if (a.has("--rotate")) {
-        auto r = parseDouble("--rotate", a.get("--rotate"), -3600, 3600);
+        auto r = parseNumber("--rotate", a.get("--rotate"), -3600, 3600);
         if (!r.ok()) return fail(kExitUsage, r.error());
         rotate = r.value();
     }
@@ -146,7 +146,7 @@ int runReference(const std::vector<std::string>& argv, const std::string&) {
     int samples = 0;
     std::string sm = a.get("--samples", "exact");
     if (sm != "exact") {
-        auto n = parseInt("--samples", sm, 1, 256);
+        auto n = parseInteger("--samples", sm, 1, 256);
         if (!n.ok()) return fail(kExitUsage, "--samples: '" + sm + "' must be exact or a whole number in [1, 256].");
         samples = n.value();
     }
@@ -156,7 +156,7 @@ int runReference(const std::vector<std::string>& argv, const std::string&) {
         auto r = applySetting(st, set);
         if (!r.ok()) return fail(kExitUsage, r.error());
     }
-    auto face = parseInt("--face", a.get("--face", "0"), 0, 1 << 16);
+    auto face = parseInteger("--face", a.get("--face", "0"), 0, 1 << 16);
     if (!face.ok()) return fail(kExitUsage, face.error());
     auto font = Font::load(a.get("--font"), face.value(), st.font.cubicToleranceEm);
     if (!font.ok()) return fail(kExitRuntime, font.error());
@@ -199,7 +199,7 @@ int runCompare(const std::vector<std::string>& argv, const std::string&) {
     if (!text.ok()) return fail(kExitUsage, text.error());
     auto settings = settingsForMethods(methods.value(), a.sets);
     if (!settings.ok()) return fail(kExitUsage, settings.error());
-    auto face = parseInt("--face", a.get("--face", "0"), 0, 1 << 16);
+    auto face = parseInteger("--face", a.get("--face", "0"), 0, 1 << 16);
     if (!face.ok()) return fail(kExitUsage, face.error());
     auto session = Session::open(a.get("--font"), face.value(), settings.value().font);
     if (!session.ok()) return fail(kExitRuntime, session.error());

@@ -29,7 +29,7 @@ void InspectorApp::startChart() {
             if (state_.panes[i].method == m.id) v.settings = state_.panes[i].settings;
         o.variants.push_back(v);
     }
-    auto sizes = cli::parseDoubleList("sizes", state_.chart.sizes, 4, 1024);
+    auto sizes = cli::parseNumberList("sizes", state_.chart.sizes, 4, 1024);
     if (!sizes.ok()) {
         c.error = sizes.error();
         return;

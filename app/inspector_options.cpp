@@ -36,7 +36,6 @@ Result<cli::Args> parseInspectorArgs(const std::vector<std::string>& argv) {
 }
 
 Result<void> applyInspectorArgs(const cli::Args& a, ui::InspectorState& s, RunOptions& run) {
-    using cli::parseDouble;
     run.reset = a.flags.count("--reset") > 0;
     run.noSave = a.flags.count("--no-save") > 0;
     run.fit = a.flags.count("--fit") > 0;
@@ -47,13 +46,13 @@ Result<void> applyInspectorArgs(const cli::Args& a, ui::InspectorState& s, RunOp
         s.doc.fontPath = ec ? a.get("--font") : abs.string();
     }
     if (a.has("--face")) {
-        auto f = cli::parseInt("--face", a.get("--face"), 0, 1 << 16);
+        auto f = parseInteger("--face", a.get("--face"), 0, 1 << 16);
         if (!f.ok()) return makeError(f.error());
         s.doc.face = f.value();
     }
     if (a.has("--text")) s.doc.text = a.get("--text");
     if (a.has("--size")) {
-        auto v = parseDouble("--size", a.get("--size"), 1, 2000);
+        auto v = parseNumber("--size", a.get("--size"), 1, 2000);
         if (!v.ok()) return makeError(v.error());
         s.doc.sizePx = v.value();
     }
@@ -86,7 +85,7 @@ Result<void> applyInspectorArgs(const cli::Args& a, ui::InspectorState& s, RunOp
         std::string assignment = set;
         int only = -1;
         if (auto colon = set.find(':'); colon != std::string::npos && colon < set.find('=')) {
-            auto n = cli::parseInt("--set", set.substr(0, colon), 1, s.paneCount);
+            auto n = parseInteger("--set", set.substr(0, colon), 1, s.paneCount);
             if (!n.ok()) return makeError("--set '" + set + "': the pane must be 1 to " + std::to_string(s.paneCount) + ".");
             only = n.value() - 1;
             assignment = set.substr(colon + 1);
@@ -107,7 +106,7 @@ Result<void> applyInspectorArgs(const cli::Args& a, ui::InspectorState& s, RunOp
         }
     }
     if (a.has("--rotate")) {
-        auto r = parseDouble("--rotate", a.get("--rotate"), -360, 360);
+        auto r = parseNumber("--rotate", a.get("--rotate"), -360, 360);
         if (!r.ok()) return makeError(r.error());
         s.view.rotateDeg = r.value();
         s.view.world = false;
@@ -123,7 +122,7 @@ Result<void> applyInspectorArgs(const cli::Args& a, ui::InspectorState& s, RunOp
         s.view.yawDeg = v[0], s.view.pitchDeg = v[1], s.view.distance = v[2];
     }
     if (a.has("--zoom")) {
-        auto z = parseDouble("--zoom", a.get("--zoom"), 1e-3, 1e4);
+        auto z = parseNumber("--zoom", a.get("--zoom"), 1e-3, 1e4);
         if (!z.ok()) return makeError(z.error());
         s.view.zoom = z.value();
     }
@@ -162,13 +161,13 @@ Result<void> applyInspectorArgs(const cli::Args& a, ui::InspectorState& s, RunOp
         s.windowW = w, s.windowH = h;
     }
     if (a.has("--panel-width")) {
-        auto p = parseDouble("--panel-width", a.get("--panel-width"), 200, 2000);
+        auto p = parseNumber("--panel-width", a.get("--panel-width"), 200, 2000);
         if (!p.ok()) return makeError(p.error());
         s.panelWidth = static_cast<float>(p.value());
     }
     if (a.has("--screenshot")) run.screenshot = a.get("--screenshot");
     if (a.has("--frames")) {
-        auto n = cli::parseInt("--frames", a.get("--frames"), 1, 100000);
+        auto n = parseInteger("--frames", a.get("--frames"), 1, 100000);
         if (!n.ok()) return makeError(n.error());
         run.frames = n.value();
     }

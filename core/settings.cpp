@@ -3,33 +3,31 @@
 #include <charconv>
 #include <cmath>
 #include <cstdio>
+#include <utility>
 
 namespace gs {
 
-namespace {
-
-const std::vector<std::string> kSdfUsers = {"sdf"};
-const std::vector<std::string> kHybrids = {"hybrid-stencil", "hybrid-tiles", "hybrid-combined", "hybrid-error"};
-
-Result<double> parseNumber(const std::string& key, const std::string& v, double lo, double hi) {
+Result<double> parseNumber(const std::string& name, const std::string& text, double lo, double hi) {
     double x = 0;
-    auto [ptr, ec] = std::from_chars(v.data(), v.data() + v.size(), x);
-    if (ec != std::errc() || ptr != v.data() + v.size() || !std::isfinite(x))
-        return makeError(key + ": '" + v + "' is not a number.");
+    auto [ptr, ec] = std::from_chars(text.data(), text.data() + text.size(), x);
+    if (ec != std::errc() || ptr != text.data() + text.size() || !std::isfinite(x))
+        return makeError(name + ": '" + text + "' is not a number.");
     if (x < lo || x > hi) {
-        char buf[160];
-        std::snprintf(buf, sizeof buf, "%s: %s is out of range [%g, %g].", key.c_str(), v.c_str(), lo, hi);
+        char buf[200];
+        std::snprintf(buf, sizeof buf, "%s: %s is out of range [%g, %g].", name.c_str(), text.c_str(), lo, hi);
         return makeError(buf);
     }
     return x;
 }
 
-Result<int> parseInt(const std::string& key, const std::string& v, int lo, int hi) {
-    auto x = parseNumber(key, v, lo, hi);
+Result<int> parseInteger(const std::string& name, const std::string& text, int lo, int hi) {
+    auto x = parseNumber(name, text, lo, hi);
     if (!x.ok()) return makeError(x.error());
-    if (x.value() != std::floor(x.value())) return makeError(key + ": '" + v + "' is not a whole number.");
+    if (x.value() != std::floor(x.value())) return makeError(name + ": '" + text + "' is not a whole number.");
     return static_cast<int>(x.value());
 }
+
+namespace {
 
 std::string fmt(double x) {
     char buf[64];
@@ -37,188 +35,235 @@ std::string fmt(double x) {
     return buf;
 }
 
-ParamSpec real(std::string key, std::string def, std::string units, double lo, double hi, std::string meaning,
-               std::vector<std::string> methods, double& (*field)(Settings&)) {
+bool isNumberText(const std::string& t) {
+    double x = 0;
+    auto [ptr, ec] = std::from_chars(t.data(), t.data() + t.size(), x);
+    return !t.empty() && ec == std::errc() && ptr == t.data() + t.size();
+}
+
+}  // namespace
+
+// [SECTION] ParamSpec: values from text and back
+
+Result<double> ParamSpec::parse(const std::string& text) const {
+    if (kind == ParamKind::Choice) {
+        for (std::size_t i = 0; i < choices.size(); ++i)
+            if (choices[i] == text) return static_cast<double>(i);
+        return makeError(key + ": '" + text + "' is not one of " + rangeText() + ".");
+    }
+    if (orAuto && text == "auto") return 0.0;
+    bool whole = kind == ParamKind::Integer;
+    Result<double> x = whole ? [&]() -> Result<double> {
+        auto i = parseInteger(key, text, static_cast<int>(lo), static_cast<int>(hi));
+        if (!i.ok()) return makeError(i.error());
+        return static_cast<double>(i.value());
+    }()
+                             : parseNumber(key, text, lo, hi);
+    if (!x.ok() && orAuto) {
+        char buf[200];
+        std::snprintf(buf, sizeof buf, "%s: '%s' must be a %s in [%g, %g] or auto.", key.c_str(), text.c_str(),
+                      whole ? "whole number" : "number", lo, hi);
+        return makeError(buf);
+    }
+    return x;
+}
+
+Result<void> ParamSpec::set(Settings& s, const std::string& text) const {
+    auto v = parse(text);
+    if (!v.ok()) return makeError(v.error());
+    write(s, v.value());
+    return {};
+}
+
+std::string ParamSpec::format(double value) const {
+    if (kind == ParamKind::Choice) {
+        auto i = static_cast<std::size_t>(value);
+        return i < choices.size() ? choices[i] : "?";
+    }
+    if (isAuto(value)) return "auto";
+    return kind == ParamKind::Integer ? std::to_string(static_cast<long>(std::lround(value))) : fmt(value);
+}
+
+std::string ParamSpec::rangeText() const {
+    std::string r;
+    if (kind == ParamKind::Choice) {
+        for (std::size_t i = 0; i < choices.size(); ++i) r += (i ? "|" : "") + choices[i];
+        return r;
+    }
+    r = kind == ParamKind::Integer ? std::to_string(static_cast<long>(lo)) + "–" + std::to_string(static_cast<long>(hi))
+                                   : fmt(lo) + "–" + fmt(hi);
+    return orAuto ? r + "|auto" : r;
+}
+
+std::string ParamSpec::kindName() const {
+    if (kind == ParamKind::Choice) return "choice";
+    std::string base = kind == ParamKind::Integer ? "integer" : "number";
+    return orAuto ? base + "-or-auto" : base;
+}
+
+bool ParamSpec::jsonNumber() const {
+    if (kind != ParamKind::Choice) return !orAuto;
+    for (const auto& c : choices)
+        if (!isNumberText(c)) return false;
+    return !choices.empty();
+}
+
+// [SECTION] The registry: one row per key
+
+namespace {
+
+const std::vector<std::string> kSdfUsers = {"sdf"};
+const std::vector<std::string> kHybrids = {"hybrid-stencil", "hybrid-tiles", "hybrid-combined", "hybrid-error"};
+
+// The field `member` of the group `group` of Settings (e.g. &Settings::sdf, &SdfSettings::res).
+template <class G, class T>
+struct Field {
+    G Settings::*group;
+    T G::*member;
+    T& operator()(Settings& s) const { return s.*group.*member; }
+    const T& operator()(const Settings& s) const { return s.*group.*member; }
+};
+
+template <class G, class T>
+ParamSpec numeric(ParamKind kind, bool orAuto, std::string key, std::string unit, double lo, double hi,
+                  std::string meaning, std::vector<std::string> methods, G Settings::*group, T G::*member) {
     ParamSpec p;
-    p.key = key;
-    p.defaultValue = def;
-    p.units = units;
-    p.range = fmt(lo) + "–" + fmt(hi);
-    p.meaning = meaning;
-    p.methods = methods;
-    p.set = [key, lo, hi, field](Settings& s, const std::string& v) -> Result<void> {
-        auto x = parseNumber(key, v, lo, hi);
-        if (!x.ok()) return makeError(x.error());
-        field(s) = x.value();
-        return {};
-    };
-    p.get = [field](const Settings& s) { return fmt(field(const_cast<Settings&>(s))); };
+    p.key = std::move(key);
+    p.kind = kind;
+    p.lo = lo;
+    p.hi = hi;
+    p.orAuto = orAuto;
+    p.unit = std::move(unit);
+    p.meaning = std::move(meaning);
+    p.methods = std::move(methods);
+    Field<G, T> f{group, member};
+    p.read = [f](const Settings& s) { return static_cast<double>(f(s)); };
+    p.write = [f](Settings& s, double v) { f(s) = static_cast<T>(v); };
     return p;
 }
 
-ParamSpec integer(std::string key, std::string def, std::string units, int lo, int hi, std::string meaning,
-                  std::vector<std::string> methods, int& (*field)(Settings&)) {
+template <class G>
+ParamSpec number(std::string key, std::string unit, double lo, double hi, std::string meaning,
+                 std::vector<std::string> methods, G Settings::*group, double G::*member) {
+    return numeric(ParamKind::Number, false, key, unit, lo, hi, meaning, methods, group, member);
+}
+template <class G>
+ParamSpec integer(std::string key, std::string unit, int lo, int hi, std::string meaning,
+                  std::vector<std::string> methods, G Settings::*group, int G::*member) {
+    return numeric(ParamKind::Integer, false, key, unit, lo, hi, meaning, methods, group, member);
+}
+template <class G>
+ParamSpec numberOrAuto(std::string key, std::string unit, double lo, double hi, std::string meaning,
+                       std::vector<std::string> methods, G Settings::*group, double G::*member) {
+    return numeric(ParamKind::Number, true, key, unit, lo, hi, meaning, methods, group, member);
+}
+template <class G>
+ParamSpec integerOrAuto(std::string key, std::string unit, int lo, int hi, std::string meaning,
+                        std::vector<std::string> methods, G Settings::*group, int G::*member) {
+    return numeric(ParamKind::Integer, true, key, unit, lo, hi, meaning, methods, group, member);
+}
+
+// An enumeration: the i-th name stands for the i-th value of the field (an enum, a bool, a count).
+template <class G, class T>
+ParamSpec choice(std::string key, std::vector<std::pair<std::string, T>> names, std::string meaning,
+                 std::vector<std::string> methods, G Settings::*group, T G::*member) {
     ParamSpec p;
-    p.key = key;
-    p.defaultValue = def;
-    p.units = units;
-    p.range = std::to_string(lo) + "–" + std::to_string(hi);
-    p.meaning = meaning;
-    p.methods = methods;
-    p.set = [key, lo, hi, field](Settings& s, const std::string& v) -> Result<void> {
-        auto x = parseInt(key, v, lo, hi);
-        if (!x.ok()) return makeError(x.error());
-        field(s) = x.value();
-        return {};
+    p.key = std::move(key);
+    p.kind = ParamKind::Choice;
+    for (const auto& n : names) p.choices.push_back(n.first);
+    p.meaning = std::move(meaning);
+    p.methods = std::move(methods);
+    Field<G, T> f{group, member};
+    std::vector<T> values;
+    for (const auto& n : names) values.push_back(n.second);
+    p.read = [f, values](const Settings& s) {
+        for (std::size_t i = 0; i < values.size(); ++i)
+            if (values[i] == f(s)) return static_cast<double>(i);
+        return 0.0;
     };
-    p.get = [field](const Settings& s) { return std::to_string(field(const_cast<Settings&>(s))); };
+    p.write = [f, values](Settings& s, double i) { f(s) = values[static_cast<std::size_t>(i)]; };
     return p;
 }
 
-// An enumeration: names[i] ↔ value i of the field read and written through get/set lambdas.
-ParamSpec choice(std::string key, std::string def, std::vector<std::string> names, std::string meaning,
-                 std::vector<std::string> methods, std::function<int(const Settings&)> get,
-                 std::function<void(Settings&, int)> set) {
-    ParamSpec p;
-    p.key = key;
-    p.defaultValue = def;
-    p.numeric = false;
-    std::string range;
-    for (std::size_t i = 0; i < names.size(); ++i) range += (i ? "|" : "") + names[i];
-    p.range = range;
-    p.meaning = meaning;
-    p.methods = methods;
-    p.set = [key, names, range, set](Settings& s, const std::string& v) -> Result<void> {
-        for (std::size_t i = 0; i < names.size(); ++i)
-            if (names[i] == v) {
-                set(s, static_cast<int>(i));
-                return {};
-            }
-        return makeError(key + ": '" + v + "' is not one of " + range + ".");
-    };
-    p.get = [names, get](const Settings& s) { return names[get(s)]; };
-    return p;
-}
-
-// A band count: 1–32 or "auto" (stored as 0).
-ParamSpec bandCount(std::string key, std::string meaning, int& (*field)(Settings&)) {
-    ParamSpec p;
-    p.key = key;
-    p.defaultValue = "16";
-    p.range = "1–32|auto";
-    p.meaning = meaning;
-    p.methods = {"slug"};
-    p.numeric = false;
-    p.set = [key, field](Settings& s, const std::string& v) -> Result<void> {
-        if (v == "auto") {
-            field(s) = 0;
-            return {};
-        }
-        auto x = parseInt(key, v, 1, 32);
-        if (!x.ok()) return makeError(key + ": '" + v + "' must be a whole number in [1, 32] or auto.");
-        field(s) = x.value();
-        return {};
-    };
-    p.get = [field](const Settings& s) {
-        int n = field(const_cast<Settings&>(s));
-        return n == 0 ? std::string("auto") : std::to_string(n);
-    };
-    return p;
-}
+const std::vector<std::pair<std::string, bool>> kOffOn = {{"off", false}, {"on", true}};
+const std::vector<std::pair<std::string, SlugAa>> kSlugAa = {{"avg", SlugAa::Avg}, {"ss", SlugAa::Ss}, {"wa", SlugAa::Wa}};
 
 std::vector<ParamSpec> buildRegistry() {
+    using S = Settings;
     std::vector<ParamSpec> r;
-    r.push_back(real("font.cubic_tolerance_em", "0.001", "em", 1e-6, 0.1,
-                     "max deviation when splitting cubics into quadratics", {},
-                     [](Settings& s) -> double& { return s.font.cubicToleranceEm; }));
-    {
-        ParamSpec p;
-        p.key = "atlas.px";
-        p.defaultValue = "auto";
-        p.units = "px/em";
-        p.range = "4–1024|auto";
-        p.meaning = "raster size; auto = the display size (a glyph cache)";
-        p.methods = {"atlas"};
-        p.numeric = false;
-        p.set = [](Settings& s, const std::string& v) -> Result<void> {
-            if (v == "auto") {
-                s.atlas.px = 0;
-                return {};
-            }
-            auto x = parseNumber("atlas.px", v, 4, 1024);
-            if (!x.ok()) return makeError("atlas.px: '" + v + "' must be a number in [4, 1024] or auto.");
-            s.atlas.px = x.value();
-            return {};
-        };
-        p.get = [](const Settings& s) { return s.atlas.px == 0 ? std::string("auto") : fmt(s.atlas.px); };
-        r.push_back(p);
-    }
-    r.push_back(choice("atlas.source", "reference", {"reference", "freetype", "freetype-hinted"},
-                       "who rasterizes the atlas: our exact reference, FreeType unhinted or hinted", {"atlas"},
-                       [](const Settings& s) { return static_cast<int>(s.atlas.source); },
-                       [](Settings& s, int v) { s.atlas.source = static_cast<AtlasSource>(v); }));
-    r.push_back(choice("atlas.mipmaps", "off", {"off", "on"}, "mipmapped minification", {"atlas"},
-                       [](const Settings& s) { return s.atlas.mipmaps ? 1 : 0; },
-                       [](Settings& s, int v) { s.atlas.mipmaps = v == 1; }));
-    r.push_back(integer("sdf.res", "64", "samples/em", 4, 1024, "SDF samples per em", kSdfUsers,
-                        [](Settings& s) -> int& { return s.sdf.res; }));
-    r.push_back(real("sdf.spread", "4", "texels", 0.5, 64, "distance clamp (thesis 3.3 spread)", kSdfUsers,
-                     [](Settings& s) -> double& { return s.sdf.spreadTexels; }));
-    r.push_back(choice("sdf.step", "linear", {"linear", "smooth"}, "step function (thesis 3.3, Fig. 3.2)",
-                       {"sdf", "msdf", "hybrid-stencil", "hybrid-tiles", "hybrid-combined", "hybrid-error"},
-                       [](const Settings& s) { return s.sdf.smoothStep ? 1 : 0; },
-                       [](Settings& s, int v) { s.sdf.smoothStep = v == 1; }));
-    r.push_back(integer("msdf.res", "64", "samples/em", 4, 1024, "MSDF samples per em", {"msdf"},
-                        [](Settings& s) -> int& { return s.msdf.res; }));
-    r.push_back(real("msdf.spread", "4", "texels", 0.5, 64, "MSDF distance clamp", {"msdf"},
-                     [](Settings& s) -> double& { return s.msdf.spreadTexels; }));
-    r.push_back(real("msdf.angle", "171.9", "degrees", 0, 180,
-                     "corner threshold, the convention of hybrid.theta_max (msdfgen's 3 rad)", {"msdf"},
-                     [](Settings& s) -> double& { return s.msdf.angleDeg; }));
-    r.push_back(choice("msdf.correction", "on", {"off", "on"}, "error correction of channel clashes", {"msdf"},
-                       [](const Settings& s) { return s.msdf.correction ? 1 : 0; },
-                       [](Settings& s, int v) { s.msdf.correction = v == 1; }));
-    r.push_back(choice("msdf.mode", "msdf", {"msdf", "mtsdf"}, "mtsdf: true distance in alpha", {"msdf"},
-                       [](const Settings& s) { return s.msdf.mtsdf ? 1 : 0; },
-                       [](Settings& s, int v) { s.msdf.mtsdf = v == 1; }));
-    r.push_back(bandCount("slug.hbands", "horizontal bands per glyph", [](Settings& s) -> int& { return s.slug.hbands; }));
-    r.push_back(bandCount("slug.vbands", "vertical bands per glyph", [](Settings& s) -> int& { return s.slug.vbands; }));
-    r.push_back(choice("slug.aa", "avg", {"avg", "ss", "wa"}, "anti-aliasing (thesis 4.2.1)", {"slug"},
-                       [](const Settings& s) { return static_cast<int>(s.slug.aa); },
-                       [](Settings& s, int v) { s.slug.aa = static_cast<SlugAa>(v); }));
-    r.push_back(real("slug.ss_min_px", "12", "px/em", 1, 1000, "smallest size drawn; ss bands widen by half its pixel",
-                     {"slug"}, [](Settings& s) -> double& { return s.slug.ssMinPx; }));
-    r.push_back(choice("slug.precision", "16", {"16", "32"}, "curve texture float bits", {"slug"},
-                       [](const Settings& s) { return s.slug.precision == 32 ? 1 : 0; },
-                       [](Settings& s, int v) { s.slug.precision = v == 1 ? 32 : 16; }));
-    r.back().numeric = true;
-    r.push_back(choice("slug.fill", "nonzero", {"nonzero", "evenodd"}, "fill rule", {"slug"},
-                       [](const Settings& s) { return s.slug.evenOdd ? 1 : 0; },
-                       [](Settings& s, int v) { s.slug.evenOdd = v == 1; }));
-    r.push_back(integer("hybrid.sdf_res", "64", "samples/em", 4, 1024, "the hybrids' SDF (thesis 5: 64)", kHybrids,
-                        [](Settings& s) -> int& { return s.hybrid.sdfRes; }));
-    r.push_back(choice("hybrid.slug_aa", "wa", {"avg", "ss", "wa"}, "the hybrids' Slug AA (thesis 5: WA)", kHybrids,
-                       [](const Settings& s) { return static_cast<int>(s.hybrid.slugAa); },
-                       [](Settings& s, int v) { s.hybrid.slugAa = static_cast<SlugAa>(v); }));
-    r.push_back(real("hybrid.theta_max", "170", "degrees", 0, 180,
-                     "a joint is a corner when its angle is below this (eq. 5.1); smooth = 180",
-                     {"hybrid-stencil", "hybrid-tiles", "hybrid-combined"},  // hybrid-error's regions come from measured error
-                     [](Settings& s) -> double& { return s.hybrid.thetaMaxDeg; }));
-    r.push_back(real("hybrid.side_texels", "2", "texels", 0.25, 16, "stencil: side of a corner triangle (5.2)",
-                     {"hybrid-stencil"}, [](Settings& s) -> double& { return s.hybrid.sideTexels; }));
-    r.push_back(real("hybrid.corner_square_texels", "4", "texels", 0.25, 32,
-                     "tiles: side of the square centred on a corner (5.3)", {"hybrid-tiles"},
-                     [](Settings& s) -> double& { return s.hybrid.cornerSquareTexels; }));
-    r.push_back(real("hybrid.min_tile_px", "2", "px", 0.5, 64, "tiles: smallest tile at the intended size",
-                     {"hybrid-tiles"}, [](Settings& s) -> double& { return s.hybrid.minTilePx; }));
-    r.push_back(real("hybrid.corner_radius_texels", "2", "texels", 0.25, 16, "combined: Slug within this of a corner",
-                     {"hybrid-combined"}, [](Settings& s) -> double& { return s.hybrid.cornerRadiusTexels; }));
-    r.push_back(real("hybrid.max_error", "2", "grey levels", 0.1, 128, "error: texels above this go to Slug",
-                     {"hybrid-error"}, [](Settings& s) -> double& { return s.hybrid.maxErrorGrey; }));
+    // font
+    r.push_back(number("font.cubic_tolerance_em", "em", 1e-6, 0.1, "max deviation when splitting cubics into quadratics", {},
+                       &S::font, &FontSettings::cubicToleranceEm));
+    // atlas
+    r.push_back(numberOrAuto("atlas.px", "px/em", 4, 1024, "raster size; auto = the display size (a glyph cache)", {"atlas"},
+                             &S::atlas, &AtlasSettings::px));
+    r.push_back(choice("atlas.source",
+                       std::vector<std::pair<std::string, AtlasSource>>{{"reference", AtlasSource::Reference},
+                                                                        {"freetype", AtlasSource::FreeType},
+                                                                        {"freetype-hinted", AtlasSource::FreeTypeHinted}},
+                       "who rasterizes the atlas: our exact reference, FreeType unhinted or hinted", {"atlas"}, &S::atlas,
+                       &AtlasSettings::source));
+    r.push_back(choice("atlas.mipmaps", kOffOn, "mipmapped minification", {"atlas"}, &S::atlas, &AtlasSettings::mipmaps));
+    // sdf
+    r.push_back(integer("sdf.res", "samples/em", 4, 1024, "SDF samples per em", kSdfUsers, &S::sdf, &SdfSettings::res));
+    r.push_back(number("sdf.spread", "texels", 0.5, 64, "distance clamp (thesis 3.3 spread)", kSdfUsers, &S::sdf,
+                       &SdfSettings::spreadTexels));
+    r.push_back(choice("sdf.step", std::vector<std::pair<std::string, bool>>{{"linear", false}, {"smooth", true}},
+                       "step function (thesis 3.3, Fig. 3.2)",
+                       {"sdf", "msdf", "hybrid-stencil", "hybrid-tiles", "hybrid-combined", "hybrid-error"}, &S::sdf,
+                       &SdfSettings::smoothStep));
+    // msdf
+    r.push_back(integer("msdf.res", "samples/em", 4, 1024, "MSDF samples per em", {"msdf"}, &S::msdf, &MsdfSettings::res));
+    r.push_back(number("msdf.spread", "texels", 0.5, 64, "MSDF distance clamp", {"msdf"}, &S::msdf,
+                       &MsdfSettings::spreadTexels));
+    r.push_back(number("msdf.angle", "degrees", 0, 180,
+                       "corner threshold, the convention of hybrid.theta_max (msdfgen's 3 rad)", {"msdf"}, &S::msdf,
+                       &MsdfSettings::angleDeg));
+    r.push_back(choice("msdf.correction", kOffOn, "error correction of channel clashes", {"msdf"}, &S::msdf,
+                       &MsdfSettings::correction));
+    r.push_back(choice("msdf.mode", std::vector<std::pair<std::string, bool>>{{"msdf", false}, {"mtsdf", true}},
+                       "mtsdf: true distance in alpha", {"msdf"}, &S::msdf, &MsdfSettings::mtsdf));
+    // slug
+    r.push_back(integerOrAuto("slug.hbands", "", 1, 32, "horizontal bands per glyph", {"slug"}, &S::slug,
+                              &SlugSettings::hbands));
+    r.push_back(integerOrAuto("slug.vbands", "", 1, 32, "vertical bands per glyph", {"slug"}, &S::slug,
+                              &SlugSettings::vbands));
+    r.push_back(choice("slug.aa", kSlugAa, "anti-aliasing (thesis 4.2.1)", {"slug"}, &S::slug, &SlugSettings::aa));
+    r.push_back(number("slug.ss_min_px", "px/em", 1, 1000, "smallest size drawn; ss bands widen by half its pixel", {"slug"},
+                       &S::slug, &SlugSettings::ssMinPx));
+    r.push_back(choice("slug.precision", std::vector<std::pair<std::string, int>>{{"16", 16}, {"32", 32}},
+                       "curve texture float bits", {"slug"}, &S::slug, &SlugSettings::precision));
+    r.push_back(choice("slug.fill", std::vector<std::pair<std::string, bool>>{{"nonzero", false}, {"evenodd", true}},
+                       "fill rule", {"slug"}, &S::slug, &SlugSettings::evenOdd));
+    // hybrid
+    r.push_back(integer("hybrid.sdf_res", "samples/em", 4, 1024, "the hybrids' SDF (thesis 5: 64)", kHybrids, &S::hybrid,
+                        &HybridSettings::sdfRes));
+    r.push_back(choice("hybrid.slug_aa", kSlugAa, "the hybrids' Slug AA (thesis 5: WA)", kHybrids, &S::hybrid,
+                       &HybridSettings::slugAa));
+    r.push_back(number("hybrid.theta_max", "degrees", 0, 180,
+                       "a joint is a corner when its angle is below this (eq. 5.1); smooth = 180",
+                       {"hybrid-stencil", "hybrid-tiles", "hybrid-combined"},  // hybrid-error's regions come from measured error
+                       &S::hybrid, &HybridSettings::thetaMaxDeg));
+    r.push_back(number("hybrid.side_texels", "texels", 0.25, 16, "stencil: side of a corner triangle (5.2)",
+                       {"hybrid-stencil"}, &S::hybrid, &HybridSettings::sideTexels));
+    r.push_back(number("hybrid.corner_square_texels", "texels", 0.25, 32,
+                       "tiles: side of the square centred on a corner (5.3)", {"hybrid-tiles"}, &S::hybrid,
+                       &HybridSettings::cornerSquareTexels));
+    r.push_back(number("hybrid.min_tile_px", "px", 0.5, 64, "tiles: smallest tile at the intended size", {"hybrid-tiles"},
+                       &S::hybrid, &HybridSettings::minTilePx));
+    r.push_back(number("hybrid.corner_radius_texels", "texels", 0.25, 16, "combined: Slug within this of a corner",
+                       {"hybrid-combined"}, &S::hybrid, &HybridSettings::cornerRadiusTexels));
+    r.push_back(number("hybrid.max_error", "grey levels", 0.1, 128, "error: texels above this go to Slug",
+                       {"hybrid-error"}, &S::hybrid, &HybridSettings::maxErrorGrey));
+    // The defaults are the structs' own, read once.
+    const Settings defaults;
+    for (auto& p : r) p.defaultValue = p.get(defaults);
     return r;
 }
 
 }  // namespace
+
+// [SECTION] Methods
 
 const std::vector<MethodInfo>& methodList() {
     static const std::vector<MethodInfo> m = {
@@ -261,7 +306,11 @@ std::vector<std::string> paramsOf(const std::string& method) {
     return keys;
 }
 
-std::string toString(SlugAa aa) { return aa == SlugAa::Avg ? "avg" : aa == SlugAa::Ss ? "ss" : "wa"; }
+std::string toString(SlugAa aa) {
+    for (const auto& [name, value] : kSlugAa)
+        if (value == aa) return name;
+    return "?";
+}
 
 std::string methodLabel(const std::string& method, const Settings& s) {
     auto res = [](int r) { return " (" + std::to_string(r) + " × " + std::to_string(r) + ")"; };

@@ -1,6 +1,7 @@
 // Every tunable of every method as plain structs with in-class defaults, and the one
-// registry that maps DESIGN.md's `--set key=value` keys onto them (units, ranges, users).
-// It does not build anything; generators and renderers read these structs.
+// registry of typed parameters that maps the `--set key=value` keys onto them (kind, range,
+// choices, unit; the default is the struct's). It builds nothing; generators and renderers
+// read these structs.
 #pragma once
 #include <functional>
 #include <string>
@@ -69,16 +70,46 @@ struct MethodInfo {
 const std::vector<MethodInfo>& methodList();
 bool isMethod(const std::string& id);
 
+/// A number from the whole of `text` (no spaces, no hex), finite and within [lo, hi]; the
+/// error names `name` (an option or a key) and the range. The one number parser of the CLI too.
+Result<double> parseNumber(const std::string& name, const std::string& text, double lo, double hi);
+/// As parseNumber, and a whole number.
+Result<int> parseInteger(const std::string& name, const std::string& text, int lo, int hi);
+
+enum class ParamKind { Number, Integer, Choice };
+
+/// One `--set` key: what it accepts as values (typed), where it lives in Settings, who reads it.
 struct ParamSpec {
-    std::string key;          // e.g. "sdf.res"
-    std::string defaultValue; // as typed on the command line
-    std::string units;        // "px/em", "texels", "degrees", "" for enums
-    std::string range;        // human-readable, e.g. "4–1024" or "avg|ss|wa"
+    std::string key;                   // e.g. "sdf.res"
+    ParamKind kind = ParamKind::Number;
+    double lo = 0, hi = 0;             // Number, Integer: the closed interval allowed
+    bool orAuto = false;               // Number, Integer: "auto" is allowed too, stored as 0
+    std::vector<std::string> choices;  // Choice: the names, in the order of their index
+    std::string unit;                  // "px/em", "texels", "degrees", "" for choices
     std::string meaning;
     std::vector<std::string> methods;  // method ids that read it (empty: every method)
-    bool numeric = true;      // JSON: number or string
-    std::function<Result<void>(Settings&, const std::string&)> set;
-    std::function<std::string(const Settings&)> get;
+    std::string defaultValue;          // the value of a default-constructed Settings, as typed
+
+    /// The field as a number: Number and Integer its value (0 = auto), Choice the index.
+    std::function<double(const Settings&)> read;
+    /// Stores a value `read` could return (parse() checked it); never fails.
+    std::function<void(Settings&, double)> write;
+
+    /// A value of this key from text: the number, or the choice's index (auto: 0).
+    Result<double> parse(const std::string& text) const;
+    /// parse() then write(); the error names the key and what it allows.
+    Result<void> set(Settings& s, const std::string& text) const;
+    /// The value in `s` as typed on the command line ("64", "auto", "wa").
+    std::string get(const Settings& s) const { return format(read(s)); }
+    std::string format(double value) const;
+    bool isAuto(double value) const { return orAuto && value == 0; }
+    /// Human-readable: "4–1024", "1–32|auto", "avg|ss|wa".
+    std::string rangeText() const;
+    /// "number", "integer", "choice", "number-or-auto" or "integer-or-auto".
+    std::string kindName() const;
+    /// Whether reports write the value as a JSON number: numbers and integers without auto,
+    /// and choices whose names are all numbers (slug.precision).
+    bool jsonNumber() const;
 };
 const std::vector<ParamSpec>& paramRegistry();
 const ParamSpec* findParam(const std::string& key);

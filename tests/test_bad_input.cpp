@@ -373,11 +373,8 @@ TEST(BadInputSettings, EveryRegistryKeyRefusesOutOfRangeValuesByName) {
     for (const auto& p : gs::paramRegistry()) {
         std::vector<std::string> bad = {"nan", "inf", "-inf", "garbage", "", "1e999", "0x10", " 4"};
         std::vector<std::string> good = {p.defaultValue};
-        auto dash = p.range.find("–");
-        if (dash != std::string::npos) {
-            double lo = std::stod(p.range.substr(0, dash));
-            std::string rest = p.range.substr(dash + std::string("–").size());
-            double hi = std::stod(rest.substr(0, rest.find('|')));
+        if (p.kind != gs::ParamKind::Choice) {
+            const double lo = p.lo, hi = p.hi;
             char buf[64];
             std::snprintf(buf, sizeof buf, "%.17g", lo - std::max(1e-3 * std::abs(lo), 1e-9));
             bad.push_back(buf);
@@ -456,7 +453,7 @@ TEST(BadInputBench, EverySetKeyOutOfRangeIsAUsageErrorNamingIt) {
     for (const auto& p : gs::paramRegistry()) {
         // One process per key (BadInputSettings tries every bad value in process): past the
         // range where there is one, else a word that is no choice.
-        for (const std::string v : {p.range.find("–") != std::string::npos ? "1e9" : "garbage"}) {
+        for (const std::string v : {p.kind != gs::ParamKind::Choice ? "1e9" : "garbage"}) {
             std::string args = "quality --font " + f + " --methods all --sizes 24 --set " + quote(p.key + "=" + v) + json;
             expectError(run("glyphscope-bench", args), 2, p.key, args);
         }
@@ -570,7 +567,7 @@ TEST(BadInputCli, EverySetKeyOutOfRangeIsAUsageErrorNamingIt) {
     std::string f = quote(openSans()), png = " --out " + scratch("x.png");
     for (const auto& p : gs::paramRegistry()) {
         std::string method = p.methods.empty() ? "sdf" : p.methods.front();
-        std::string v = p.range.find("–") != std::string::npos ? "1e9" : "garbage";
+        std::string v = p.kind != gs::ParamKind::Choice ? "1e9" : "garbage";
         std::string args = "render --font " + f + " --method " + method + " --set " + quote(p.key + "=" + v);
         expectError(run("glyphscope", args + png), 2, p.key, args);
     }

@@ -1,6 +1,7 @@
 // The command-line contract of DESIGN.md: exit codes, one-line errors, JSON shape, .notdef.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <array>
 #include <cstdio>
 #include <filesystem>
@@ -150,6 +151,26 @@ TEST(Cli, HelpVersionAndMethods) {
     auto j = nlohmann::json::parse(m.out);
     EXPECT_GE(j["methods"].size(), 2u);
     bool hasRes = false;
-    for (const auto& p : j["params"]) hasRes = hasRes || p["key"] == "sdf.res";
+    for (const auto& p : j["params"]) {
+        hasRes = hasRes || p["key"] == "sdf.res";
+        // The typed fields: an interval with its kind, or the choices; the default inside them.
+        ASSERT_TRUE(p.contains("kind")) << p["key"];
+        std::string kind = p["kind"], def = p["default"];
+        if (kind == "choice") {
+            auto choices = p["choices"].get<std::vector<std::string>>();
+            EXPECT_NE(std::find(choices.begin(), choices.end(), def), choices.end()) << p["key"];
+        } else if (def != "auto") {
+            double d = std::stod(def);
+            EXPECT_GE(d, p["lo"].get<double>()) << p["key"];
+            EXPECT_LE(d, p["hi"].get<double>()) << p["key"];
+            EXPECT_EQ(p["auto"].get<bool>(), kind.find("-or-auto") != std::string::npos) << p["key"];
+        }
+        if (p["key"] == "sdf.res") {
+            EXPECT_EQ(kind, "integer");
+            EXPECT_EQ(p["lo"], 4);
+            EXPECT_EQ(p["hi"], 1024);
+            EXPECT_EQ(p["range"], "4–1024");
+        }
+    }
     EXPECT_TRUE(hasRes);
 }

@@ -4,22 +4,10 @@
 
 #include <cmath>
 #include <cstdio>
-#include <cstdlib>
 
 namespace gs::ui {
 
 namespace {
-
-std::vector<std::string> split(const std::string& s, char sep) {
-    std::vector<std::string> out;
-    std::string cur;
-    for (char c : s) {
-        if (c == sep) out.push_back(cur), cur.clear();
-        else cur += c;
-    }
-    out.push_back(cur);
-    return out;
-}
 
 std::string fmt(double x) {
     char b[64];
@@ -50,24 +38,16 @@ double typicalValue(const ParamShape& shape) {
 
 ParamShape shapeOf(const ParamSpec& p) {
     ParamShape shape;
-    const std::string dash = "\xE2\x80\x93";  // the registry writes ranges with an en dash
-    for (const auto& part : split(p.range, '|')) {
-        auto d = part.find(dash);
-        if (d == std::string::npos) {
-            shape.names.push_back(part);
-            continue;
-        }
-        shape.hasRange = true;
-        shape.lo = std::atof(part.substr(0, d).c_str());
-        shape.hi = std::atof(part.substr(d + dash.size()).c_str());
+    if (p.kind == ParamKind::Choice) {
+        shape.names = p.choices;
+        return shape;
     }
-    if (shape.hasRange) {
-        // Whole numbers only when the setter refuses a fraction inside the range.
-        Settings probe;
-        double x = shape.lo + 0.5 <= shape.hi ? shape.lo + 0.5 : 0.5 * (shape.lo + shape.hi);
-        shape.integer = !p.set(probe, fmt(x)).ok();
-        shape.logarithmic = shape.lo > 0 && shape.hi / shape.lo > 50;
-    }
+    if (p.orAuto) shape.names.push_back("auto");
+    shape.hasRange = true;
+    shape.lo = p.lo;
+    shape.hi = p.hi;
+    shape.integer = p.kind == ParamKind::Integer;
+    shape.logarithmic = shape.lo > 0 && shape.hi / shape.lo > 50;
     return shape;
 }
 
@@ -77,10 +57,10 @@ bool drawParam(const ParamSpec& p, Settings& s, UiContext& ui, const std::string
     std::string current = p.get(s);
     bool changed = false;
     ImGui::PushID(id.c_str());
-    std::string label = p.key + (p.units.empty() ? "" : " [" + p.units + "]");
+    std::string label = p.key + (p.unit.empty() ? "" : " [" + p.unit + "]");
     ImGui::TextUnformatted(label.c_str());
     if (ImGui::IsItemHovered())
-        ImGui::SetTooltip("%s\nrange %s, default %s", p.meaning.c_str(), p.range.c_str(), p.defaultValue.c_str());
+        ImGui::SetTooltip("%s\nrange %s, default %s", p.meaning.c_str(), p.rangeText().c_str(), p.defaultValue.c_str());
     ImGui::SetNextItemWidth(-60);
     if (!shape.hasRange) {
         if (ImGui::BeginCombo("##v", current.c_str())) {
@@ -98,7 +78,7 @@ bool drawParam(const ParamSpec& p, Settings& s, UiContext& ui, const std::string
         for (const auto& name : shape.names) named = named || name == current;
         ImGui::BeginDisabled(named);
         auto held = ui.editing.find(p.key);
-        double value = held != ui.editing.end() ? held->second : (named ? typicalValue(shape) : std::atof(current.c_str()));
+        double value = held != ui.editing.end() ? held->second : (named ? typicalValue(shape) : p.read(s));
         ImGuiSliderFlags flags = shape.logarithmic ? ImGuiSliderFlags_Logarithmic : 0;
         bool edited = false;
         if (shape.integer) {

@@ -1,5 +1,5 @@
-// One widget per registry parameter, built from its ParamSpec alone (range text, units,
-// default), so methods added to the registry appear in the inspector with no UI code.
+// One widget per registry parameter, built from its ParamSpec alone (kind, range, choices,
+// unit, default), so methods added to the registry appear in the inspector with no UI code.
 #pragma once
 #include <string>
 #include <vector>
@@ -9,12 +9,12 @@
 
 namespace gs::ui {
 
-/// What the range text of a ParamSpec allows: named values and/or one numeric interval.
+/// What a ParamSpec allows, as a widget shows it: named values and/or one numeric interval.
 struct ParamShape {
     std::vector<std::string> names;  // e.g. {"avg", "ss", "wa"} or {"auto"}
     bool hasRange = false;
     double lo = 0, hi = 0;
-    bool integer = false;            // the setter refuses fractions
+    bool integer = false;            // whole numbers only
     bool logarithmic = false;        // the interval spans more than 50×
 };
 ParamShape shapeOf(const ParamSpec& p);

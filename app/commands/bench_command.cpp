@@ -24,14 +24,14 @@ int runBench(const std::vector<std::string>& argv, const std::string& commandLin
     if (!a.has("--json")) return fail(kExitUsage, "bench: --json OUT.json is required.");
     auto methods = parseMethods(a.get("--methods", "all"));
     if (!methods.ok()) return fail(kExitUsage, methods.error());
-    auto sizes = parseDoubleList("--sizes", a.get("--sizes", "12,24,48,96,192"), 4, 1024);
+    auto sizes = parseNumberList("--sizes", a.get("--sizes", "12,24,48,96,192"), 4, 1024);
     if (!sizes.ok()) return fail(kExitUsage, sizes.error());
-    auto frames = parseInt("--frames", a.get("--frames", "200"), 1, 1000000);
-    auto warmup = parseInt("--warmup", a.get("--warmup", "20"), 0, 1000000);
-    auto repeats = parseInt("--repeats", a.get("--repeats", "3"), 1, 1000);
-    auto width = parseInt("--width", a.get("--width", "2000"), 16, 16384);
-    auto height = parseInt("--height", a.get("--height", "1000"), 16, 16384);
-    auto budget = parseDouble("--budget", a.get("--budget", "3"), 0.01, 600);
+    auto frames = parseInteger("--frames", a.get("--frames", "200"), 1, 1000000);
+    auto warmup = parseInteger("--warmup", a.get("--warmup", "20"), 0, 1000000);
+    auto repeats = parseInteger("--repeats", a.get("--repeats", "3"), 1, 1000);
+    auto width = parseInteger("--width", a.get("--width", "2000"), 16, 16384);
+    auto height = parseInteger("--height", a.get("--height", "1000"), 16, 16384);
+    auto budget = parseNumber("--budget", a.get("--budget", "3"), 0.01, 600);
     for (auto* r : {&frames, &warmup, &repeats, &width, &height})
         if (!r->ok()) return fail(kExitUsage, r->error());
     if (!budget.ok()) return fail(kExitUsage, budget.error());

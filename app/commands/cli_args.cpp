@@ -68,30 +68,10 @@ Result<Args> parseArgs(const std::vector<std::string>& argv, const std::set<std:
     return a;
 }
 
-Result<double> parseDouble(const std::string& option, const std::string& text, double lo, double hi) {
-    double x = 0;
-    auto [p, ec] = std::from_chars(text.data(), text.data() + text.size(), x);
-    if (ec != std::errc() || p != text.data() + text.size() || !std::isfinite(x))
-        return makeError(option + ": '" + text + "' is not a number.");
-    if (x < lo || x > hi) {
-        char buf[200];
-        std::snprintf(buf, sizeof buf, "%s: %s is out of range [%g, %g].", option.c_str(), text.c_str(), lo, hi);
-        return makeError(buf);
-    }
-    return x;
-}
-
-Result<int> parseInt(const std::string& option, const std::string& text, int lo, int hi) {
-    auto x = parseDouble(option, text, lo, hi);
-    if (!x.ok()) return makeError(x.error());
-    if (x.value() != std::floor(x.value())) return makeError(option + ": '" + text + "' is not a whole number.");
-    return static_cast<int>(x.value());
-}
-
-Result<std::vector<double>> parseDoubleList(const std::string& option, const std::string& text, double lo, double hi) {
+Result<std::vector<double>> parseNumberList(const std::string& option, const std::string& text, double lo, double hi) {
     std::vector<double> out;
     for (const auto& part : splitList(text)) {
-        auto x = parseDouble(option, part, lo, hi);
+        auto x = parseNumber(option, part, lo, hi);
         if (!x.ok()) return makeError(x.error());
         out.push_back(x.value());
     }
@@ -104,7 +84,7 @@ Result<std::vector<double>> parseTuple(const std::string& option, const std::str
         return makeError(option + ": expected " + std::to_string(n) + " comma-separated numbers, got '" + text + "'.");
     std::vector<double> out;
     for (const auto& p : parts) {
-        auto x = parseDouble(option, p, -1e7, 1e7);
+        auto x = parseNumber(option, p, -1e7, 1e7);
         if (!x.ok()) return makeError(x.error());
         out.push_back(x.value());
     }
@@ -123,7 +103,7 @@ Result<std::vector<double>> parseColour(const std::string& option, const std::st
     if (parts.size() == 3) {
         std::vector<double> c;
         for (const auto& p : parts) {
-            auto x = parseDouble(option, p, 0, 255);
+            auto x = parseNumber(option, p, 0, 255);
             if (!x.ok()) return makeError(x.error());
             c.push_back(x.value() / 255.0);
         }

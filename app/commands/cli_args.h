@@ -34,9 +34,8 @@ struct Args {
 Result<Args> parseArgs(const std::vector<std::string>& argv, const std::set<std::string>& valued,
                        const std::set<std::string>& flags = {});
 
-Result<double> parseDouble(const std::string& option, const std::string& text, double lo, double hi);
-Result<int> parseInt(const std::string& option, const std::string& text, int lo, int hi);
-Result<std::vector<double>> parseDoubleList(const std::string& option, const std::string& text, double lo, double hi);
+// Numbers: parseNumber and parseInteger of settings.h, shared with the parameter registry.
+Result<std::vector<double>> parseNumberList(const std::string& option, const std::string& text, double lo, double hi);
 /// "X,Y" pairs and triples.
 Result<std::vector<double>> parseTuple(const std::string& option, const std::string& text, std::size_t n);
 /// "RGB" as hex rrggbb (or #rrggbb) or r,g,b in 0–255; result in 0–1.

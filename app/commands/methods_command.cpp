@@ -29,13 +29,21 @@ int runMethods(const std::vector<std::string>& argv) {
                                     {"description", m.description},
                                     {"params", paramsOf(m.id)}});
         j["params"] = nlohmann::json::array();
-        for (const auto& p : paramRegistry())
-            j["params"].push_back({{"key", p.key},
-                                   {"default", p.defaultValue},
-                                   {"units", p.units},
-                                   {"range", p.range},
-                                   {"meaning", p.meaning},
-                                   {"methods", p.methods}});
+        for (const auto& p : paramRegistry()) {
+            nlohmann::json row = {{"key", p.key},         {"default", p.defaultValue}, {"units", p.unit},
+                                  {"range", p.rangeText()}, {"meaning", p.meaning},     {"methods", p.methods},
+                                  {"kind", p.kindName()}};
+            // The typed form of the range: an interval (with or without "auto") or the choices.
+            if (p.kind == ParamKind::Choice) {
+                row["choices"] = p.choices;
+            } else {
+                const bool whole = p.kind == ParamKind::Integer;
+                row["lo"] = whole ? nlohmann::json(static_cast<long>(p.lo)) : nlohmann::json(p.lo);
+                row["hi"] = whole ? nlohmann::json(static_cast<long>(p.hi)) : nlohmann::json(p.hi);
+                row["auto"] = p.orAuto;
+            }
+            j["params"].push_back(row);
+        }
         std::cout << j.dump(2) << "\n";
         return kExitOk;
     }
@@ -47,8 +55,8 @@ int runMethods(const std::vector<std::string>& argv) {
     for (const auto& p : paramRegistry()) {
         std::string users;
         for (const auto& u : p.methods) users += (users.empty() ? "" : ",") + u;
-        std::printf("  %-28s default %-9s %-12s %-22s %s%s\n", p.key.c_str(), p.defaultValue.c_str(), p.units.c_str(),
-                    p.range.c_str(), p.meaning.c_str(), users.empty() ? "" : (" [" + users + "]").c_str());
+        std::printf("  %-28s default %-9s %-12s %-22s %s%s\n", p.key.c_str(), p.defaultValue.c_str(), p.unit.c_str(),
+                    p.rangeText().c_str(), p.meaning.c_str(), users.empty() ? "" : (" [" + users + "]").c_str());
     }
     return kExitOk;
 }

@@ -20,11 +20,11 @@ int runQuality(const std::vector<std::string>& argv, const std::string& commandL
     if (!a.has("--json")) return fail(kExitUsage, "quality: --json OUT.json is required.");
     auto methods = parseMethods(a.get("--methods", "all"));
     if (!methods.ok()) return fail(kExitUsage, methods.error());
-    auto sizes = parseDoubleList("--sizes", a.get("--sizes", "12,24,48,96,192"), 1, 4096);
+    auto sizes = parseNumberList("--sizes", a.get("--sizes", "12,24,48,96,192"), 1, 4096);
     if (!sizes.ok()) return fail(kExitUsage, sizes.error());
     auto variants = expandVariants(methods.value(), a.sets);
     if (!variants.ok()) return fail(kExitUsage, variants.error());
-    auto face = parseInt("--face", a.get("--face", "0"), 0, 1 << 16);
+    auto face = parseInteger("--face", a.get("--face", "0"), 0, 1 << 16);
     if (!face.ok()) return fail(kExitUsage, face.error());
 
     auto session = Session::open(a.get("--font"), face.value(), variants.value().front().settings.font);

@@ -35,7 +35,7 @@ nlohmann::json paramsJson(const std::string& method, const Settings& s) {
         std::string v = spec->get(s);
         double x = 0;
         auto [ptr, ec] = std::from_chars(v.data(), v.data() + v.size(), x);
-        if (spec->numeric && ec == std::errc() && ptr == v.data() + v.size()) p[key] = x;
+        if (spec->jsonNumber() && ec == std::errc() && ptr == v.data() + v.size()) p[key] = x;
         else p[key] = v;
     }
     return p;

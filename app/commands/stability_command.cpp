@@ -112,12 +112,12 @@ int runStability(const std::vector<std::string>& argv, const std::string& comman
     if (!methods.ok()) return fail(kExitUsage, methods.error());
     StabilityOptions opt;
     opt.quick = a.flags.count("--quick") > 0;
-    auto sizes = parseDoubleList("--sizes", a.get("--sizes", opt.quick ? "24" : "12,24,48,96,192"), 4, 512);
+    auto sizes = parseNumberList("--sizes", a.get("--sizes", opt.quick ? "24" : "12,24,48,96,192"), 4, 512);
     if (!sizes.ok()) return fail(kExitUsage, sizes.error());
     opt.sizesPx = sizes.value();
-    auto face = parseInt("--face", a.get("--face", "0"), 0, 1 << 16);
+    auto face = parseInteger("--face", a.get("--face", "0"), 0, 1 << 16);
     if (!face.ok()) return fail(kExitUsage, face.error());
-    auto magnify = parseDouble("--magnify-em", a.get("--magnify-em", "20000"), 64, 1e6);
+    auto magnify = parseNumber("--magnify-em", a.get("--magnify-em", "20000"), 64, 1e6);
     if (!magnify.ok()) return fail(kExitUsage, magnify.error());
     opt.magnifyEmPx = magnify.value();
     std::vector<std::string> tests = allTests();

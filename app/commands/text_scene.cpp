@@ -29,7 +29,7 @@ Result<TextScene> makeTextScene(const std::shared_ptr<const Font>& font, const s
 Result<TextOptions> readTextOptions(const Args& a) {
     TextOptions t;
     if (a.has("--size")) {
-        auto s = parseDouble("--size", a.get("--size"), 1, 100000);
+        auto s = parseNumber("--size", a.get("--size"), 1, 100000);
         if (!s.ok()) return makeError(s.error());
         t.sizePx = s.value();
     }
@@ -37,7 +37,7 @@ Result<TextOptions> readTextOptions(const Args& a) {
     if (t.text.empty()) return makeError("--text is empty: there is nothing to draw.");
     for (const char* k : {"--width", "--height"})
         if (a.has(k)) {
-            auto v = parseInt(k, a.get(k), 1, 16384);
+            auto v = parseInteger(k, a.get(k), 1, 16384);
             if (!v.ok()) return makeError(v.error());
             (std::string(k) == "--width" ? t.width : t.height) = v.value();
         }
