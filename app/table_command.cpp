@@ -39,7 +39,7 @@ std::string normaliseLabel(const std::string& label) {
     return s;
 }
 
-/// Our font files → the thesis's names in thesis-results.csv (DESIGN.md "Fonts").
+/// Our font files → the thesis's names in thesis-results.csv (docs/protocols.md "Fonts").
 std::string thesisFont(const std::string& file) {
     if (file == "OpenSans-Regular.ttf") return "OpenSans";
     if (file == "Blankenburg_UNZ1A.ttf") return "Canterbury";
@@ -449,7 +449,7 @@ int runTable(const std::vector<std::string>& argv, const std::string&) {
         }
     }
     ThesisTable thesis;
-    std::string thesisPath = a.get("--thesis", std::string(GS_SOURCE_DIR) + "/../shared/thesis-results.csv");
+    std::string thesisPath = a.get("--thesis", std::string(GS_SOURCE_DIR) + "/docs/thesis-results.csv");
     if (a.has("--thesis") || std::ifstream(thesisPath).good()) {
         auto ok = thesis.load(thesisPath);
         if (!ok.ok()) return fail(kExitRuntime, ok.error());

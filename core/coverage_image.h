@@ -1,5 +1,5 @@
 // A coverage buffer (0 = empty, 1 = fully covered) and its 8-bit grey encoding.
-// The image convention of DESIGN.md: pixel (i, j) covers [i, i+1] × [j, j+1], y down;
+// The image convention of docs/cli.md: pixel (i, j) covers [i, i+1] × [j, j+1], y down;
 // grey = round(255 · (1 − coverage)), black text on white.
 #pragma once
 #include <cmath>

@@ -40,7 +40,7 @@ Vec2 startDirection(const QuadCurve& c);
 /// Unit tangent where the curve ends, along the curve; falls back to the chord when p1 = p2.
 Vec2 endDirection(const QuadCurve& c);
 
-/// DESIGN.md eq. 5.1, the convention of hybrid.theta_max: the joint of an edge ending along
+/// Eq. 5.1 (docs/errata.md), the convention of hybrid.theta_max: the joint of an edge ending along
 /// `inDir` and one starting along `outDir` is a corner when the angle between inDir and
 /// −outDir (eq. 5.1's two vectors, both pointing into the joint) is below `angleDeg`, so a
 /// smooth joint is 180°. Both are unit vectors. 171.9° is msdfgen's 3 rad.

@@ -1,4 +1,4 @@
-// Error of a method's 8-bit image against the exact reference coverage (DESIGN.md
+// Error of a method's 8-bit image against the exact reference coverage (docs/protocols.md
 // "How methods are measured"): RMSE in grey levels, worst pixel, speckles and NaNs.
 #pragma once
 #include <vector>

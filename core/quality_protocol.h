@@ -1,4 +1,4 @@
-// The quality protocol of DESIGN.md: which glyphs are measured and the shared canvas
+// The quality protocol of docs/protocols.md: which glyphs are measured and the shared canvas
 // (union of exact outline bounds at the size, rounded out, plus 2 px, one integer pen).
 // It renders nothing; core/gl/quality_runner draws methods on this canvas.
 #pragma once

@@ -1,5 +1,5 @@
 // Every tunable of every method as plain structs with in-class defaults, and the one
-// registry that maps DESIGN.md's `--set key=value` keys onto them (units, ranges, users).
+// registry that maps docs/cli.md's `--set key=value` keys onto them (units, ranges, users).
 // It does not build anything; generators and renderers read these structs.
 #pragma once
 #include <functional>
@@ -61,7 +61,7 @@ struct Settings {
 };
 
 struct MethodInfo {
-    std::string id;           // DESIGN.md id, e.g. "hybrid-stencil"
+    std::string id;           // docs/cli.md id, e.g. "hybrid-stencil"
     std::string thesis;       // section
     std::string description;
 };

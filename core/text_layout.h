@@ -32,7 +32,7 @@ struct TextLayout {
 Result<TextLayout> layoutText(const Font& font, const std::u32string& text, double sizePx, Vec2 originPx,
                               double wrapWidthPx = 0);
 
-/// DESIGN.md's default origin: 8 px margin left, baseline at 8 px + the ascender.
+/// docs/cli.md's default origin: 8 px margin left, baseline at 8 px + the ascender.
 Vec2 defaultOrigin(const Font& font, double sizePx);
 
 }  // namespace gs

@@ -1,4 +1,4 @@
-// The DESIGN.md quality protocol for one method, font, size and glyph set, for GPU tests.
+// The quality protocol of docs/protocols.md for one method, font, size and glyph set, for GPU tests.
 #pragma once
 #include <gtest/gtest.h>
 

@@ -1,5 +1,5 @@
 // Issue 8: bad fonts, bad parameters, GPU limits and GL failures give one line naming the
-// file, glyph or parameter and DESIGN.md's exit code (1 runtime, 2 usage) — never a crash.
+// file, glyph or parameter and docs/cli.md's exit code (1 runtime, 2 usage) — never a crash.
 // Suites: BadInputFont / BadInputOutline / BadInputGl run in this process; BadInputBench
 // spawns glyphscope-bench (every build has it); BadInputCli spawns glyphscope (the inspector
 // build only: the sanitizer run of test.sh leaves it out). Fonts: tests/bad_input/.
@@ -66,7 +66,7 @@ int lines(const std::string& s) {
     return n;
 }
 
-/// The DESIGN.md error contract: exit `code`, exactly one line, "glyphscope: ", naming `mention`.
+/// The error contract of docs/cli.md: exit `code`, exactly one line, "glyphscope: ", naming `mention`.
 void expectError(const Exec& r, int code, const std::string& mention, const std::string& what) {
     EXPECT_EQ(r.code, code) << what << "\n" << r.err;
     EXPECT_EQ(lines(r.err), 1) << what << "\n" << r.err;

@@ -1,4 +1,4 @@
-// The command-line contract of DESIGN.md: exit codes, one-line errors, JSON shape, .notdef.
+// The command-line contract of docs/cli.md: exit codes, one-line errors, JSON shape, .notdef.
 #include <gtest/gtest.h>
 
 #include <array>

@@ -1,4 +1,4 @@
-// Atlas and SDF renders on llvmpipe against the exact reference (DESIGN.md quality protocol).
+// Atlas and SDF renders on llvmpipe against the exact reference (docs/protocols.md quality protocol).
 #include <gtest/gtest.h>
 
 #include "gpu_test_env.h"

@@ -1,4 +1,4 @@
-// MSDF renders on llvmpipe against the exact reference (DESIGN.md quality protocol), beside
+// MSDF renders on llvmpipe against the exact reference (docs/protocols.md quality protocol), beside
 // the SDF at the same resolution, and the shader agreeing with the CPU reconstruction.
 #include <gtest/gtest.h>
 

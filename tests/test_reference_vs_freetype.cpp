@@ -1,5 +1,5 @@
 // The exact reference against FreeType's anti-aliased rasterizer at 16× the size, box-filtered
-// down (FreeType at 1× flattens curves coarsely; at 16× it converges — DESIGN.md).
+// down (FreeType at 1× flattens curves coarsely; at 16× it converges — docs/protocols.md).
 #include <gtest/gtest.h>
 
 #include <cmath>

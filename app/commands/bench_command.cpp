@@ -1,4 +1,4 @@
-// `bench`: GPU time per frame of a page of text (DESIGN.md "Performance"), timer queries
+// `bench`: GPU time per frame of a page of text (docs/protocols.md "Performance"), timer queries
 // bracketing only the text's state binding and draws, every frame finished and checked.
 #include <algorithm>
 #include <cmath>

@@ -1,4 +1,4 @@
-// Timing the text's draws (DESIGN.md "Performance"): GL timer queries bracketing only the
+// Timing the text's draws (docs/protocols.md "Performance"): GL timer queries bracketing only the
 // renderer's state binding and draws, every frame finished and checked (reset status, query
 // availability, plausible values); CPU time around draw and glFinish on a software renderer.
 // Shared by `bench` and the inspector's chart panel.

@@ -1,5 +1,5 @@
 // Command-line parsing for the subcommands: `--name value` options, repeatable `--set`,
-// and the DESIGN.md error contract (one line on stderr, exit 2 for usage errors).
+// and the error contract of docs/cli.md (one line on stderr, exit 2 for usage errors).
 #pragma once
 #include <map>
 #include <optional>

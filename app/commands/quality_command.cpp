@@ -1,4 +1,4 @@
-// `quality`: the RMSE protocol of DESIGN.md over methods, parameter sweeps and sizes.
+// `quality`: the RMSE protocol of docs/protocols.md over methods, parameter sweeps and sizes.
 #include <cstdio>
 #include <iostream>
 
@@ -32,7 +32,7 @@ int runQuality(const std::vector<std::string>& argv, const std::string& commandL
     Session& s = *session.value();
     GlyphSet set = protocolGlyphs(*s.font, a.get("--glyphs"));
     // Skipped means missing from the font (or blank); a glyph the font has that does not load is a
-    // bad font, a runtime error naming it (DESIGN.md), never a skip.
+    // bad font, a runtime error naming it (docs/cli.md), never a skip.
     for (char32_t c : set.skipped)
         if (uint32_t g = s.font->glyphIndex(c)) {
             auto glyph = s.font->glyph(g);

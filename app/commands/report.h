@@ -1,4 +1,4 @@
-// The JSON envelope every measuring command writes (DESIGN.md: kind, tool_version, command,
+// The JSON envelope every measuring command writes (docs/cli.md: kind, tool_version, command,
 // date, font, face, device, results) and the per-result parameter object.
 #pragma once
 #include <nlohmann/json.hpp>

@@ -1,5 +1,5 @@
 // What every GPU command opens first: the font (with its cubic tolerance) and a headless
-// context. Both failures are runtime errors (exit 1) in DESIGN.md's contract.
+// context. Both failures are runtime errors (exit 1) in docs/cli.md's contract.
 #pragma once
 #include <memory>
 

@@ -1,4 +1,4 @@
-// `stability`: where each method fails (DESIGN.md): shimmer, rotation, tilt, scale, corner
+// `stability`: where each method fails (docs/protocols.md): shimmer, rotation, tilt, scale, corner
 // magnification and torture outlines, each against the exact reference of the same transform.
 // This file parses the options, runs the tests (stability_motion/_sweeps.cpp) and adds a summary.
 #include <chrono>

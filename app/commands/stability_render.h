@@ -19,7 +19,7 @@ struct StabilityTargets {
     OffscreenTarget rgba8;
 };
 
-/// A method's image as the DESIGN.md grey convention (255 = white), plus the NaN pixel count.
+/// A method's image in the grey convention of docs/cli.md (255 = white), plus the NaN pixel count.
 struct RenderedImage {
     GreyImage grey;
     int nans = 0;  // pixels whose red channel was NaN (float target only; NaN pixels read as black)

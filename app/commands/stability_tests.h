@@ -1,4 +1,4 @@
-// The six tests of `stability` (DESIGN.md "Stability"): each lays out its shots, measures every
+// The six tests of `stability` (docs/protocols.md "Stability"): each lays out its shots, measures every
 // method through stability_shots and appends one JSON result per method (and size or case).
 // Option parsing, the summary and the file are stability_command.cpp's.
 #pragma once

@@ -1,4 +1,4 @@
-// The synthetic torture outlines of `stability` (DESIGN.md "Stability"): hair-thin stems, 1° spikes,
+// The synthetic torture outlines of `stability` (docs/protocols.md "Stability"): hair-thin stems, 1° spikes,
 // overlapping and duplicated contours, coincident and collinear control points, and horizontal
 // tangents exactly on pixel-centre rows. Geometry only; it renders and measures nothing.
 #pragma once

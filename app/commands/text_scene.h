@@ -1,4 +1,4 @@
-// The text options shared by render, reference, compare and the inspector (DESIGN.md
+// The text options shared by render, reference, compare and the inspector (docs/cli.md
 // defaults: size 48, "Hamburgefonstiv 0123", 8 px margin, image fitted to the text).
 #pragma once
 #include "cli_args.h"

@@ -31,7 +31,7 @@ struct Scene {
     double sizePx = 48;  // pixels per em of the layout (the intended display size)
 };
 
-/// Debug outputs a renderer may support (see DESIGN.md `--overlay`).
+/// Debug outputs a renderer may support (see docs/cli.md `--overlay`).
 enum class DebugView { None, Regions, Cost, Bands };
 
 struct DrawParams {
@@ -106,7 +106,7 @@ bool parallelForWithProgress(std::size_t n, BuildProgress* progress, const char*
     return !(progress && progress->cancelled());
 }
 
-/// Creates the renderer of method `id` (DESIGN.md ids) with its settings; compiles its shaders.
+/// Creates the renderer of method `id` (docs/cli.md ids) with its settings; compiles its shaders.
 Result<std::unique_ptr<MethodRenderer>> createRenderer(const std::string& id, const Settings& settings);
 
 /// The standard 2D transform: layout px of a width × height image (y down) → clip space,

@@ -24,7 +24,7 @@ Result<void> drawToTarget(MethodRenderer& renderer, OffscreenTarget& target, con
 /// drawToTarget, then the target read back as RGBA8, top row first.
 Result<std::vector<uint8_t>> renderRgba(MethodRenderer& renderer, OffscreenTarget& target, const RenderRequest& r);
 
-/// The red channel of RGBA8 as a grey image (black text on white gives the DESIGN.md convention).
+/// The red channel of RGBA8 as a grey image (black text on white gives the docs/cli.md convention).
 GreyImage greyFromRgba(const std::vector<uint8_t>& rgba, int width, int height);
 
 }  // namespace gs
