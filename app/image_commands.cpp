@@ -59,8 +59,9 @@ int runRender(const std::vector<std::string>& argv, const std::string&) {
     const Args& a = args.value();
     for (const char* k : {"--font", "--method", "--out"})
         if (!a.has(k)) return fail(kExitUsage, std::string("render: ") + k + " is required.");
-    std::string method = a.get("--method");
-    if (!isMethod(method)) return fail(kExitUsage, parseMethods(method).error());
+    auto parsedMethod = parseMethod(a.get("--method"), "--method");
+    if (!parsedMethod.ok()) return fail(kExitUsage, parsedMethod.error());
+    const std::string method = parsedMethod.value();
     auto settings = singleSettings(method, a.sets);
     if (!settings.ok()) return fail(kExitUsage, settings.error());
     auto text = readTextOptions(a);

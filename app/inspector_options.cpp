@@ -66,18 +66,19 @@ Result<void> applyInspectorArgs(const cli::Args& a, ui::InspectorState& s, RunOp
         }
     if (a.has("--method") && a.has("--compare")) return makeError("--method and --compare cannot be combined.");
     if (a.has("--method")) {
-        std::string m = a.get("--method");
-        if (!isMethod(m)) return makeError(cli::parseMethods(m).error());
+        auto m = cli::parseMethod(a.get("--method"), "--method");
+        if (!m.ok()) return makeError(m.error());
         s.paneCount = 1;
         s.activePane = 0;
-        s.panes[0].method = m;
+        s.panes[0].method = m.value();
     }
     if (a.has("--compare")) {
         auto list = cli::splitList(a.get("--compare"));
         if (list.size() != 2 && list.size() != 4) return makeError("--compare: give 2 or 4 methods, e.g. sdf,atlas.");
         for (std::size_t i = 0; i < list.size(); ++i) {
-            if (!isMethod(list[i])) return makeError(cli::parseMethods(list[i]).error());
-            s.panes[i].method = list[i];
+            auto m = cli::parseMethod(list[i], "--compare");
+            if (!m.ok()) return makeError(m.error());
+            s.panes[i].method = m.value();
         }
         s.paneCount = static_cast<int>(list.size());
         s.activePane = 0;

@@ -95,6 +95,23 @@ TEST(Cli, UsageErrorsExitTwoAndNameTheParameter) {
     }
 }
 
+TEST(Cli, UnknownMethodNamesTheOptionTyped) {
+    std::string f = font("OpenSans-Regular.ttf");
+    struct Case {
+        std::string args, message;
+    } cases[] = {
+        {"render --font " + f + " --method slugg --out x.png", "glyphscope: --method: unknown method 'slugg' (known: atlas,"},
+        {"render --font " + f + " --method all --out x.png", "glyphscope: --method: unknown method 'all' (known: atlas,"},
+        {"compare --font " + f + " --methods sdf,slugg --out x.png", "glyphscope: --methods: unknown method 'slugg' (known: atlas,"},
+    };
+    for (const auto& c : cases) {
+        CmdResult r = run("glyphscope", c.args);
+        EXPECT_EQ(r.code, 2) << c.args << ": " << r.err;
+        EXPECT_EQ(lines(r.err), 1) << c.args << ": " << r.err;
+        EXPECT_EQ(r.err.rfind(c.message, 0), 0u) << c.args << ": " << r.err;
+    }
+}
+
 TEST(Cli, MissingCharacterIsNotdefWithOneWarning) {
     std::string out = tmpPath("notdef.png");
     CmdResult r = run("glyphscope", "render --font " + font("EBGaramond-Initials.ttf") + " --method sdf --text 'AzzD' --out " + out);

@@ -132,18 +132,22 @@ Result<std::vector<double>> parseColour(const std::string& option, const std::st
     return makeError(option + ": '" + text + "' is not a colour (rrggbb or r,g,b in 0–255).");
 }
 
-Result<std::vector<std::string>> parseMethods(const std::string& text) {
+Result<std::string> parseMethod(const std::string& text, const std::string& option) {
+    if (isMethod(text)) return text;
+    std::string known;
+    for (const auto& k : methodList()) known += (known.empty() ? "" : ", ") + k.id;
+    return makeError(option + ": unknown method '" + text + "' (known: " + known + ").");
+}
+
+Result<std::vector<std::string>> parseMethods(const std::string& text, const std::string& option) {
     std::vector<std::string> out;
     if (text == "all") {
         for (const auto& m : methodList()) out.push_back(m.id);
         return out;
     }
     for (const auto& m : splitList(text)) {
-        if (!isMethod(m)) {
-            std::string known;
-            for (const auto& k : methodList()) known += (known.empty() ? "" : ", ") + k.id;
-            return makeError("--methods: unknown method '" + m + "' (known: " + known + ").");
-        }
+        auto id = parseMethod(m, option);
+        if (!id.ok()) return makeError(id.error());
         if (std::find(out.begin(), out.end(), m) == out.end()) out.push_back(m);
     }
     return out;

@@ -42,8 +42,10 @@ Result<std::vector<double>> parseTuple(const std::string& option, const std::str
 /// "RGB" as hex rrggbb (or #rrggbb) or r,g,b in 0–255; result in 0–1.
 Result<std::vector<double>> parseColour(const std::string& option, const std::string& text);
 
-/// "all" or a comma list of method ids, each checked.
-Result<std::vector<std::string>> parseMethods(const std::string& text);
+/// "all" or a comma list of method ids, each checked; errors name `option`, the option typed.
+Result<std::vector<std::string>> parseMethods(const std::string& text, const std::string& option = "--methods");
+/// One method id (not "all"), checked; errors name `option`.
+Result<std::string> parseMethod(const std::string& text, const std::string& option = "--method");
 
 /// One settings variant of a method after expanding `--set key=v1,v2` sweeps.
 struct Variant {
