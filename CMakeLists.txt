@@ -67,11 +67,21 @@ if(GLYPHSCOPE_INSPECTOR)
   pkg_check_modules(GLFW REQUIRED IMPORTED_TARGET glfw3)
   file(GLOB GS_UI_SOURCES CONFIGURE_DEPENDS ui/*.cpp)
   file(GLOB GS_APP_SOURCES CONFIGURE_DEPENDS app/*.cpp)
-  list(FILTER GS_APP_SOURCES EXCLUDE REGEX "bench_main\\.cpp$")
+  list(FILTER GS_APP_SOURCES EXCLUDE REGEX "(bench_main|image_io_module)\\.cpp$")
+  # OpenImageIO only in a module beside the executable, opened on the first image read or write
+  # (app/image_io.cpp): its ~265 libraries would otherwise load with every command.
+  add_library(glyphscope-imageio MODULE app/image_io_module.cpp)
+  set_target_properties(glyphscope-imageio PROPERTIES PREFIX "" CXX_VISIBILITY_PRESET hidden
+                        LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+  target_link_libraries(glyphscope-imageio PRIVATE PkgConfig::OIIO)
   add_executable(glyphscope ${GS_APP_SOURCES} ${GS_UI_SOURCES})
+  set_target_properties(glyphscope PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
   target_include_directories(glyphscope PRIVATE app ui)
-  target_link_libraries(glyphscope PRIVATE gs_commands PkgConfig::OIIO PkgConfig::IMGUI PkgConfig::GLFW)
+  target_link_libraries(glyphscope PRIVATE gs_commands PkgConfig::IMGUI PkgConfig::GLFW ${CMAKE_DL_LIBS})
   target_compile_definitions(glyphscope PRIVATE GS_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+  add_dependencies(glyphscope glyphscope-imageio)
+  install(TARGETS glyphscope glyphscope-bench RUNTIME DESTINATION bin)
+  install(TARGETS glyphscope-imageio LIBRARY DESTINATION bin)
 endif()
 
 include(CTest)

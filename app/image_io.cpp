@@ -1,32 +1,90 @@
+// Image files for `glyphscope`: the OpenImageIO code lives in the module glyphscope-imageio.so
+// beside the executable (app/image_io_module.cpp), opened with dlopen on the first read or write,
+// so commands that write no image (and --help) never load OpenImageIO's ~265 libraries.
 #include "image_io.h"
 
-#include <OpenImageIO/imageio.h>
+#include <dlfcn.h>
+
+#include <filesystem>
+#include <string>
+
+#include "image_io_abi.h"
 
 namespace gs {
 
+namespace {
+
+constexpr const char* kModuleName = "glyphscope-imageio.so";
+
+struct ImageModule {
+    const GsImageIoApi* api = nullptr;
+    std::string error;  // why api is null
+};
+
+// The directory of the running executable (/proc/self/exe), where the build and an install put
+// the module.
+std::filesystem::path executableDir() {
+    std::error_code ec;
+    auto exe = std::filesystem::read_symlink("/proc/self/exe", ec);
+    return ec ? std::filesystem::path() : exe.parent_path();
+}
+
+ImageModule openModule() {
+    ImageModule m;
+    std::filesystem::path dir = executableDir();
+    if (dir.empty()) {
+        m.error = std::string("cannot find ") + kModuleName + ": /proc/self/exe does not name the executable.";
+        return m;
+    }
+    std::string path = (dir / kModuleName).string();
+    // Never closed: OpenImageIO keeps threads and plugins until the process ends.
+    void* handle = dlopen(path.c_str(), RTLD_NOW | RTLD_LOCAL);
+    if (!handle) {
+        const char* why = dlerror();
+        m.error = "cannot open the image module " + path + " (" + (why ? why : "unknown reason") +
+                  "); image files need it beside the glyphscope executable.";
+        return m;
+    }
+    auto entry = reinterpret_cast<GsImageIoEntry>(dlsym(handle, GS_IMAGEIO_ENTRY));
+    const GsImageIoApi* api = entry ? entry() : nullptr;
+    if (!api || api->version != GS_IMAGEIO_ABI_VERSION) {
+        m.error = path + " is not this glyphscope's image module (" +
+                  (api ? "interface version " + std::to_string(api->version) : std::string("no ") + GS_IMAGEIO_ENTRY) +
+                  ", expected " + std::to_string(GS_IMAGEIO_ABI_VERSION) + "); rebuild it with glyphscope.";
+        return m;
+    }
+    m.api = api;
+    return m;
+}
+
+const ImageModule& imageModule() {
+    static const ImageModule m = openModule();  // thread-safe, once
+    return m;
+}
+
+}  // namespace
+
 Result<void> writePng(const std::string& path, int width, int height, int channels, const std::vector<uint8_t>& pixels) {
-    auto out = OIIO::ImageOutput::create(path);
-    if (!out) return makeError(path + ": cannot create an image file of this type.");
-    OIIO::ImageSpec spec(width, height, channels, OIIO::TypeDesc::UINT8);
-    if (!out->open(path, spec)) return makeError(path + ": cannot be written (" + out->geterror() + ").");
-    bool ok = out->write_image(OIIO::TypeDesc::UINT8, pixels.data());
-    ok = out->close() && ok;
-    if (!ok) return makeError(path + ": write failed (" + out->geterror() + ").");
+    const ImageModule& m = imageModule();
+    if (!m.api) return makeError(m.error);
+    char err[1024] = "";
+    if (m.api->writeImage(path.c_str(), width, height, channels, pixels.data(), err, sizeof err) != 0)
+        return makeError(err);
     return {};
 }
 
 Result<LoadedImage> readImage(const std::string& path) {
-    auto in = OIIO::ImageInput::open(path);
-    if (!in) return makeError(path + ": cannot be read as an image.");
-    const OIIO::ImageSpec& spec = in->spec();
+    const ImageModule& m = imageModule();
+    if (!m.api) return makeError(m.error);
     LoadedImage img;
-    img.width = spec.width;
-    img.height = spec.height;
-    img.channels = spec.nchannels;
-    img.pixels.resize(static_cast<std::size_t>(img.width) * img.height * img.channels);
-    if (!in->read_image(0, 0, 0, img.channels, OIIO::TypeDesc::UINT8, img.pixels.data()))
-        return makeError(path + ": read failed (" + in->geterror() + ").");
-    in->close();
+    char err[1024] = "";
+    auto alloc = [](void* ctx, size_t bytes) -> unsigned char* {
+        auto* pixels = static_cast<std::vector<uint8_t>*>(ctx);
+        pixels->resize(bytes);
+        return pixels->data();
+    };
+    if (m.api->readImage(path.c_str(), &img.width, &img.height, &img.channels, alloc, &img.pixels, err, sizeof err) != 0)
+        return makeError(err);
     return img;
 }
 

@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <nlohmann/json.hpp>
 #include <sstream>
 #include <unistd.h>
@@ -155,6 +156,29 @@ TEST(Cli, QualityJsonHasTheDesignShape) {
     EXPECT_EQ(j["results"][1]["label"], "SDF (32 × 32)");
     // A coarser field is worse.
     EXPECT_GT(j["results"][1]["rmse_mean"].get<double>(), j["results"][2]["rmse_mean"].get<double>());
+}
+
+TEST(Cli, ImageFilesNeedTheImageModuleBesideTheExecutable) {
+    // glyphscope opens glyphscope-imageio.so from its own directory on the first image write:
+    // a copy of the executable alone still runs every command but says why it writes no PNG.
+    std::string dir = tmpPath("lonely");
+    std::filesystem::create_directories(dir);
+    std::filesystem::copy_file(std::string(GS_BINARY_DIR) + "/glyphscope", dir + "/glyphscope",
+                               std::filesystem::copy_options::overwrite_existing);
+    std::string out = tmpPath("lonely.png");
+    std::string args = " reference --font " + font("OpenSans-Regular.ttf") + " --text A --size 12 --out " + out;
+    int status = std::system((dir + "/glyphscope" + args + " 2>" + tmpPath("lonely.txt")).c_str());
+    std::ifstream in(tmpPath("lonely.txt"));
+    std::string err((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    EXPECT_EQ(WEXITSTATUS(status), 1) << err;
+    EXPECT_EQ(lines(err), 1) << err;
+    EXPECT_NE(err.find("glyphscope-imageio.so"), std::string::npos) << err;
+    EXPECT_FALSE(std::filesystem::exists(out));
+    EXPECT_EQ(std::system((dir + "/glyphscope --help >/dev/null").c_str()), 0);
+    // Beside its module the same command writes the image.
+    CmdResult r = run("glyphscope", args);
+    EXPECT_EQ(r.code, 0) << r.err;
+    EXPECT_TRUE(std::filesystem::exists(out));
 }
 
 TEST(Cli, HelpVersionAndMethods) {
