@@ -1,7 +1,7 @@
 // Every tunable of every method as plain structs with in-class defaults, and the one
-// registry of typed parameters that maps the `--set key=value` keys onto them (kind, range,
-// choices, unit; the default is the struct's). It builds nothing; generators and renderers
-// read these structs.
+// registry of typed parameters that maps docs/cli.md's `--set key=value` keys onto them (kind,
+// range, choices, unit; the default is the struct's). It builds nothing; generators and
+// renderers read these structs.
 #pragma once
 #include <functional>
 #include <string>
@@ -62,7 +62,7 @@ struct Settings {
 };
 
 struct MethodInfo {
-    std::string id;           // DESIGN.md id, e.g. "hybrid-stencil"
+    std::string id;           // docs/cli.md id, e.g. "hybrid-stencil"
     std::string thesis;       // section
     std::string description;
 };

@@ -1,4 +1,4 @@
-// The command-line contract of DESIGN.md: exit codes, one-line errors, JSON shape, .notdef.
+// The command-line contract of docs/cli.md: exit codes, one-line errors, JSON shape, .notdef.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <nlohmann/json.hpp>
 #include <sstream>
 #include <unistd.h>
@@ -96,6 +97,23 @@ TEST(Cli, UsageErrorsExitTwoAndNameTheParameter) {
     }
 }
 
+TEST(Cli, UnknownMethodNamesTheOptionTyped) {
+    std::string f = font("OpenSans-Regular.ttf");
+    struct Case {
+        std::string args, message;
+    } cases[] = {
+        {"render --font " + f + " --method slugg --out x.png", "glyphscope: --method: unknown method 'slugg' (known: atlas,"},
+        {"render --font " + f + " --method all --out x.png", "glyphscope: --method: unknown method 'all' (known: atlas,"},
+        {"compare --font " + f + " --methods sdf,slugg --out x.png", "glyphscope: --methods: unknown method 'slugg' (known: atlas,"},
+    };
+    for (const auto& c : cases) {
+        CmdResult r = run("glyphscope", c.args);
+        EXPECT_EQ(r.code, 2) << c.args << ": " << r.err;
+        EXPECT_EQ(lines(r.err), 1) << c.args << ": " << r.err;
+        EXPECT_EQ(r.err.rfind(c.message, 0), 0u) << c.args << ": " << r.err;
+    }
+}
+
 TEST(Cli, MissingCharacterIsNotdefWithOneWarning) {
     std::string out = tmpPath("notdef.png");
     CmdResult r = run("glyphscope", "render --font " + font("EBGaramond-Initials.ttf") + " --method sdf --text 'AzzD' --out " + out);
@@ -139,6 +157,29 @@ TEST(Cli, QualityJsonHasTheDesignShape) {
     EXPECT_EQ(j["results"][1]["label"], "SDF (32 × 32)");
     // A coarser field is worse.
     EXPECT_GT(j["results"][1]["rmse_mean"].get<double>(), j["results"][2]["rmse_mean"].get<double>());
+}
+
+TEST(Cli, ImageFilesNeedTheImageModuleBesideTheExecutable) {
+    // glyphscope opens glyphscope-imageio.so from its own directory on the first image write:
+    // a copy of the executable alone still runs every command but says why it writes no PNG.
+    std::string dir = tmpPath("lonely");
+    std::filesystem::create_directories(dir);
+    std::filesystem::copy_file(std::string(GS_BINARY_DIR) + "/glyphscope", dir + "/glyphscope",
+                               std::filesystem::copy_options::overwrite_existing);
+    std::string out = tmpPath("lonely.png");
+    std::string args = " reference --font " + font("OpenSans-Regular.ttf") + " --text A --size 12 --out " + out;
+    int status = std::system((dir + "/glyphscope" + args + " 2>" + tmpPath("lonely.txt")).c_str());
+    std::ifstream in(tmpPath("lonely.txt"));
+    std::string err((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    EXPECT_EQ(WEXITSTATUS(status), 1) << err;
+    EXPECT_EQ(lines(err), 1) << err;
+    EXPECT_NE(err.find("glyphscope-imageio.so"), std::string::npos) << err;
+    EXPECT_FALSE(std::filesystem::exists(out));
+    EXPECT_EQ(std::system((dir + "/glyphscope --help >/dev/null").c_str()), 0);
+    // Beside its module the same command writes the image.
+    CmdResult r = run("glyphscope", args);
+    EXPECT_EQ(r.code, 0) << r.err;
+    EXPECT_TRUE(std::filesystem::exists(out));
 }
 
 TEST(Cli, HelpVersionAndMethods) {
