@@ -14,7 +14,7 @@ namespace gs::inspector {
 
 namespace {
 
-bool isBaseline(const ChartVariant& v) { return v.method == "atlas" && v.settings.atlas.px == 0; }
+bool isBaseline(const ChartVariant& v) { return v.method == baselineMethod() && v.settings.atlas.px == 0; }
 
 }  // namespace
 
@@ -60,7 +60,7 @@ std::string ChartRun::currentLabel() const {
 MethodRenderer* ChartRun::rendererFor(int variant, Result<void>& made) {
     auto it = renderers_.find(variant);
     if (it != renderers_.end()) return it->second.get();
-    ChartVariant v = variant < 0 ? ChartVariant{"atlas", Settings{}} : opt_.variants[variant];
+    ChartVariant v = variant < 0 ? ChartVariant{baselineMethod(), Settings{}} : opt_.variants[variant];
     auto r = createRenderer(v.method, v.settings);
     if (!r.ok()) {
         made = makeError(r.error());
@@ -78,7 +78,7 @@ Result<double> ChartRun::timeDraws(MethodRenderer& r) {
 }
 
 Result<void> ChartRun::run(const Step& s) {
-    ChartVariant v = s.variant < 0 ? ChartVariant{"atlas", Settings{}} : opt_.variants[s.variant];
+    ChartVariant v = s.variant < 0 ? ChartVariant{baselineMethod(), Settings{}} : opt_.variants[s.variant];
     Result<void> made;
     MethodRenderer* r = rendererFor(s.variant, made);
     if (!r) return made;

@@ -4,9 +4,9 @@
 #include <cmath>
 #include <cstdio>
 
+#include <epoxy/gl.h>
+
 #include "corner_detection.h"
-#include "field_renderer.h"
-#include "hybrid_renderer.h"
 
 namespace gs::inspector {
 
@@ -164,40 +164,29 @@ struct FieldView {
 
 uint8_t unorm8(double x) { return static_cast<uint8_t>(std::lround(std::clamp(x, 0.0, 1.0) * 255.0)); }
 
-// The fields of a renderer, null for one without: SDF/MSDF texels as stored (8 bits), the
-// hybrids' 16-bit SDF as grey, or (channel 1) their selector: combined shading's corner
-// selector as grey, the error hybrid's three (scales 1, 2, 4) as red, green and blue.
+// The fields of a renderer whose method row has field views, null for one without: a field of
+// one channel as grey, of three or four (MSDF, MTSDF) its first three as RGB; with a selector
+// (the row's FieldAndSelector: the SDF in channel 0) channel 0 as grey, or (`channel` 1) the
+// selector: one channel as grey (combined shading), three as red, green and blue (hybrid-error).
 std::function<FieldView(uint32_t)> fieldViews(const MethodRenderer& renderer, int channel) {
-    if (const auto* fr = dynamic_cast<const FieldRenderer*>(&renderer))
-        return [fr](uint32_t glyph) {
-            FieldView fv;
-            const DistanceField* f = fr->field(glyph);
-            if (!f || f->grid.width == 0) return fv;
-            fv.grid = &f->grid;
-            fv.colour = [f](int u, int v, uint8_t* d) {
-                for (int k = 0; k < 3; ++k) d[k] = f->at(u, v, f->grid.channels == 1 ? 0 : k);
-            };
-            return fv;
+    const MethodInfo* m = findMethod(renderer.id());
+    if (!m || m->fieldViews == FieldViews::None) return nullptr;
+    const bool selector = m->fieldViews == FieldViews::FieldAndSelector;
+    return [&renderer, selector, channel](uint32_t glyph) {
+        FieldView fv;
+        FieldTexels t = renderer.fieldTexels(glyph);
+        if (!t.grid) return fv;
+        fv.grid = t.grid;
+        const int channels = t.grid->channels;
+        // The channels shown as grey (one) or RGB (three).
+        int first = 0, count = channels == 1 ? 1 : 3;
+        if (selector) first = channel == 1 && channels >= 2 ? 1 : 0, count = first == 1 && channels >= 4 ? 3 : 1;
+        auto value = t.value;
+        fv.colour = [value, first, count](int u, int v, uint8_t* d) {
+            for (int k = 0; k < 3; ++k) d[k] = unorm8(value(u, v, first + (count == 3 ? k : 0)));
         };
-    if (const auto* hr = dynamic_cast<const HybridRenderer*>(&renderer))
-        return [hr, channel](uint32_t glyph) {
-            FieldView fv;
-            const HybridRenderer::GlyphData* g = hr->glyph(glyph);
-            if (!g || g->field.grid.width == 0) return fv;
-            const HybridField* f = &g->field;
-            fv.grid = &f->grid;
-            int channels = f->grid.channels;
-            if (channel == 0 || channels < 2)
-                fv.colour = [f](int u, int v, uint8_t* d) { d[0] = d[1] = d[2] = unorm8(f->value(u, v, 0)); };
-            else if (channels == 2)
-                fv.colour = [f](int u, int v, uint8_t* d) { d[0] = d[1] = d[2] = unorm8(f->value(u, v, 1)); };
-            else
-                fv.colour = [f](int u, int v, uint8_t* d) {
-                    for (int k = 0; k < 3; ++k) d[k] = unorm8(f->value(u, v, 1 + k));
-                };
-            return fv;
-        };
-    return nullptr;
+        return fv;
+    };
 }
 
 }  // namespace
@@ -205,8 +194,8 @@ std::function<FieldView(uint32_t)> fieldViews(const MethodRenderer& renderer, in
 bool hasFieldView(const MethodRenderer& renderer) { return fieldViews(renderer, 0) != nullptr; }
 
 bool hasSelectorView(const MethodRenderer& renderer) {
-    const auto* hr = dynamic_cast<const HybridRenderer*>(&renderer);
-    return hr && (hr->id() == "hybrid-combined" || hr->id() == "hybrid-error");
+    const MethodInfo* m = findMethod(renderer.id());
+    return m && m->fieldViews == FieldViews::FieldAndSelector;
 }
 
 bool drawFieldTexels(std::vector<uint8_t>& rgb, int W, int H, const MethodRenderer& renderer, const Scene& scene,
@@ -260,32 +249,20 @@ std::string methodValueAt(const MethodRenderer& renderer, const Scene& scene, co
     char buf[200];
     std::snprintf(buf, sizeof buf, "winding number %d (outline, exact)", winding);
     out = buf;
-    if (const auto* fr = dynamic_cast<const FieldRenderer*>(&renderer)) {
-        // Bilinear like the GPU: texel centres at (u + 0.5) / res.
-        for (const auto& g : scene.glyphs) {
-            const DistanceField* f = fr->field(g.glyph);
-            if (!f || f->grid.width == 0) continue;
-            const FieldGrid& grid = f->grid;
-            Vec2 em((l.x - g.penPx.x) / s, (g.penPx.y - l.y) / s);
-            Vec2 t = (em - grid.originEm) * grid.res - 0.5;
-            if (t.x < 0 || t.y < 0 || t.x > grid.width - 1 || t.y > grid.height - 1) continue;
-            int u = std::min(grid.width - 2, static_cast<int>(t.x)), v = std::min(grid.height - 2, static_cast<int>(t.y));
-            double fx = t.x - u, fy = t.y - v;
-            std::string values;
-            for (int c = 0; c < std::min(3, grid.channels); ++c) {
-                double a = f->at(u, v, c) * (1 - fx) + f->at(u + 1, v, c) * fx;
-                double b = f->at(u, v + 1, c) * (1 - fx) + f->at(u + 1, v + 1, c) * fx;
-                double value = a * (1 - fy) + b * fy;
-                double d = value / 255.0 * 2.0 * grid.spreadTexels - grid.spreadTexels;
-                std::snprintf(buf, sizeof buf, "%s%+.3f", c ? ", " : "", d);
-                values += buf;
-            }
-            auto glyph = scene.font->glyph(g.glyph);
-            std::snprintf(buf, sizeof buf, "\nfield distance %s texels (glyph %s, bilinear)", values.c_str(),
-                          glyph.ok() ? glyph.value()->name.c_str() : "?");
-            out += buf;
-            break;
-        }
+    // The distance the renderer's shader reconstructs there (its CPU model), over the first glyph
+    // whose field holds the point.
+    for (const auto& g : scene.glyphs) {
+        FieldTexels t = renderer.fieldTexels(g.glyph);
+        if (!t.grid || !t.distanceTexels) continue;
+        const FieldGrid& grid = *t.grid;
+        Vec2 em((l.x - g.penPx.x) / s, (g.penPx.y - l.y) / s);
+        Vec2 c = (em - grid.originEm) * grid.res - 0.5;
+        if (c.x < 0 || c.y < 0 || c.x > grid.width - 1 || c.y > grid.height - 1) continue;
+        auto glyph = scene.font->glyph(g.glyph);
+        std::snprintf(buf, sizeof buf, "\nfield distance %+.3f texels (glyph %s, filtered as the shader does)",
+                      t.distanceTexels(em), glyph.ok() ? glyph.value()->name.c_str() : "?");
+        out += buf;
+        break;
     }
     return out;
 }

@@ -7,7 +7,6 @@
 #include <cstdio>
 #include <cstring>
 
-#include "field_renderer.h"
 #include "inspector_overlays.h"
 #include "overlays.h"
 #include "scene_reference.h"
@@ -300,7 +299,10 @@ void PaneView::render(const PaneFrame& f) {
     if (o.field) drawFieldTexels(rgb, f.width, f.height, *renderer_, scene_->scene, f.transform, o.fieldChannel);
     if (o.corners) {
         const ui::PaneState& pane = s.panes[paneIndex_];
-        double theta = pane.method == "msdf" ? pane.settings.msdf.angleDeg : pane.settings.hybrid.thetaMaxDeg;
+        // The threshold the method's row names (msdf.angle for msdf, hybrid.theta_max otherwise).
+        const MethodInfo* m = findMethod(pane.method);
+        const ParamSpec* threshold = findParam(m ? m->cornerKey : "hybrid.theta_max");
+        double theta = threshold ? threshold->read(pane.settings) : pane.settings.hybrid.thetaMaxDeg;
         drawCorners(rgb, f.width, f.height, scene_->scene, theta, layoutToImage(f.transform, f.width, f.height));
     }
     if (o.wireframe) drawWireframe(rgb, f.width, f.height, draws, layoutToImage(f.transform, f.width, f.height));

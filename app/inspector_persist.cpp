@@ -19,16 +19,6 @@ std::string configDir() {
     return ec ? "" : dir.string();
 }
 
-std::string debugViewName(DebugView v) {
-    switch (v) {
-        case DebugView::None: return "none";
-        case DebugView::Regions: return "regions";
-        case DebugView::Cost: return "cost";
-        case DebugView::Bands: return "bands";
-    }
-    return "none";
-}
-
 json stateToJson(const ui::InspectorState& s) {
     json j;
     j["version"] = 1;

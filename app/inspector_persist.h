@@ -20,6 +20,4 @@ bool loadState(ui::InspectorState& s, std::string& why);
 /// Saves `s` to configDir()/inspector.json; false (with `why`) when it cannot.
 bool saveState(const ui::InspectorState& s, std::string& why);
 
-std::string debugViewName(DebugView v);
-
 }  // namespace gs::inspector

@@ -70,7 +70,8 @@ Result<OutputImage> renderWithOverlays(OverlayContext& c, const std::vector<Over
     if (needError) req.fg = {0, 0, 0, 1}, req.bg = {1, 1, 1, 1};
     auto rgba = renderRgba(c.renderer, c.target, req);
     if (!rgba.ok()) return makeError(rgba.error());
-    if (req.debug == DebugView::Regions && c.renderer.id().rfind("hybrid-", 0) == 0)
+    const MethodInfo* method = findMethod(c.renderer.id());
+    if (req.debug == DebugView::Regions && method && method->family == MethodFamily::Hybrid)
         out.notes.push_back(describeRegions(countHybridRegions(rgba.value(), W, H)));
     bool rgbOut = colour || !overlays.empty();
     if (!rgbOut) {

@@ -28,7 +28,10 @@ double valueToPx(const FieldGrid& g, double value, double pxPerEm) {
 
 }  // namespace
 
-double sdfModelCoverage(const HybridField& field, Vec2 p, double pxPerEm, bool smoothStep) {
+namespace {
+
+// Channel 0 at em point p as GL's bilinear filter reads it (clamp to edge), 0–1.
+double filteredValue(const HybridField& field, Vec2 p) {
     const FieldGrid& g = field.grid;
     // Texel-centre coordinates: GL's bilinear filter blends the four centres around p.
     Vec2 t = (p - g.originEm) * g.res - 0.5;
@@ -36,9 +39,17 @@ double sdfModelCoverage(const HybridField& field, Vec2 p, double pxPerEm, bool s
     double ax = t.x - fu, ay = t.y - fv;
     int u0 = static_cast<int>(fu), v0 = static_cast<int>(fv);
     auto at = [&](int u, int v) { return clampedValue(field, u, v); };
-    double e = (1 - ay) * ((1 - ax) * at(u0, v0) + ax * at(u0 + 1, v0)) +
-               ay * ((1 - ax) * at(u0, v0 + 1) + ax * at(u0 + 1, v0 + 1));
-    double dPx = valueToPx(g, e, pxPerEm);
+    return (1 - ay) * ((1 - ax) * at(u0, v0) + ax * at(u0 + 1, v0)) + ay * ((1 - ax) * at(u0, v0 + 1) + ax * at(u0 + 1, v0 + 1));
+}
+
+}  // namespace
+
+double hybridSdfTexels(const HybridField& field, Vec2 p) {
+    return (filteredValue(field, p) - 0.5) * 2.0 * field.grid.spreadTexels;
+}
+
+double sdfModelCoverage(const HybridField& field, Vec2 p, double pxPerEm, bool smoothStep) {
+    double dPx = valueToPx(field.grid, filteredValue(field, p), pxPerEm);
     if (smoothStep) {
         double x = std::clamp(dPx + 0.5, 0.0, 1.0);
         return x * x * (3 - 2 * x);

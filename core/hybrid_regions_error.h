@@ -12,6 +12,10 @@
 
 namespace gs {
 
+/// hybrid_sdf.frag's signed distance at em point `p`, texels, inside > 0: channel 0 of the
+/// field filtered bilinearly (clamp to edge) and decoded.
+double hybridSdfTexels(const HybridField& field, Vec2 p);
+
 /// hybrid_sdf.frag on the CPU: bilinear filtering of channel 0 of the field at em point `p`
 /// (clamp to edge), decoded to texels, divided by texels per pixel, then the linear step (or smoothstep).
 double sdfModelCoverage(const HybridField& field, Vec2 p, double pxPerEm, bool smoothStep);

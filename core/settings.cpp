@@ -112,9 +112,6 @@ bool ParamSpec::jsonNumber() const {
 
 namespace {
 
-const std::vector<std::string> kSdfUsers = {"sdf"};
-const std::vector<std::string> kHybrids = {"hybrid-stencil", "hybrid-tiles", "hybrid-combined", "hybrid-error"};
-
 // The field `member` of the group `group` of Settings (e.g. &Settings::sdf, &SdfSettings::res).
 template <class G, class T>
 struct Field {
@@ -126,7 +123,7 @@ struct Field {
 
 template <class G, class T>
 ParamSpec numeric(ParamKind kind, bool orAuto, std::string key, std::string unit, double lo, double hi,
-                  std::string meaning, std::vector<std::string> methods, G Settings::*group, T G::*member) {
+                  std::string meaning, G Settings::*group, T G::*member) {
     ParamSpec p;
     p.key = std::move(key);
     p.kind = kind;
@@ -135,7 +132,6 @@ ParamSpec numeric(ParamKind kind, bool orAuto, std::string key, std::string unit
     p.orAuto = orAuto;
     p.unit = std::move(unit);
     p.meaning = std::move(meaning);
-    p.methods = std::move(methods);
     Field<G, T> f{group, member};
     p.read = [f](const Settings& s) { return static_cast<double>(f(s)); };
     p.write = [f](Settings& s, double v) { f(s) = static_cast<T>(v); };
@@ -144,35 +140,34 @@ ParamSpec numeric(ParamKind kind, bool orAuto, std::string key, std::string unit
 
 template <class G>
 ParamSpec number(std::string key, std::string unit, double lo, double hi, std::string meaning,
-                 std::vector<std::string> methods, G Settings::*group, double G::*member) {
-    return numeric(ParamKind::Number, false, key, unit, lo, hi, meaning, methods, group, member);
+                 G Settings::*group, double G::*member) {
+    return numeric(ParamKind::Number, false, key, unit, lo, hi, meaning, group, member);
 }
 template <class G>
 ParamSpec integer(std::string key, std::string unit, int lo, int hi, std::string meaning,
-                  std::vector<std::string> methods, G Settings::*group, int G::*member) {
-    return numeric(ParamKind::Integer, false, key, unit, lo, hi, meaning, methods, group, member);
+                  G Settings::*group, int G::*member) {
+    return numeric(ParamKind::Integer, false, key, unit, lo, hi, meaning, group, member);
 }
 template <class G>
 ParamSpec numberOrAuto(std::string key, std::string unit, double lo, double hi, std::string meaning,
-                       std::vector<std::string> methods, G Settings::*group, double G::*member) {
-    return numeric(ParamKind::Number, true, key, unit, lo, hi, meaning, methods, group, member);
+                       G Settings::*group, double G::*member) {
+    return numeric(ParamKind::Number, true, key, unit, lo, hi, meaning, group, member);
 }
 template <class G>
 ParamSpec integerOrAuto(std::string key, std::string unit, int lo, int hi, std::string meaning,
-                        std::vector<std::string> methods, G Settings::*group, int G::*member) {
-    return numeric(ParamKind::Integer, true, key, unit, lo, hi, meaning, methods, group, member);
+                        G Settings::*group, int G::*member) {
+    return numeric(ParamKind::Integer, true, key, unit, lo, hi, meaning, group, member);
 }
 
 // An enumeration: the i-th name stands for the i-th value of the field (an enum, a bool, a count).
 template <class G, class T>
 ParamSpec choice(std::string key, std::vector<std::pair<std::string, T>> names, std::string meaning,
-                 std::vector<std::string> methods, G Settings::*group, T G::*member) {
+                 G Settings::*group, T G::*member) {
     ParamSpec p;
     p.key = std::move(key);
     p.kind = ParamKind::Choice;
     for (const auto& n : names) p.choices.push_back(n.first);
     p.meaning = std::move(meaning);
-    p.methods = std::move(methods);
     Field<G, T> f{group, member};
     std::vector<T> values;
     for (const auto& n : names) values.push_back(n.second);
@@ -190,71 +185,67 @@ const std::vector<std::pair<std::string, SlugAa>> kSlugAa = {{"avg", SlugAa::Avg
 
 std::vector<ParamSpec> buildRegistry() {
     using S = Settings;
+    // One row per key: key, unit, range or choices, meaning, field. Which methods read a key is
+    // the method table's (method_table.cpp).
     std::vector<ParamSpec> r;
     // font
-    r.push_back(number("font.cubic_tolerance_em", "em", 1e-6, 0.1, "max deviation when splitting cubics into quadratics", {},
+    r.push_back(number("font.cubic_tolerance_em", "em", 1e-6, 0.1, "max deviation when splitting cubics into quadratics",
                        &S::font, &FontSettings::cubicToleranceEm));
     // atlas
-    r.push_back(numberOrAuto("atlas.px", "px/em", 4, 1024, "raster size; auto = the display size (a glyph cache)", {"atlas"},
+    r.push_back(numberOrAuto("atlas.px", "px/em", 4, 1024, "raster size; auto = the display size (a glyph cache)",
                              &S::atlas, &AtlasSettings::px));
     r.push_back(choice("atlas.source",
                        std::vector<std::pair<std::string, AtlasSource>>{{"reference", AtlasSource::Reference},
                                                                         {"freetype", AtlasSource::FreeType},
                                                                         {"freetype-hinted", AtlasSource::FreeTypeHinted}},
-                       "who rasterizes the atlas: our exact reference, FreeType unhinted or hinted", {"atlas"}, &S::atlas,
+                       "who rasterizes the atlas: our exact reference, FreeType unhinted or hinted", &S::atlas,
                        &AtlasSettings::source));
-    r.push_back(choice("atlas.mipmaps", kOffOn, "mipmapped minification", {"atlas"}, &S::atlas, &AtlasSettings::mipmaps));
+    r.push_back(choice("atlas.mipmaps", kOffOn, "mipmapped minification", &S::atlas, &AtlasSettings::mipmaps));
     // sdf
-    r.push_back(integer("sdf.res", "samples/em", 4, 1024, "SDF samples per em", kSdfUsers, &S::sdf, &SdfSettings::res));
-    r.push_back(number("sdf.spread", "texels", 0.5, 64, "distance clamp (thesis 3.3 spread)", kSdfUsers, &S::sdf,
+    r.push_back(integer("sdf.res", "samples/em", 4, 1024, "SDF samples per em", &S::sdf, &SdfSettings::res));
+    r.push_back(number("sdf.spread", "texels", 0.5, 64, "distance clamp (thesis 3.3 spread)", &S::sdf,
                        &SdfSettings::spreadTexels));
     r.push_back(choice("sdf.step", std::vector<std::pair<std::string, bool>>{{"linear", false}, {"smooth", true}},
-                       "step function (thesis 3.3, Fig. 3.2)",
-                       {"sdf", "msdf", "hybrid-stencil", "hybrid-tiles", "hybrid-combined", "hybrid-error"}, &S::sdf,
-                       &SdfSettings::smoothStep));
+                       "step function (thesis 3.3, Fig. 3.2)", &S::sdf, &SdfSettings::smoothStep));
     // msdf
-    r.push_back(integer("msdf.res", "samples/em", 4, 1024, "MSDF samples per em", {"msdf"}, &S::msdf, &MsdfSettings::res));
-    r.push_back(number("msdf.spread", "texels", 0.5, 64, "MSDF distance clamp", {"msdf"}, &S::msdf,
-                       &MsdfSettings::spreadTexels));
+    r.push_back(integer("msdf.res", "samples/em", 4, 1024, "MSDF samples per em", &S::msdf, &MsdfSettings::res));
+    r.push_back(number("msdf.spread", "texels", 0.5, 64, "MSDF distance clamp", &S::msdf, &MsdfSettings::spreadTexels));
     r.push_back(number("msdf.angle", "degrees", 0, 180,
-                       "corner threshold, the convention of hybrid.theta_max (msdfgen's 3 rad)", {"msdf"}, &S::msdf,
+                       "corner threshold, the convention of hybrid.theta_max (msdfgen's 3 rad)", &S::msdf,
                        &MsdfSettings::angleDeg));
-    r.push_back(choice("msdf.correction", kOffOn, "error correction of channel clashes", {"msdf"}, &S::msdf,
+    r.push_back(choice("msdf.correction", kOffOn, "error correction of channel clashes", &S::msdf,
                        &MsdfSettings::correction));
     r.push_back(choice("msdf.mode", std::vector<std::pair<std::string, bool>>{{"msdf", false}, {"mtsdf", true}},
-                       "mtsdf: true distance in alpha", {"msdf"}, &S::msdf, &MsdfSettings::mtsdf));
+                       "mtsdf: true distance in alpha", &S::msdf, &MsdfSettings::mtsdf));
     // slug
-    r.push_back(integerOrAuto("slug.hbands", "", 1, 32, "horizontal bands per glyph", {"slug"}, &S::slug,
-                              &SlugSettings::hbands));
-    r.push_back(integerOrAuto("slug.vbands", "", 1, 32, "vertical bands per glyph", {"slug"}, &S::slug,
-                              &SlugSettings::vbands));
-    r.push_back(choice("slug.aa", kSlugAa, "anti-aliasing (thesis 4.2.1)", {"slug"}, &S::slug, &SlugSettings::aa));
-    r.push_back(number("slug.ss_min_px", "px/em", 1, 1000, "smallest size drawn; ss bands widen by half its pixel", {"slug"},
+    r.push_back(integerOrAuto("slug.hbands", "", 1, 32, "horizontal bands per glyph", &S::slug, &SlugSettings::hbands));
+    r.push_back(integerOrAuto("slug.vbands", "", 1, 32, "vertical bands per glyph", &S::slug, &SlugSettings::vbands));
+    r.push_back(choice("slug.aa", kSlugAa, "anti-aliasing (thesis 4.2.1)", &S::slug, &SlugSettings::aa));
+    r.push_back(number("slug.ss_min_px", "px/em", 1, 1000, "smallest size drawn; ss bands widen by half its pixel",
                        &S::slug, &SlugSettings::ssMinPx));
     r.push_back(choice("slug.precision", std::vector<std::pair<std::string, int>>{{"16", 16}, {"32", 32}},
-                       "curve texture float bits", {"slug"}, &S::slug, &SlugSettings::precision));
+                       "curve texture float bits", &S::slug, &SlugSettings::precision));
     r.push_back(choice("slug.fill", std::vector<std::pair<std::string, bool>>{{"nonzero", false}, {"evenodd", true}},
-                       "fill rule", {"slug"}, &S::slug, &SlugSettings::evenOdd));
+                       "fill rule", &S::slug, &SlugSettings::evenOdd));
     // hybrid
-    r.push_back(integer("hybrid.sdf_res", "samples/em", 4, 1024, "the hybrids' SDF (thesis 5: 64)", kHybrids, &S::hybrid,
+    r.push_back(integer("hybrid.sdf_res", "samples/em", 4, 1024, "the hybrids' SDF (thesis 5: 64)", &S::hybrid,
                         &HybridSettings::sdfRes));
-    r.push_back(choice("hybrid.slug_aa", kSlugAa, "the hybrids' Slug AA (thesis 5: WA)", kHybrids, &S::hybrid,
+    r.push_back(choice("hybrid.slug_aa", kSlugAa, "the hybrids' Slug AA (thesis 5: WA)", &S::hybrid,
                        &HybridSettings::slugAa));
     r.push_back(number("hybrid.theta_max", "degrees", 0, 180,
-                       "a joint is a corner when its angle is below this (eq. 5.1); smooth = 180",
-                       {"hybrid-stencil", "hybrid-tiles", "hybrid-combined"},  // hybrid-error's regions come from measured error
-                       &S::hybrid, &HybridSettings::thetaMaxDeg));
-    r.push_back(number("hybrid.side_texels", "texels", 0.25, 16, "stencil: side of a corner triangle (5.2)",
-                       {"hybrid-stencil"}, &S::hybrid, &HybridSettings::sideTexels));
+                       "a joint is a corner when its angle is below this (eq. 5.1); smooth = 180", &S::hybrid,
+                       &HybridSettings::thetaMaxDeg));
+    r.push_back(number("hybrid.side_texels", "texels", 0.25, 16, "stencil: side of a corner triangle (5.2)", &S::hybrid,
+                       &HybridSettings::sideTexels));
     r.push_back(number("hybrid.corner_square_texels", "texels", 0.25, 32,
-                       "tiles: side of the square centred on a corner (5.3)", {"hybrid-tiles"}, &S::hybrid,
+                       "tiles: side of the square centred on a corner (5.3)", &S::hybrid,
                        &HybridSettings::cornerSquareTexels));
-    r.push_back(number("hybrid.min_tile_px", "px", 0.5, 64, "tiles: smallest tile at the intended size", {"hybrid-tiles"},
-                       &S::hybrid, &HybridSettings::minTilePx));
+    r.push_back(number("hybrid.min_tile_px", "px", 0.5, 64, "tiles: smallest tile at the intended size", &S::hybrid,
+                       &HybridSettings::minTilePx));
     r.push_back(number("hybrid.corner_radius_texels", "texels", 0.25, 16, "combined: Slug within this of a corner",
-                       {"hybrid-combined"}, &S::hybrid, &HybridSettings::cornerRadiusTexels));
-    r.push_back(number("hybrid.max_error", "grey levels", 0.1, 128, "error: texels above this go to Slug",
-                       {"hybrid-error"}, &S::hybrid, &HybridSettings::maxErrorGrey));
+                       &S::hybrid, &HybridSettings::cornerRadiusTexels));
+    r.push_back(number("hybrid.max_error", "grey levels", 0.1, 128, "error: texels above this go to Slug", &S::hybrid,
+                       &HybridSettings::maxErrorGrey));
     // The defaults are the structs' own, read once.
     const Settings defaults;
     for (auto& p : r) p.defaultValue = p.get(defaults);
@@ -263,27 +254,7 @@ std::vector<ParamSpec> buildRegistry() {
 
 }  // namespace
 
-// [SECTION] Methods
-
-const std::vector<MethodInfo>& methodList() {
-    static const std::vector<MethodInfo> m = {
-        {"atlas", "1.4.1", "pre-rasterized coverage bitmaps in an atlas, bilinear"},
-        {"sdf", "3, 3.3", "single-channel signed distance field atlas"},
-        {"msdf", "3.2", "multi-channel SDF (Chlumsky): edge colouring + median, overlap-safe, error-corrected"},
-        {"slug", "4", "winding number from quadratic curves in the pixel shader, banded"},
-        {"hybrid-stencil", "5.2", "Slug in corner triangles marked in the stencil buffer, SDF elsewhere"},
-        {"hybrid-tiles", "5.3", "glyph cut into tiles, corner tiles drawn with Slug, merged by largest rectangle"},
-        {"hybrid-combined", "5.4", "one quad; a second field (distance to corners) picks SDF or Slug per pixel"},
-        {"hybrid-error", "9.2 (ours)", "as combined, but the Slug region comes from measured SDF error"},
-    };
-    return m;
-}
-
-bool isMethod(const std::string& id) {
-    for (const auto& m : methodList())
-        if (m.id == id) return true;
-    return false;
-}
+// [SECTION] Lookup
 
 const std::vector<ParamSpec>& paramRegistry() {
     static const std::vector<ParamSpec> r = buildRegistry();
@@ -296,33 +267,10 @@ const ParamSpec* findParam(const std::string& key) {
     return nullptr;
 }
 
-std::vector<std::string> paramsOf(const std::string& method) {
-    std::vector<std::string> keys;
-    for (const auto& p : paramRegistry()) {
-        bool uses = p.methods.empty();
-        for (const auto& m : p.methods) uses = uses || m == method;
-        if (uses) keys.push_back(p.key);
-    }
-    return keys;
-}
-
 std::string toString(SlugAa aa) {
     for (const auto& [name, value] : kSlugAa)
         if (value == aa) return name;
     return "?";
-}
-
-std::string methodLabel(const std::string& method, const Settings& s) {
-    auto res = [](int r) { return " (" + std::to_string(r) + " × " + std::to_string(r) + ")"; };
-    if (method == "atlas") return "Pre-rasterized";
-    if (method == "sdf") return "SDF" + res(s.sdf.res);
-    if (method == "msdf") return (s.msdf.mtsdf ? "MTSDF" : "MSDF") + res(s.msdf.res);
-    if (method == "slug") return s.slug.aa == SlugAa::Avg ? "Slug" : s.slug.aa == SlugAa::Ss ? "Slug + SS" : "Slug + WA";
-    if (method == "hybrid-stencil") return "Stencil";
-    if (method == "hybrid-tiles") return "Tiling";
-    if (method == "hybrid-combined") return "Combined shading";
-    if (method == "hybrid-error") return "Error-driven hybrid";
-    return method;
 }
 
 Result<void> applySetting(Settings& s, const std::string& assignment) {

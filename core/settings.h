@@ -61,15 +61,6 @@ struct Settings {
     HybridSettings hybrid;
 };
 
-struct MethodInfo {
-    std::string id;           // docs/cli.md id, e.g. "hybrid-stencil"
-    std::string thesis;       // section
-    std::string description;
-};
-/// The methods this build implements, in table order.
-const std::vector<MethodInfo>& methodList();
-bool isMethod(const std::string& id);
-
 /// A number from the whole of `text` (no spaces, no hex), finite and within [lo, hi]; the
 /// error names `name` (an option or a key) and the range. The one number parser of the CLI too.
 Result<double> parseNumber(const std::string& name, const std::string& text, double lo, double hi);
@@ -78,7 +69,8 @@ Result<int> parseInteger(const std::string& name, const std::string& text, int l
 
 enum class ParamKind { Number, Integer, Choice };
 
-/// One `--set` key: what it accepts as values (typed), where it lives in Settings, who reads it.
+/// One `--set` key: what it accepts as values (typed) and where it lives in Settings. Which
+/// methods read it is the method table's (method_table.h).
 struct ParamSpec {
     std::string key;                   // e.g. "sdf.res"
     ParamKind kind = ParamKind::Number;
@@ -87,7 +79,6 @@ struct ParamSpec {
     std::vector<std::string> choices;  // Choice: the names, in the order of their index
     std::string unit;                  // "px/em", "texels", "degrees", "" for choices
     std::string meaning;
-    std::vector<std::string> methods;  // method ids that read it (empty: every method)
     std::string defaultValue;          // the value of a default-constructed Settings, as typed
 
     /// The field as a number: Number and Integer its value (0 = auto), Choice the index.
@@ -113,12 +104,6 @@ struct ParamSpec {
 };
 const std::vector<ParamSpec>& paramRegistry();
 const ParamSpec* findParam(const std::string& key);
-
-/// Keys the method reads, in registry order.
-std::vector<std::string> paramsOf(const std::string& method);
-
-/// Table label as the thesis writes it: "SDF (64 × 64)", "Slug + WA", "Stencil", ...
-std::string methodLabel(const std::string& method, const Settings& s);
 
 /// Applies "key=value"; the error names the key and the allowed range.
 Result<void> applySetting(Settings& s, const std::string& assignment);

@@ -566,7 +566,8 @@ TEST(BadInputCli, SizesAndGeometryOutOfRangeAreUsageErrors) {
 TEST(BadInputCli, EverySetKeyOutOfRangeIsAUsageErrorNamingIt) {
     std::string f = quote(openSans()), png = " --out " + scratch("x.png");
     for (const auto& p : gs::paramRegistry()) {
-        std::string method = p.methods.empty() ? "sdf" : p.methods.front();
+        const auto users = gs::usersOf(p.key);
+        std::string method = users.empty() ? "sdf" : users.front();
         std::string v = p.kind != gs::ParamKind::Choice ? "1e9" : "garbage";
         std::string args = "render --font " + f + " --method " + method + " --set " + quote(p.key + "=" + v);
         expectError(run("glyphscope", args + png), 2, p.key, args);

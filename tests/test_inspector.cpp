@@ -27,7 +27,7 @@
 #include <stb/stb_image.h>
 #pragma GCC diagnostic pop
 
-#include "settings.h"
+#include "method_table.h"
 
 namespace {
 

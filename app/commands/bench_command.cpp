@@ -40,8 +40,8 @@ int runBench(const std::vector<std::string>& argv, const std::string& commandLin
     // The atlas baseline is always measured, so every row has its ratio from the same run.
     std::vector<Variant> runs = variants.value();
     bool haveBaseline = false;
-    for (const auto& v : runs) haveBaseline = haveBaseline || (v.method == "atlas" && v.settings.atlas.px == 0 && v.swept.empty());
-    if (!haveBaseline) runs.insert(runs.begin(), Variant{"atlas", Settings{}, {}});
+    for (const auto& v : runs) haveBaseline = haveBaseline || (v.method == baselineMethod() && v.settings.atlas.px == 0 && v.swept.empty());
+    if (!haveBaseline) runs.insert(runs.begin(), Variant{baselineMethod(), Settings{}, {}});
 
     auto session = Session::open(a.get("--font"), 0, runs.front().settings.font);
     if (!session.ok()) return fail(kExitRuntime, session.error());
@@ -68,7 +68,7 @@ int runBench(const std::vector<std::string>& argv, const std::string& commandLin
             double med = median(ms), mean = 0, mn = 1e300;
             for (double x : ms) mean += x, mn = std::min(mn, x);
             mean /= static_cast<double>(ms.size());
-            bool baseline = v.method == "atlas" && v.settings.atlas.px == 0 && v.swept.empty();
+            bool baseline = v.method == baselineMethod() && v.settings.atlas.px == 0 && v.swept.empty();
             if (baseline && !atlasMedian.count(size)) atlasMedian[size] = med;
             MethodStats st = renderer.value()->stats();
             nlohmann::json r;

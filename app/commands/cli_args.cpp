@@ -13,7 +13,8 @@ namespace gs::cli {
 
 Result<void> checkAtlasLimit(const std::string& method, const Settings& settings, const Font& font,
                              const std::vector<uint32_t>& glyphs, double sizePx) {
-    if (method != "atlas") return {};
+    const MethodInfo* m = findMethod(method);
+    if (!m || m->family != MethodFamily::Atlas) return {};
     GLint maxTex = 0;
     glGetIntegerv(GL_MAX_TEXTURE_SIZE, &maxTex);
     double S = settings.atlas.px > 0 ? settings.atlas.px : sizePx;
@@ -145,9 +146,9 @@ Result<std::vector<Variant>> expandVariants(const std::vector<std::string>& meth
         std::string key = s.substr(0, eq);
         const ParamSpec* spec = findParam(key);
         if (!spec) return makeError("--set: unknown key '" + key + "' (glyphscope methods lists them).");
-        bool used = spec->methods.empty();
-        for (const auto& m : methods)
-            for (const auto& u : spec->methods) used = used || u == m;
+        const auto users = usersOf(key);
+        bool used = users.empty();
+        for (const auto& m : methods) used = used || std::find(users.begin(), users.end(), m) != users.end();
         if (!used) return makeError("--set " + key + ": no requested method uses this key.");
         Sweep sw{key, splitList(s.substr(eq + 1))};
         // Validate every value now, so a bad one fails before any work.

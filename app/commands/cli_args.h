@@ -9,6 +9,7 @@
 
 #include "font_loader.h"
 #include "result.h"
+#include "method_table.h"
 #include "settings.h"
 
 namespace gs::cli {

@@ -5,6 +5,8 @@
 #include <ctime>
 #include <fstream>
 
+#include "method_table.h"
+
 namespace gs::cli {
 
 std::string isoDate() {

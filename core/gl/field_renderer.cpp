@@ -4,6 +4,7 @@
 #include <set>
 
 #include "glyph_atlas.h"
+#include "msdf_generator.h"
 #include "parallel.h"
 #include "stopwatch.h"
 
@@ -16,6 +17,16 @@ Result<std::unique_ptr<MethodRenderer>> FieldRenderer::create(FieldMethod method
     r->program_ = std::move(prog.value());
     r->method_ = std::move(method);
     return std::unique_ptr<MethodRenderer>(std::move(r));
+}
+
+FieldTexels FieldRenderer::fieldTexels(uint32_t glyph) const {
+    FieldTexels t;
+    const DistanceField* f = field(glyph);
+    if (!f || f->grid.width == 0) return t;
+    t.grid = &f->grid;
+    t.value = [f](int u, int v, int c) { return f->at(u, v, c) / 255.0; };
+    t.distanceTexels = [f](Vec2 p) { return reconstructTexels(*f, p); };
+    return t;
 }
 
 const DistanceField* FieldRenderer::field(uint32_t glyph) const {

@@ -32,6 +32,7 @@ public:
     MethodStats stats() const override { return stats_; }
     /// The field of a glyph of the current scene (for overlays and the loupe), or null.
     const DistanceField* field(uint32_t glyph) const;
+    FieldTexels fieldTexels(uint32_t glyph) const override;
     /// Mean generation time per glyph of the fields built so far, ms.
     double msPerGlyph() const;
 

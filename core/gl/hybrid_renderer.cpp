@@ -118,6 +118,17 @@ std::string HybridRenderer::id() const {
     return "hybrid";
 }
 
+FieldTexels HybridRenderer::fieldTexels(uint32_t index) const {
+    FieldTexels t;
+    const GlyphData* g = glyph(index);
+    if (!g || g->field.grid.width == 0) return t;
+    const HybridField* f = &g->field;
+    t.grid = &f->grid;
+    t.value = [f](int u, int v, int c) { return f->value(u, v, c); };
+    t.distanceTexels = [f](Vec2 p) { return hybridSdfTexels(*f, p); };
+    return t;
+}
+
 const HybridRenderer::GlyphData* HybridRenderer::glyph(uint32_t index) const {
     auto it = glyphs_.find(index);
     return it == glyphs_.end() ? nullptr : &it->second;

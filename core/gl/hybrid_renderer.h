@@ -50,7 +50,8 @@ public:
     Result<void> upload(const Scene& scene, std::shared_ptr<PreparedScene> prepared) override;
     void draw(const DrawParams& params) override;
     MethodStats stats() const override { return stats_; }
-    bool supports(DebugView view) const override { return view == DebugView::None || view == DebugView::Regions; }
+    /// The hybrids' SDF in channel 0, the selectors (combined, error) after it.
+    FieldTexels fieldTexels(uint32_t glyph) const override;
 
     /// Per glyph of the current scene: its corners and whether any of it is drawn with Slug.
     struct GlyphData {

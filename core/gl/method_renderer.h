@@ -12,7 +12,9 @@
 #include <string>
 #include <vector>
 
+#include "distance_field.h"
 #include "font_loader.h"
+#include "method_table.h"
 #include "parallel.h"
 #include "result.h"
 #include "settings.h"
@@ -30,9 +32,6 @@ struct Scene {
     std::vector<GlyphInstance> glyphs;
     double sizePx = 48;  // pixels per em of the layout (the intended display size)
 };
-
-/// Debug outputs a renderer may support (see docs/cli.md `--overlay`).
-enum class DebugView { None, Regions, Cost, Bands };
 
 struct DrawParams {
     glm::mat4 transform{1.0f};     // layout px → clip space (may be a perspective)
@@ -63,6 +62,16 @@ public:
     virtual bool cancelled() const { return false; }
 };
 
+/// One glyph's distance field as the renderer samples it, for the inspector's texel view and loupe.
+struct FieldTexels {
+    const FieldGrid* grid = nullptr;  // null: no field for this glyph
+    /// Channel `channel` of texel (u, v) as the GPU reads it, 0–1.
+    std::function<double(int u, int v, int channel)> value;
+    /// The signed distance the fragment shader reconstructs at em point `p`, texels, inside > 0
+    /// (the CPU model of its filtering: msdf_generator.h's reconstructTexels, hybrid_regions_error.h's hybridSdfTexels).
+    std::function<double(Vec2 p)> distanceTexels;
+};
+
 class MethodRenderer {
 public:
     virtual ~MethodRenderer() = default;
@@ -81,8 +90,14 @@ public:
     /// Binds its state and issues its draw calls into the bound framebuffer.
     virtual void draw(const DrawParams& params) = 0;
     virtual MethodStats stats() const = 0;
-    /// Whether draw() honours this debug view (regions: hybrids; cost and bands: Slug-based).
-    virtual bool supports(DebugView view) const { return view == DebugView::None; }
+    /// Whether draw() honours this debug view: the method table's row says (regions: hybrids;
+    /// cost and bands: Slug).
+    bool supports(DebugView view) const {
+        const MethodInfo* m = findMethod(id());
+        return view == DebugView::None || (m && m->hasDebugView(view));
+    }
+    /// The field of `glyph` in the current scene, for methods whose row has field views.
+    virtual FieldTexels fieldTexels(uint32_t /*glyph*/) const { return {}; }
 };
 
 /// setScene() for a renderer with both stages: prepare() then upload() on this thread.
@@ -106,8 +121,30 @@ bool parallelForWithProgress(std::size_t n, BuildProgress* progress, const char*
     return !(progress && progress->cancelled());
 }
 
-/// Creates the renderer of method `id` (docs/cli.md ids) with its settings; compiles its shaders.
+/// One row of the renderer factory (renderer_factory.cpp): a method id and how to make its renderer.
+struct RendererRow {
+    std::string id;
+    std::function<Result<std::unique_ptr<MethodRenderer>>(const Settings&)> create;
+};
+/// The factory's rows, in the method table's order (a test checks both hold the same ids).
+const std::vector<RendererRow>& rendererTable();
+
+/// Creates the renderer of method `id` (docs/cli.md ids) from its row, with its settings;
+/// compiles its shaders.
 Result<std::unique_ptr<MethodRenderer>> createRenderer(const std::string& id, const Settings& settings);
+
+/// Tests only: adds `row` to the factory until the returned guard is destroyed (with a
+/// ScopedMethodRow, a dummy method). Not thread-safe.
+class ScopedRendererRow {
+public:
+    explicit ScopedRendererRow(RendererRow row);
+    ~ScopedRendererRow();
+    ScopedRendererRow(const ScopedRendererRow&) = delete;
+    ScopedRendererRow& operator=(const ScopedRendererRow&) = delete;
+
+private:
+    std::string id_;
+};
 
 /// The standard 2D transform: layout px of a width × height image (y down) → clip space,
 /// optionally rotated by `rotateDeg` about the image centre.

@@ -1,4 +1,8 @@
-// Maps method ids to renderers; each method's settings are read here and nowhere else.
+// The renderer factory: one row per method id of the method table (method_table.h), making
+// that method's renderer from the settings; each method's settings are read here and in its
+// renderer, nowhere else. Also the standard transforms.
+#include <algorithm>
+
 #include <glm/gtc/matrix_transform.hpp>
 
 #include "atlas_renderer.h"
@@ -10,25 +14,57 @@
 
 namespace gs {
 
+namespace {
+
+std::vector<std::string> stepDefines(const Settings& s) {
+    return s.sdf.smoothStep ? std::vector<std::string>{"SMOOTH_STEP"} : std::vector<std::string>{};
+}
+
+std::vector<RendererRow> builtInRenderers() {
+    return {
+        {"atlas", [](const Settings& s) { return AtlasRenderer::create(s); }},
+        {"sdf",
+         [](const Settings& s) {
+             SdfSettings sdf = s.sdf;
+             return FieldRenderer::create(
+                 {"sdf", "sdf.frag", stepDefines(s), [sdf](const Outline& o) { return generateSdf(o, sdf); }});
+         }},
+        {"msdf",
+         [](const Settings& s) {
+             MsdfSettings msdf = s.msdf;
+             std::vector<std::string> defines = stepDefines(s);
+             if (msdf.mtsdf) defines.push_back("MTSDF");
+             return FieldRenderer::create(
+                 {"msdf", "msdf.frag", defines, [msdf](const Outline& o) { return generateMsdf(o, msdf); }});
+         }},
+        {"slug", [](const Settings& s) { return SlugRenderer::create(s); }},
+        {"hybrid-stencil", [](const Settings& s) { return HybridRenderer::create(HybridMode::Stencil, s); }},
+        {"hybrid-tiles", [](const Settings& s) { return HybridRenderer::create(HybridMode::Tiles, s); }},
+        {"hybrid-combined", [](const Settings& s) { return HybridRenderer::create(HybridMode::Combined, s); }},
+        {"hybrid-error", [](const Settings& s) { return HybridRenderer::create(HybridMode::Error, s); }},
+    };
+}
+
+std::vector<RendererRow>& rows() {
+    static std::vector<RendererRow> r = builtInRenderers();
+    return r;
+}
+
+}  // namespace
+
+const std::vector<RendererRow>& rendererTable() { return rows(); }
+
 Result<std::unique_ptr<MethodRenderer>> createRenderer(const std::string& id, const Settings& s) {
-    std::vector<std::string> step;
-    if (s.sdf.smoothStep) step.push_back("SMOOTH_STEP");
-    if (id == "atlas") return AtlasRenderer::create(s);
-    if (id == "hybrid-stencil") return HybridRenderer::create(HybridMode::Stencil, s);
-    if (id == "hybrid-tiles") return HybridRenderer::create(HybridMode::Tiles, s);
-    if (id == "hybrid-combined") return HybridRenderer::create(HybridMode::Combined, s);
-    if (id == "hybrid-error") return HybridRenderer::create(HybridMode::Error, s);
-    if (id == "slug") return SlugRenderer::create(s);
-    if (id == "sdf") {
-        SdfSettings sdf = s.sdf;
-        return FieldRenderer::create({"sdf", "sdf.frag", step, [sdf](const Outline& o) { return generateSdf(o, sdf); }});
-    }
-    if (id == "msdf") {
-        MsdfSettings msdf = s.msdf;
-        if (msdf.mtsdf) step.push_back("MTSDF");
-        return FieldRenderer::create({"msdf", "msdf.frag", step, [msdf](const Outline& o) { return generateMsdf(o, msdf); }});
-    }
+    for (const auto& row : rows())
+        if (row.id == id) return row.create(s);
     return makeError("Unknown method '" + id + "' (glyphscope methods lists them).");
+}
+
+ScopedRendererRow::ScopedRendererRow(RendererRow row) : id_(row.id) { rows().push_back(std::move(row)); }
+
+ScopedRendererRow::~ScopedRendererRow() {
+    auto& r = rows();
+    r.erase(std::remove_if(r.begin(), r.end(), [&](const RendererRow& row) { return row.id == id_; }), r.end());
 }
 
 glm::mat4 imageTransform(double width, double height, double rotateDeg) {

@@ -42,9 +42,6 @@ public:
     Result<void> upload(const Scene& scene, std::shared_ptr<PreparedScene> prepared) override;
     void draw(const DrawParams& params) override;
     MethodStats stats() const override { return stats_; }
-    bool supports(DebugView view) const override {
-        return view == DebugView::None || view == DebugView::Cost || view == DebugView::Bands;
-    }
     /// The data of the last scene (glyph order: ascending glyph index), for overlays and reports.
     const SlugData& data() const { return data_; }
     /// Tests: draw() writes (raw coverage, 1 where a root was NaN or infinite, curves evaluated, 1)
