@@ -58,6 +58,14 @@ target_include_directories(gs_commands PUBLIC app/commands)
 target_link_libraries(gs_commands PUBLIC gs_gl nlohmann_json::nlohmann_json)
 target_compile_definitions(gs_commands PUBLIC GLYPHSCOPE_VERSION="${PROJECT_VERSION}")
 
+# The inspector's model without its window (state, options, persistence, copy-as-command, the
+# chart run): no ImGui, GLFW or OpenImageIO, so every build has it and the tests drive it in process.
+set(GS_INSPECTOR_MODEL_SOURCES ui/inspector_state.cpp app/inspector_persist.cpp app/inspector_options.cpp
+    app/inspector_command.cpp app/inspector_chart.cpp app/chart_data.cpp)
+add_library(gs_inspector_model STATIC ${GS_INSPECTOR_MODEL_SOURCES})
+target_include_directories(gs_inspector_model PUBLIC app ui)
+target_link_libraries(gs_inspector_model PUBLIC gs_commands)
+
 add_executable(glyphscope-bench app/bench_main.cpp)
 target_link_libraries(glyphscope-bench PRIVATE gs_commands)
 
@@ -68,6 +76,9 @@ if(GLYPHSCOPE_INSPECTOR)
   file(GLOB GS_UI_SOURCES CONFIGURE_DEPENDS ui/*.cpp)
   file(GLOB GS_APP_SOURCES CONFIGURE_DEPENDS app/*.cpp)
   list(FILTER GS_APP_SOURCES EXCLUDE REGEX "(bench_main|image_io_module)\\.cpp$")
+  list(TRANSFORM GS_INSPECTOR_MODEL_SOURCES PREPEND ${CMAKE_SOURCE_DIR}/)
+  list(REMOVE_ITEM GS_APP_SOURCES ${GS_INSPECTOR_MODEL_SOURCES})
+  list(REMOVE_ITEM GS_UI_SOURCES ${GS_INSPECTOR_MODEL_SOURCES})
   # OpenImageIO only in a module beside the executable, opened on the first image read or write
   # (app/image_io.cpp): its ~265 libraries would otherwise load with every command.
   add_library(glyphscope-imageio MODULE app/image_io_module.cpp)
@@ -77,7 +88,7 @@ if(GLYPHSCOPE_INSPECTOR)
   add_executable(glyphscope ${GS_APP_SOURCES} ${GS_UI_SOURCES})
   set_target_properties(glyphscope PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
   target_include_directories(glyphscope PRIVATE app ui)
-  target_link_libraries(glyphscope PRIVATE gs_commands PkgConfig::IMGUI PkgConfig::GLFW ${CMAKE_DL_LIBS})
+  target_link_libraries(glyphscope PRIVATE gs_inspector_model PkgConfig::IMGUI PkgConfig::GLFW ${CMAKE_DL_LIBS})
   target_compile_definitions(glyphscope PRIVATE GS_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
   add_dependencies(glyphscope glyphscope-imageio)
   install(TARGETS glyphscope glyphscope-bench RUNTIME DESTINATION bin)
@@ -91,7 +102,7 @@ if(BUILD_TESTING)
   file(GLOB GS_TEST_SOURCES CONFIGURE_DEPENDS tests/test_*.cpp)
   add_executable(gs_tests ${GS_TEST_SOURCES})
   target_include_directories(gs_tests PRIVATE tests)
-  target_link_libraries(gs_tests PRIVATE gs_commands GTest::gtest GTest::gtest_main)
+  target_link_libraries(gs_tests PRIVATE gs_inspector_model GTest::gtest GTest::gtest_main)
   target_compile_definitions(gs_tests PRIVATE GS_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
                              GS_BINARY_DIR="${CMAKE_BINARY_DIR}")
   gtest_discover_tests(gs_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)

@@ -92,7 +92,7 @@ int runRender(const std::vector<std::string>& argv, const std::string&) {
             glm::vec4 v(c.value()[0], c.value()[1], c.value()[2], 1);
             (std::string(k) == "--fg" ? fg : bg) = v;
         }
-    auto overlays = parseOverlays(a.get("--overlay"));
+    auto overlays = parseOverlayList("--overlay", a.get("--overlay"), true);
     if (!overlays.ok()) return fail(kExitUsage, overlays.error());
 
     auto session = Session::open(a.get("--font"), face.value(), settings.value().font);
@@ -113,7 +113,7 @@ int runRender(const std::vector<std::string>& argv, const std::string&) {
     if (!renderer.ok()) return fail(kExitRuntime, renderer.error());
     for (Overlay o : overlays.value())
         if (!overlaySupported(o, *renderer.value()))
-            return fail(kExitUsage, "--overlay " + overlayName(o) + ": method " + method + " has no such output.");
+            return fail(kExitUsage, "--overlay " + overlayInfo(o).name + ": method " + method + " has no such output.");
     auto fits = checkAtlasLimit(method, settings.value(), *s.font, sceneGlyphs(ts.value().scene), text.value().sizePx);
     if (!fits.ok()) return fail(kExitRuntime, fits.error());
     auto built = renderer.value()->setScene(ts.value().scene);
@@ -131,7 +131,7 @@ int runRender(const std::vector<std::string>& argv, const std::string&) {
     if (!image.ok()) return fail(kExitRuntime, image.error());
     auto w = writePng(a.get("--out"), W, H, image.value().channels, image.value().pixels);
     if (!w.ok()) return fail(kExitRuntime, w.error());
-    for (const auto& line : image.value().notes) std::fprintf(stderr, "%s\n", line.c_str());
+    for (const auto& line : image.value().notes()) std::fprintf(stderr, "%s\n", line.c_str());
     return kExitOk;
 }
 

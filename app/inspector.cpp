@@ -60,7 +60,7 @@ int runInspectorWindow(const std::vector<std::string>& argv, const std::string& 
     using namespace gs::inspector;
     for (const auto& a : argv)
         if (a == "--help" || a == "-h") {
-            std::fputs(inspectorHelp(), stdout);
+            std::fputs(inspectorHelp().c_str(), stdout);
             return kExitOk;
         }
     auto args = parseInspectorArgs(argv);

@@ -235,7 +235,7 @@ void InspectorApp::refreshStatus() {
     std::shared_ptr<const Font> font = paneFont(a);
     if (font)
         status_.command = renderCommand(state_, a, *font, panes_[a].status.width, panes_[a].status.height,
-                                        panes_[a].status.supports);
+                                        panes_[a].status.available);
 }
 
 void InspectorApp::frame() {
@@ -307,7 +307,7 @@ nlohmann::json InspectorApp::screenshotJson(const std::string& image) const {
         const ui::PaneStatus& p = panes_[i].status;
         std::string cmd;
         auto f = const_cast<InspectorApp*>(this)->paneFont(i);
-        if (f) cmd = renderCommand(state_, i, *f, p.width, p.height, p.supports);
+        if (f) cmd = renderCommand(state_, i, *f, p.width, p.height, p.available);
         j["panes_status"].push_back(
             {{"method", state_.panes[i].method},
              {"built_method", p.builtMethod},
@@ -328,8 +328,9 @@ nlohmann::json InspectorApp::screenshotJson(const std::string& image) const {
              {"error_rmse", p.errorRmse},
              {"supports", [&] {
                   nlohmann::json a = nlohmann::json::array();
-                  for (int v = 1; v < 4; ++v)
-                      if (p.supports[v]) a.push_back(debugViewName(static_cast<DebugView>(v)));
+                  for (const auto& o : overlayCatalogue())
+                      if (o.kind == OverlayKind::DebugView && p.available[static_cast<std::size_t>(o.id)])
+                          a.push_back(o.name);
                   return a;
               }()}});
     }

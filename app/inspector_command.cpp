@@ -37,7 +37,7 @@ std::string hexColour(const std::array<float, 3>& c) {
 }
 
 std::string renderCommand(const ui::InspectorState& s, int pane, const Font& font, int width, int height,
-                          const bool supports[4], const std::string& out) {
+                          const OverlayAvailability& available, const std::string& out) {
     const ui::PaneState& p = s.panes[pane];
     const ui::ViewState& v = s.view;
     double size = s.doc.sizePx * v.zoom;
@@ -60,20 +60,13 @@ std::string renderCommand(const ui::InspectorState& s, int pane, const Font& fon
     else if (v.rotateDeg != 0) c += " --rotate " + num(v.rotateDeg);
     bool defaultColours = hexColour(s.doc.fg) == "000000" && hexColour(s.doc.bg) == "ffffff";
     if (!defaultColours) c += " --fg " + hexColour(s.doc.fg) + " --bg " + hexColour(s.doc.bg);
-    std::vector<std::string> overlays;
-    const ui::OverlayState& ov = s.overlays;
-    if (supports[static_cast<int>(ov.debug)]) {
-        if (ov.debug == DebugView::Regions) overlays.push_back("regions");
-        if (ov.debug == DebugView::Cost) overlays.push_back("cost");
-        if (ov.debug == DebugView::Bands) overlays.push_back("bands");
-    }
-    if (ov.error) overlays.push_back("error");
-    if (ov.points) overlays.push_back("points");
-    if (!overlays.empty()) {
-        std::string list;
-        for (const auto& name : overlays) list += (list.empty() ? "" : ",") + name;
-        c += " --overlay " + list;
-    }
+    // The overlays `render` has, that are on and that the pane's renderer shows.
+    std::string list;
+    for (const auto& row : overlayCatalogue())
+        if (row.commandLine() && s.overlays.has(row.id) &&
+            (row.needs == OverlayNeeds::Nothing || available[static_cast<std::size_t>(row.id)]))
+            list += (list.empty() ? "" : ",") + row.name;
+    if (!list.empty()) c += " --overlay " + list;
     return c + " --out " + shellQuote(out);
 }
 

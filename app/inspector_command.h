@@ -14,9 +14,9 @@ namespace gs::inspector {
 std::string shellQuote(const std::string& s);
 
 /// The render line of pane `pane` at `width` × `height` px, drawn with `font`; `--out` is `out`.
-/// A debug view the pane's renderer lacks (`supports`, by DebugView) is left out, as the view does.
+/// An overlay the pane's renderer lacks (`available`, by Overlay) is left out, as the view does.
 std::string renderCommand(const ui::InspectorState& s, int pane, const Font& font, int width, int height,
-                          const bool supports[4], const std::string& out = "view.png");
+                          const OverlayAvailability& available, const std::string& out = "view.png");
 
 /// rrggbb of a 0–1 colour (rounded like the view draws it).
 std::string hexColour(const std::array<float, 3>& c);

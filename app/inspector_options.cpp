@@ -15,13 +15,13 @@ const std::set<std::string> kFlags = {"--reset", "--no-save", "--fit"};
 
 }  // namespace
 
-const char* inspectorHelp() {
-    return R"(glyphscope [options]   the inspector (a window; without a display: the headless comparison)
+std::string inspectorHelp() {
+    std::string help = R"(glyphscope [options]   the inspector (a window; without a display: the headless comparison)
   --font F --face N --text S --size PX --fg RGB --bg RGB
   --method M | --compare M1,M2[,M3,M4]       one pane, or 2 or 4 panes with a locked camera
   --set [PANE:]key=value ...                 a parameter (every pane, or pane 1-4)
   --zoom Z --pan X,Y | --fit --rotate DEG | --camera YAW,PITCH,DIST
-  --overlay error,points,corners,wireframe,field,selector,regions,cost,bands
+  --overlay LIST                             of: %OVERLAYS%
   --loupe X,Y                                show the loupe pinned at pane-1 pixel X,Y
   --window WxH --panel-width PX
   --screenshot FILE [--frames N]             save the window as PNG (+ FILE.json) and exit
@@ -29,6 +29,10 @@ const char* inspectorHelp() {
   --ui-script "click ID; type TEXT; key enter; wait N; shot FILE; ..."
   --reset (ignore the saved state)  --no-save (do not save it on exit)
 )";
+    // The overlay names come from the catalogue.
+    const std::string mark = "%OVERLAYS%";
+    help.replace(help.find(mark), mark.size(), overlayNames(false));
+    return help;
 }
 
 Result<cli::Args> parseInspectorArgs(const std::vector<std::string>& argv) {
@@ -133,19 +137,10 @@ Result<void> applyInspectorArgs(const cli::Args& a, ui::InspectorState& s, RunOp
         s.view.panX = p.value()[0], s.view.panY = p.value()[1];
     }
     if (a.has("--overlay")) {
+        auto list = parseOverlayList("--overlay", a.get("--overlay"), false);
+        if (!list.ok()) return makeError(list.error());
         s.overlays = ui::OverlayState{};
-        for (const auto& name : cli::splitList(a.get("--overlay"))) {
-            if (name == "error") s.overlays.error = true;
-            else if (name == "points") s.overlays.points = true;
-            else if (name == "wireframe") s.overlays.wireframe = true;
-            else if (name == "corners") s.overlays.corners = true;
-            else if (name == "field") s.overlays.field = true;
-            else if (name == "selector") s.overlays.field = true, s.overlays.fieldChannel = 1;
-            else if (name == "regions") s.overlays.debug = DebugView::Regions;
-            else if (name == "cost") s.overlays.debug = DebugView::Cost;
-            else if (name == "bands") s.overlays.debug = DebugView::Bands;
-            else return makeError("--overlay: unknown overlay '" + name + "' (error, points, corners, wireframe, field, selector, regions, cost, bands).");
-        }
+        for (Overlay o : list.value()) s.overlays.set(o, true);
     }
     if (a.has("--loupe")) {
         auto p = cli::parseTuple("--loupe", a.get("--loupe"), 2);
@@ -154,12 +149,17 @@ Result<void> applyInspectorArgs(const cli::Args& a, ui::InspectorState& s, RunOp
         s.loupe.pinX = static_cast<int>(p.value()[0]), s.loupe.pinY = static_cast<int>(p.value()[1]);
     }
     if (a.has("--window")) {
-        int w = 0, h = 0;
-        char x = 0;
-        if (std::sscanf(a.get("--window").c_str(), "%d%c%d", &w, &x, &h) != 3 || x != 'x' || w < 320 || h < 240 ||
-            w > 8192 || h > 8192)
-            return makeError("--window: '" + a.get("--window") + "' must be WxH, e.g. 1280x800 (at least 320x240).");
-        s.windowW = w, s.windowH = h;
+        const std::string v = a.get("--window");
+        auto parts = cli::splitList(v, 'x');
+        bool ok = parts.size() == 2;
+        int size[2] = {0, 0};
+        for (int i = 0; ok && i < 2; ++i) {
+            auto n = parseInteger("--window", parts[i], i ? 240 : 320, 8192);
+            ok = n.ok();
+            if (ok) size[i] = n.value();
+        }
+        if (!ok) return makeError("--window: '" + v + "' must be WxH, e.g. 1280x800 (at least 320x240).");
+        s.windowW = size[0], s.windowH = size[1];
     }
     if (a.has("--panel-width")) {
         auto p = parseNumber("--panel-width", a.get("--panel-width"), 200, 2000);

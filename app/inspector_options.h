@@ -25,6 +25,6 @@ Result<cli::Args> parseInspectorArgs(const std::vector<std::string>& argv);
 Result<void> applyInspectorArgs(const cli::Args& a, ui::InspectorState& s, RunOptions& run);
 
 /// The inspector's --help text.
-const char* inspectorHelp();
+std::string inspectorHelp();
 
 }  // namespace gs::inspector

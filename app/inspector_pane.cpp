@@ -137,9 +137,7 @@ void PaneView::finishJob(bool wanted) {
         status.label = methodLabel(jobWant_.method, jobWant_.settings);
         status.rebuildMs = 1000 * job->seconds();
         status.stats = renderer_->stats();
-        for (int i = 0; i < 4; ++i) status.supports[i] = renderer_->supports(static_cast<DebugView>(i));
-        status.hasField = hasFieldView(*renderer_);
-        status.hasSelector = hasSelectorView(*renderer_);
+        if (const MethodInfo* m = findMethod(renderer_->id())) status.available = overlaysAvailable(*m);
         status.drawMs = 0;
         return;
     }
@@ -221,7 +219,8 @@ void PaneView::drawDirect(const PaneFrame& f) {
     p.transform = f.transform;
     p.viewportPx = glm::vec2(f.width, f.height);
     p.color = quantised(s.doc.fg);
-    if (s.overlays.debug != DebugView::None && renderer_->supports(s.overlays.debug)) p.debug = s.overlays.debug;
+    const DebugView view = s.overlays.debugView();
+    if (view != DebugView::None && renderer_->supports(view)) p.debug = view;
     if (f.software) {
         // llvmpipe's timer queries are wrong: wall clock around the draw and glFinish.
         glFinish();
@@ -248,12 +247,16 @@ void PaneView::render(const PaneFrame& f) {
     status.height = f.height;
     target.resize(f.width, f.height);
     const ui::OverlayState& o = s.overlays;
-    bool cpu = o.error || o.points || o.corners || o.wireframe || (o.field && status.hasField);
+    // A CPU composite (any overlay but a renderer debug view) that the built method can show.
+    auto shown = [&](Overlay id) { return o.has(id) && status.available[static_cast<std::size_t>(id)]; };
+    bool cpu = false;
+    for (const auto& row : overlayCatalogue())
+        cpu = cpu || (row.kind != OverlayKind::DebugView && o.has(row.id) &&
+                      (row.needs == OverlayNeeds::Nothing || shown(row.id)));
     status.errorRmse = -1;
     char head[160];
-    std::snprintf(head, sizeof head, "%d|%dx%d|%d%d%d%d%d%d%d|%.4f,%.4f,%.4f|%.4f,%.4f,%.4f", generation_, f.width,
-                  f.height, o.error, o.points, o.corners, o.wireframe, o.field, o.fieldChannel, static_cast<int>(o.debug),
-                  s.doc.fg[0], s.doc.fg[1], s.doc.fg[2], s.doc.bg[0], s.doc.bg[1], s.doc.bg[2]);
+    std::snprintf(head, sizeof head, "%d|%dx%d|%s|%.4f,%.4f,%.4f|%.4f,%.4f,%.4f", generation_, f.width, f.height,
+                  o.key().c_str(), s.doc.fg[0], s.doc.fg[1], s.doc.fg[2], s.doc.bg[0], s.doc.bg[1], s.doc.bg[2]);
     std::string key = head + matrixKey(f.transform) + (renderer_ ? "" : "none");
     if (!cpu || !renderer_ || !scene_) {
         compositeKey_.clear();
@@ -276,16 +279,16 @@ void PaneView::render(const PaneFrame& f) {
     req.transform = f.transform;
     req.fg = quantised(s.doc.fg);
     req.bg = quantised(s.doc.bg);
-    std::vector<cli::Overlay> list;
-    if (o.debug == DebugView::Regions && renderer_->supports(o.debug)) list.push_back(cli::Overlay::Regions);
-    if (o.debug == DebugView::Cost && renderer_->supports(o.debug)) list.push_back(cli::Overlay::Cost);
-    if (o.debug == DebugView::Bands && renderer_->supports(o.debug)) list.push_back(cli::Overlay::Bands);
-    if (o.error) list.push_back(cli::Overlay::Error);
-    if (o.points) list.push_back(cli::Overlay::Points);
+    // What `render --overlay` draws (debug views, composites) goes to renderWithOverlays; the
+    // inspector-only ones are drawn over its image below.
+    std::vector<Overlay> list;
+    for (const auto& row : overlayCatalogue())
+        if (row.commandLine() && o.has(row.id) && (row.needs == OverlayNeeds::Nothing || shown(row.id)))
+            list.push_back(row.id);
     cli::OverlayContext oc{*builtFont_, *scene_, req, *renderer_, scratch_, s.view.zoom * (s.view.world ? 4.0 : 1.0)};
     Result<cli::OutputImage> image = makeError("not drawn");
     std::vector<std::vector<Vec2>> draws;
-    if (o.wireframe) draws = captureDrawnTriangles([&] { image = cli::renderWithOverlays(oc, list, true); });
+    if (o.has(Overlay::Wireframe)) draws = captureDrawnTriangles([&] { image = cli::renderWithOverlays(oc, list, true); });
     else image = cli::renderWithOverlays(oc, list, true);
     if (!image.ok()) {
         status.error = image.error();
@@ -293,11 +296,11 @@ void PaneView::render(const PaneFrame& f) {
         return;
     }
     std::vector<uint8_t>& rgb = image.value().pixels;
-    lastRmse_ = -1;
-    for (const auto& note : image.value().notes) std::sscanf(note.c_str(), "error overlay: RMSE %lf", &lastRmse_);
+    lastRmse_ = image.value().error ? image.value().error->rmse : -1;
     status.errorRmse = lastRmse_;
-    if (o.field) drawFieldTexels(rgb, f.width, f.height, *renderer_, scene_->scene, f.transform, o.fieldChannel);
-    if (o.corners) {
+    if (shown(Overlay::Field) || shown(Overlay::Selector))
+        drawFieldTexels(rgb, f.width, f.height, *renderer_, scene_->scene, f.transform, o.has(Overlay::Selector) ? 1 : 0);
+    if (o.has(Overlay::Corners)) {
         const ui::PaneState& pane = s.panes[paneIndex_];
         // The threshold the method's row names (msdf.angle for msdf, hybrid.theta_max otherwise).
         const MethodInfo* m = findMethod(pane.method);
@@ -305,7 +308,7 @@ void PaneView::render(const PaneFrame& f) {
         double theta = threshold ? threshold->read(pane.settings) : pane.settings.hybrid.thetaMaxDeg;
         drawCorners(rgb, f.width, f.height, scene_->scene, theta, layoutToImage(f.transform, f.width, f.height));
     }
-    if (o.wireframe) drawWireframe(rgb, f.width, f.height, draws, layoutToImage(f.transform, f.width, f.height));
+    if (o.has(Overlay::Wireframe)) drawWireframe(rgb, f.width, f.height, draws, layoutToImage(f.transform, f.width, f.height));
     target.upload(rgb, 3);
 }
 

@@ -27,9 +27,8 @@ json stateToJson(const ui::InspectorState& s) {
     const ui::ViewState& v = s.view;
     j["view"] = {{"zoom", v.zoom},         {"pan", {v.panX, v.panY}}, {"rotate_deg", v.rotateDeg}, {"world", v.world},
                  {"yaw_deg", v.yawDeg},    {"pitch_deg", v.pitchDeg}, {"distance", v.distance}};
-    const ui::OverlayState& o = s.overlays;
-    j["overlays"] = {{"error", o.error},         {"points", o.points}, {"corners", o.corners}, {"wireframe", o.wireframe},
-                     {"field", o.field},         {"field_channel", o.fieldChannel}, {"debug", debugViewName(o.debug)}};
+    j["overlays"] = json::object();  // every catalogue row by name: on or off
+    for (const auto& o : overlayCatalogue()) j["overlays"][o.name] = s.overlays.has(o.id);
     j["loupe"] = {{"enabled", s.loupe.enabled}, {"radius", s.loupe.radius}, {"pinned", s.loupe.pinned},
                   {"pin", {s.loupe.pinX, s.loupe.pinY}}};
     j["pane_count"] = s.paneCount;
@@ -80,17 +79,18 @@ void stateFromJson(const json& j, ui::InspectorState& s, std::vector<std::string
     }
     if (j.contains("overlays")) {
         const json& o = j["overlays"];
-        get(o, "error", s.overlays.error);
-        get(o, "points", s.overlays.points);
-        get(o, "corners", s.overlays.corners);
-        get(o, "wireframe", s.overlays.wireframe);
-        get(o, "field", s.overlays.field);
-        get(o, "field_channel", s.overlays.fieldChannel);
-        s.overlays.fieldChannel = s.overlays.fieldChannel == 1 ? 1 : 0;
-        std::string d = "none";
-        get(o, "debug", d);
-        for (DebugView v : {DebugView::None, DebugView::Regions, DebugView::Cost, DebugView::Bands})
-            if (debugViewName(v) == d) s.overlays.debug = v;
+        for (const auto& row : overlayCatalogue()) {
+            bool on = s.overlays.has(row.id);
+            get(o, row.name.c_str(), on);
+            s.overlays.set(row.id, on);
+        }
+        // Files saved before the catalogue: the debug view by name, the selector as field channel 1.
+        std::string debug;
+        get(o, "debug", debug);
+        if (const OverlayInfo* v = findOverlay(debug); v && v->kind == OverlayKind::DebugView) s.overlays.set(v->id, true);
+        int channel = 0;
+        get(o, "field_channel", channel);
+        if (channel == 1 && s.overlays.has(Overlay::Field)) s.overlays.set(Overlay::Selector, true);
     }
     if (j.contains("loupe")) {
         const json& l = j["loupe"];

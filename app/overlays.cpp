@@ -5,42 +5,11 @@
 #include <cstdio>
 #include <filesystem>
 
-#include "hybrid_renderer.h"
-#include "quality_metrics.h"
 #include "scene_reference.h"
 
 namespace gs::cli {
 
-Result<std::vector<Overlay>> parseOverlays(const std::string& list) {
-    std::vector<Overlay> out;
-    if (list.empty()) return out;
-    for (const auto& name : splitList(list)) {
-        if (name == "regions") out.push_back(Overlay::Regions);
-        else if (name == "error") out.push_back(Overlay::Error);
-        else if (name == "bands") out.push_back(Overlay::Bands);
-        else if (name == "cost") out.push_back(Overlay::Cost);
-        else if (name == "points") out.push_back(Overlay::Points);
-        else return makeError("--overlay: unknown overlay '" + name + "' (regions, error, bands, cost, points).");
-    }
-    return out;
-}
-
-std::string overlayName(Overlay o) {
-    switch (o) {
-        case Overlay::Regions: return "regions";
-        case Overlay::Error: return "error";
-        case Overlay::Bands: return "bands";
-        case Overlay::Cost: return "cost";
-        case Overlay::Points: return "points";
-    }
-    return "?";
-}
-
 namespace {
-
-DebugView debugViewOf(Overlay o) {
-    return o == Overlay::Regions ? DebugView::Regions : o == Overlay::Bands ? DebugView::Bands : DebugView::Cost;
-}
 
 void dot(std::vector<uint8_t>& rgb, int W, int H, Vec2 p, int radius, uint8_t r, uint8_t g, uint8_t b) {
     int cx = static_cast<int>(std::floor(p.x)), cy = static_cast<int>(std::floor(p.y));
@@ -55,8 +24,21 @@ void dot(std::vector<uint8_t>& rgb, int W, int H, Vec2 p, int radius, uint8_t r,
 }  // namespace
 
 bool overlaySupported(Overlay o, const MethodRenderer& r) {
-    if (o == Overlay::Error || o == Overlay::Points) return true;
-    return r.supports(debugViewOf(o));
+    const MethodInfo* m = findMethod(r.id());
+    return m && overlayAvailable(o, *m);
+}
+
+std::vector<std::string> OutputImage::notes() const {
+    std::vector<std::string> lines;
+    if (regions) lines.push_back(describeRegions(*regions));
+    if (error) {
+        char buf[200];
+        std::snprintf(buf, sizeof buf,
+                      "error overlay: RMSE %.3f grey levels, max %.1f, %d speckles (red: too light, blue: too dark)",
+                      error->rmse, error->maxAbs, error->speckles);
+        lines.push_back(buf);
+    }
+    return lines;
 }
 
 Result<OutputImage> renderWithOverlays(OverlayContext& c, const std::vector<Overlay>& overlays, bool colour) {
@@ -65,14 +47,14 @@ Result<OutputImage> renderWithOverlays(OverlayContext& c, const std::vector<Over
     // A renderer debug view replaces the image (regions, bands, cost are colourings of the text).
     RenderRequest req = c.request;
     for (Overlay o : overlays)
-        if (o == Overlay::Regions || o == Overlay::Bands || o == Overlay::Cost) req.debug = debugViewOf(o);
+        if (overlayInfo(o).kind == OverlayKind::DebugView) req.debug = overlayInfo(o).view;
     bool needError = std::find(overlays.begin(), overlays.end(), Overlay::Error) != overlays.end();
     if (needError) req.fg = {0, 0, 0, 1}, req.bg = {1, 1, 1, 1};
     auto rgba = renderRgba(c.renderer, c.target, req);
     if (!rgba.ok()) return makeError(rgba.error());
     const MethodInfo* method = findMethod(c.renderer.id());
     if (req.debug == DebugView::Regions && method && method->family == MethodFamily::Hybrid)
-        out.notes.push_back(describeRegions(countHybridRegions(rgba.value(), W, H)));
+        out.regions = countHybridRegions(rgba.value(), W, H);
     bool rgbOut = colour || !overlays.empty();
     if (!rgbOut) {
         out.channels = 1;
@@ -106,10 +88,7 @@ Result<OutputImage> renderWithOverlays(OverlayContext& c, const std::vector<Over
                 out.pixels[i + 1] = static_cast<uint8_t>(std::lround(g));
                 out.pixels[i + 2] = static_cast<uint8_t>(std::lround(b));
             }
-        char buf[200];
-        std::snprintf(buf, sizeof buf, "error overlay: RMSE %.3f grey levels, max %.1f, %d speckles (red: too light, blue: too dark)",
-                      e.rmse, e.maxAbs, e.speckles);
-        out.notes.push_back(buf);
+        out.error = e;
     }
     if (std::find(overlays.begin(), overlays.end(), Overlay::Points) != overlays.end()) {
         auto toImage = layoutToImage(c.request.transform, W, H);

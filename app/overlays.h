@@ -2,10 +2,14 @@
 // regions, bands and cost come from the renderer's debug output; error and points are
 // computed here against the exact reference and the outline. Also the labelled sheet of `compare`.
 #pragma once
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "coverage_image.h"
+#include "hybrid_renderer.h"
+#include "overlay_catalogue.h"
+#include "quality_metrics.h"
 #include "gl_objects.h"
 #include "method_renderer.h"
 #include "offscreen_render.h"
@@ -13,10 +17,7 @@
 
 namespace gs::cli {
 
-enum class Overlay { Regions, Error, Bands, Cost, Points };
-
-Result<std::vector<Overlay>> parseOverlays(const std::string& list);
-std::string overlayName(Overlay o);
+/// Whether the renderer's method has what `o` needs (overlay_catalogue.h's overlayAvailable).
 bool overlaySupported(Overlay o, const MethodRenderer& r);
 
 struct OverlayContext {
@@ -31,10 +32,14 @@ struct OverlayContext {
 struct OutputImage {
     int channels = 1;
     std::vector<uint8_t> pixels;
-    std::vector<std::string> notes;  // lines for stderr (e.g. the error overlay's RMSE)
+    std::optional<ImageError> error;      // the error overlay's figures against the reference
+    std::optional<RegionCounts> regions;  // the regions view's pixel classes (hybrids)
+    /// The lines `render` prints on stderr: the figures above, in words.
+    std::vector<std::string> notes() const;
 };
 
-/// The method's image with the overlays applied; grey unless colour or an overlay asks for RGB.
+/// The method's image with the overlays of the command-line kinds applied (debug views,
+/// composites; inspector-only ones are the inspector's); grey unless colour or an overlay asks for RGB.
 Result<OutputImage> renderWithOverlays(OverlayContext& c, const std::vector<Overlay>& overlays, bool colour);
 
 /// Stacks images vertically, each under a one-line label drawn with our reference rasterizer.

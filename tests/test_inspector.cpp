@@ -207,7 +207,7 @@ TEST_F(InspectorWindow, EveryMethodOpensMatchesRenderAndShowsItsDebugViews) {
         for (const auto& v : pane["supports"]) {
             std::string shot = path(id + "_" + v.get<std::string>() + ".png");
             json dj = loadJson(shot + ".json");
-            EXPECT_EQ(dj["overlays"]["debug"], v) << "the radio button switched the view";
+            EXPECT_TRUE(dj["overlays"].value(v.get<std::string>(), false)) << v << ": the radio button switched the view";
             checks.push_back({id, shot, v, dj["panes_status"][0]});
         }
     }
@@ -503,7 +503,8 @@ TEST_F(InspectorWindow, HybridFieldOverlayShowsItsSdfAndSelector) {
     EXPECT_GT(changed, 2000) << "interior texels: SDF white, selector dark";
     EXPECT_GT(slug, 50) << "texels near corners select Slug";
     json end = loadJson(path("end.png") + ".json");
-    EXPECT_EQ(end["overlays"]["field_channel"], 1);
+    EXPECT_TRUE(end["overlays"]["selector"].get<bool>());
+    EXPECT_FALSE(end["overlays"]["field"].get<bool>()) << "the field and its selector are one choice";
 }
 
 TEST_F(InspectorWindow, StatePersistsBetweenRuns) {

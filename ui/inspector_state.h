@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "method_renderer.h"
+#include "overlay_catalogue.h"
 #include "settings.h"
 
 namespace gs::ui {
@@ -39,16 +40,9 @@ struct PaneState {
     Settings settings;
 };
 
-/// Overlays drawn on every pane (a renderer debug view only where the renderer supports it).
-struct OverlayState {
-    bool error = false;              // signed error against the exact reference
-    bool points = false;             // control and on-curve points
-    bool corners = false;            // corners detected at the method's threshold (eq. 5.1)
-    bool wireframe = false;          // the triangles the renderer drew (quads, tiles, corner triangles)
-    bool field = false;              // the SDF/MSDF texels themselves (the hybrids' SDF too), nearest-sampled
-    int fieldChannel = 0;            // 0: the distance field; 1: the hybrids' selector (combined, error)
-    DebugView debug = DebugView::None;
-};
+/// Overlays drawn on every pane, by the catalogue's rows (overlay_catalogue.h); each only where
+/// the pane's method has what it needs.
+using OverlayState = OverlaySet;
 
 struct LoupeState {
     bool enabled = false;
@@ -95,10 +89,8 @@ struct PaneStatus {
     MethodStats stats;
     double rebuildMs = 0;            // wall time of the last build job (prepare on the worker to upload), shaders excluded
     double drawMs = 0;               // smoothed time of the text draw
-    bool supports[4] = {true, false, false, false};  // by DebugView
+    OverlayAvailability available{};  // by Overlay: what the built method's row has
     double errorRmse = -1;           // grey levels, when the error overlay is on
-    bool hasField = false;           // the renderer has distance fields to show
-    bool hasSelector = false;        // and a selector channel (hybrid-combined, hybrid-error)
     int width = 0, height = 0;       // pane size, framebuffer px
 };
 

@@ -28,57 +28,59 @@ void drawErrorScale() {
 bool drawOverlaysPanel(InspectorState& s, const InspectorStatus& status, UiContext& ui) {
     OverlayState& o = s.overlays;
     bool changed = false;
-    changed |= ImGui::Checkbox("error vs exact reference", &o.error);
-    ui.mark("overlay.error");
-    if (o.error) {
-        drawErrorScale();
-        for (int i = 0; i < s.paneCount; ++i)
-            if (status.panes[i].errorRmse >= 0)
-                ImGui::Text("pane %d: RMSE %.3f grey levels", i + 1, status.panes[i].errorRmse);
-    }
-    changed |= ImGui::Checkbox("control (red) and on-curve (green) points", &o.points);
-    ui.mark("overlay.points");
-    changed |= ImGui::Checkbox("detected corners (orange)", &o.corners);
-    ui.mark("overlay.corners");
-    if (ImGui::IsItemHovered())
-        ImGui::SetTooltip("joints sharper than the pane's threshold: msdf.angle for msdf, hybrid.theta_max otherwise");
-    changed |= ImGui::Checkbox("drawn triangles (quads, tiles, corner triangles)", &o.wireframe);
-    ui.mark("overlay.wireframe");
     const PaneStatus& active = status.panes[s.activePane];
-    ImGui::BeginDisabled(!active.hasField && !o.field);
-    changed |= ImGui::Checkbox("distance-field texels", &o.field);
-    ui.mark("overlay.field");
-    ImGui::EndDisabled();
-    if (ImGui::IsItemHovered()) ImGui::SetTooltip("the SDF/MSDF texture itself (the hybrids' SDF too), nearest-sampled, in place of the text");
-    // The hybrids' second field: where combined shading and the error hybrid pick Slug.
-    ImGui::SameLine();
-    ImGui::BeginDisabled(!o.field || (!active.hasSelector && o.fieldChannel == 0));
-    bool selector = o.fieldChannel == 1;
-    if (ImGui::Checkbox("selector", &selector)) {
-        o.fieldChannel = selector ? 1 : 0;
-        changed = true;
-    }
-    ui.mark("overlay.selector");
-    ImGui::EndDisabled();
-    if (ImGui::IsItemHovered())
-        ImGui::SetTooltip("hybrid-combined: the corner selector (grey); hybrid-error: its three scales as red, green, blue; Slug above 1/2");
-    ImGui::TextUnformatted("renderer debug view");
-    const char* names[] = {"none", "regions", "cost", "bands"};
-    const DebugView views[] = {DebugView::None, DebugView::Regions, DebugView::Cost, DebugView::Bands};
-    for (int i = 0; i < 4; ++i) {
-        bool any = false;
-        for (int p = 0; p < s.paneCount; ++p) any = any || status.panes[p].supports[i];
-        if (i) ImGui::SameLine();
-        ImGui::BeginDisabled(!any && o.debug != views[i]);
-        if (ImGui::RadioButton(names[i], o.debug == views[i]) && o.debug != views[i]) {
-            o.debug = views[i];
+    // Whether any shown pane's method has what the overlay needs.
+    auto anyPane = [&](Overlay id) {
+        for (int p = 0; p < s.paneCount; ++p)
+            if (status.panes[p].available[static_cast<std::size_t>(id)]) return true;
+        return false;
+    };
+    // The composites and inspector-only overlays as checkboxes, in catalogue order.
+    for (const auto& row : overlayCatalogue()) {
+        if (row.kind == OverlayKind::DebugView) continue;
+        bool on = o.has(row.id);
+        ImGui::BeginDisabled(row.needs != OverlayNeeds::Nothing && !anyPane(row.id) && !on);
+        if (ImGui::Checkbox(row.label.c_str(), &on)) {
+            o.set(row.id, on);
             changed = true;
         }
-        ui.mark(std::string("overlay.debug=") + names[i]);
+        ui.mark("overlay." + row.name);
         ImGui::EndDisabled();
+        if (!row.tooltip.empty() && ImGui::IsItemHovered())
+            ImGui::SetTooltip("%s", row.tooltip.c_str());
+        if (row.id == Overlay::Error && on) {
+            drawErrorScale();
+            for (int i = 0; i < s.paneCount; ++i)
+                if (status.panes[i].errorRmse >= 0)
+                    ImGui::Text("pane %d: RMSE %.3f grey levels", i + 1, status.panes[i].errorRmse);
+        }
     }
-    if (o.debug != DebugView::None && !active.supports[static_cast<int>(o.debug)])
-        ImGui::TextDisabled("%s does not have this view", s.panes[s.activePane].method.c_str());
+    // The renderer debug views: one at a time, or none.
+    ImGui::TextUnformatted("renderer debug view");
+    const DebugView current = o.debugView();
+    if (ImGui::RadioButton("none", current == DebugView::None) && current != DebugView::None) {
+        for (const auto& row : overlayCatalogue())
+            if (row.kind == OverlayKind::DebugView) o.set(row.id, false);
+        changed = true;
+    }
+    ui.mark("overlay.debug=none");
+    for (const auto& row : overlayCatalogue()) {
+        if (row.kind != OverlayKind::DebugView) continue;
+        ImGui::SameLine();
+        bool on = o.has(row.id);
+        ImGui::BeginDisabled(!anyPane(row.id) && !on);
+        if (ImGui::RadioButton(row.label.c_str(), on) && !on) {
+            o.set(row.id, true);
+            changed = true;
+        }
+        ui.mark("overlay.debug=" + row.name);
+        ImGui::EndDisabled();
+        if (!row.tooltip.empty() && ImGui::IsItemHovered())
+            ImGui::SetTooltip("%s", row.tooltip.c_str());
+    }
+    for (const auto& row : overlayCatalogue())
+        if (o.has(row.id) && row.needs != OverlayNeeds::Nothing && !active.available[static_cast<std::size_t>(row.id)])
+            ImGui::TextDisabled("%s does not have the %s view", s.panes[s.activePane].method.c_str(), row.name.c_str());
     return changed;
 }
 

@@ -1,6 +1,6 @@
-// The overlays panel: error against the exact reference (with its signed colour scale),
-// control and on-curve points, the drawn triangles as wireframe, the distance-field texels,
-// and the renderer debug views (regions, cost, bands) where the renderer supports them.
+// The overlays panel: a checkbox per composite or inspector-only row of the overlay catalogue
+// (the error with its signed colour scale), and the renderer debug views as one choice; each
+// enabled where a shown pane's method has what it needs.
 #pragma once
 #include "inspector_state.h"
 #include "ui_context.h"
