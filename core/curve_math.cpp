@@ -151,17 +151,22 @@ double monotoneCrossingX(const QuadCurve& c, double y) {
     return c.eval(t).x;
 }
 
-namespace {
-
-// Crossing of the ray with one y-monotone quadratic, half-open: [ymin, ymax).
-int monotoneCrossing(const QuadCurve& c, Vec2 p) {
+int monotoneCrossingDir(const QuadCurve& c, double y) {
     double y0 = c.p0.y, y2 = c.p2.y;
     if (y0 == y2) return 0;
     bool up = y2 > y0;
     double ylo = up ? y0 : y2, yhi = up ? y2 : y0;
-    if (p.y < ylo || p.y >= yhi) return 0;
-    if (monotoneCrossingX(c, p.y) <= p.x) return 0;
+    if (y < ylo || y >= yhi) return 0;
     return up ? 1 : -1;
+}
+
+namespace {
+
+// Crossing of the ray with one y-monotone quadratic, half-open: [ymin, ymax).
+int monotoneCrossing(const QuadCurve& c, Vec2 p) {
+    int dir = monotoneCrossingDir(c, p.y);
+    if (dir == 0 || monotoneCrossingX(c, p.y) <= p.x) return 0;
+    return dir;
 }
 
 }  // namespace

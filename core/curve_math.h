@@ -29,6 +29,10 @@ int crossingWinding(const QuadCurve& c, Vec2 p);
 /// parameter when rounding leaves the quadratic without a root.
 double monotoneCrossingX(const QuadCurve& c, double y);
 
+/// Whether the y-monotone curve c crosses the line at height y, counted on [ymin, ymax) so an end
+/// point two curves share counts once: +1 rising, −1 falling, 0 not (or c horizontal).
+int monotoneCrossingDir(const QuadCurve& c, double y);
+
 /// Splits curve c into y-monotone pieces (1 or 2), by parameter.
 int splitYMonotone(const QuadCurve& c, std::array<QuadCurve, 2>& pieces);
 

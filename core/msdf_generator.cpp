@@ -10,6 +10,7 @@
 #include "msdf_boundary.h"
 #include "msdf_distance.h"
 #include "msdf_error_correction.h"
+#include "scanline_winding.h"
 #include "sdf_generator.h"
 #include "stopwatch.h"
 
@@ -28,63 +29,30 @@ constexpr double kFarTexels = 2.0;
 // error correction samples many points on few rows.
 class RowWinding {
 public:
-    explicit RowWinding(const Outline& outline) {
-        for (const auto& contour : outline.contours)
-            for (const auto& c : contour.curves) {
-                std::array<QuadCurve, 2> parts;
-                int n = splitYMonotone(c, parts);
-                for (int i = 0; i < n; ++i)
-                    if (parts[i].p0.y != parts[i].p2.y) pieces_.push_back(parts[i]);
-            }
-    }
+    explicit RowWinding(const Outline& outline) : pieces_(monotonePieces(outline)) {}
 
     bool inside(Vec2 p) {
         // Samples come row by row: the last few rows answer most lookups.
-        const Row* found = nullptr;
+        const RowCrossings* found = nullptr;
         for (const auto& [y, r] : recent_)
             if (r && y == p.y) found = r;
         if (!found) {
             auto it = rows_.find(p.y);
-            if (it == rows_.end()) it = rows_.emplace(p.y, row(p.y)).first;
+            if (it == rows_.end()) {
+                it = rows_.emplace(p.y, RowCrossings()).first;
+                it->second.build(pieces_, p.y);
+            }
             found = &it->second;
             recent_[next_] = {p.y, found};
             next_ = (next_ + 1) % recent_.size();
         }
-        const Row& r = *found;
-        // Winding of the ray towards +x: the crossings right of p.
-        auto at = std::upper_bound(r.x.begin(), r.x.end(), p.x);
-        return r.total - r.prefix[static_cast<std::size_t>(at - r.x.begin())] != 0;
+        return found->windingRightOf(p.x) != 0;
     }
 
 private:
-    struct Row {
-        std::vector<double> x;
-        std::vector<int> prefix;  // prefix[i] = sum of the directions of the first i crossings
-        int total = 0;
-    };
-
-    Row row(double y) const {
-        std::vector<std::pair<double, int>> xs;
-        for (const auto& c : pieces_) {
-            bool up = c.p2.y > c.p0.y;
-            double ylo = up ? c.p0.y : c.p2.y, yhi = up ? c.p2.y : c.p0.y;
-            if (y < ylo || y >= yhi) continue;  // half-open, as insideMask
-            xs.push_back({monotoneCrossingX(c, y), up ? 1 : -1});
-        }
-        std::sort(xs.begin(), xs.end());
-        Row r;
-        r.prefix.push_back(0);
-        for (const auto& [x, dir] : xs) {
-            r.x.push_back(x);
-            r.total += dir;
-            r.prefix.push_back(r.total);
-        }
-        return r;
-    }
-
     std::vector<QuadCurve> pieces_;
-    std::unordered_map<double, Row> rows_;  // node-based: pointers to rows stay valid
-    std::array<std::pair<double, const Row*>, 4> recent_{};
+    std::unordered_map<double, RowCrossings> rows_;  // node-based: pointers to rows stay valid
+    std::array<std::pair<double, const RowCrossings*>, 4> recent_{};
     std::size_t next_ = 0;
 };
 

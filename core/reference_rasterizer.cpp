@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "curve_math.h"
+#include "scanline_winding.h"
 
 namespace gs {
 
@@ -155,39 +156,17 @@ void rasterizeSupersampled(const Outline& outline, Vec2 penPx, double sizePx, in
     for (const auto& contour : outline.contours)
         for (const auto& c : contour.curves) {
             auto f = [&](Vec2 p) { return Vec2(penPx.x + sizePx * p.x, penPx.y - sizePx * p.y); };
-            QuadCurve q{f(c.p0), f(c.p1), f(c.p2)};
-            std::array<QuadCurve, 2> parts;
-            int k = splitYMonotone(q, parts);
-            for (int i = 0; i < k; ++i) pieces.push_back(parts[i]);
+            appendMonotonePieces(QuadCurve{f(c.p0), f(c.p1), f(c.p2)}, pieces);
         }
-    struct Crossing {
-        double x;
-        int dir;
-    };
-    std::vector<Crossing> xs;
+    RowCrossings row;
     const double w = 1.0 / (static_cast<double>(n) * n);
     for (int j = 0; j < image.height; ++j)
         for (int sy = 0; sy < n; ++sy) {
-            double y = j + (sy + 0.5) / n;
-            xs.clear();
-            for (const auto& c : pieces) {
-                double ylo = std::min(c.p0.y, c.p2.y), yhi = std::max(c.p0.y, c.p2.y);
-                if (y < ylo || y >= yhi) continue;
-                xs.push_back({monotoneCrossingX(c, y), c.p2.y > c.p0.y ? 1 : -1});
-            }
-            if (xs.empty()) continue;
-            std::sort(xs.begin(), xs.end(), [](const Crossing& p, const Crossing& q) { return p.x < q.x; });
-            // Ray towards +x: the winding at x is the sum over crossings right of x.
-            int total = 0;
-            for (const auto& c : xs) total += c.dir;
-            std::size_t next = 0;
-            int left = 0;
+            row.build(pieces, j + (sy + 0.5) / n);
+            if (row.empty()) continue;
             for (int i = 0; i < image.width; ++i)
-                for (int sx = 0; sx < n; ++sx) {
-                    double x = i + (sx + 0.5) / n;
-                    while (next < xs.size() && xs[next].x <= x) left += xs[next++].dir;
-                    if (total - left != 0) image.at(i, j) += w;
-                }
+                for (int sx = 0; sx < n; ++sx)
+                    if (row.windingRightOf(i + (sx + 0.5) / n) != 0) image.at(i, j) += w;
         }
 }
 

@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "curve_math.h"
+#include "scanline_winding.h"
 #include "stopwatch.h"
 
 namespace gs {
@@ -19,39 +20,13 @@ double signedDistance(const Outline& outline, Vec2 p) {
 
 std::vector<int8_t> insideMask(const Outline& outline, const FieldGrid& grid) {
     std::vector<int8_t> mask(static_cast<std::size_t>(grid.width) * grid.height, -1);
-    std::vector<QuadCurve> pieces;
-    for (const auto& contour : outline.contours)
-        for (const auto& c : contour.curves) {
-            std::array<QuadCurve, 2> parts;
-            int n = splitYMonotone(c, parts);
-            for (int i = 0; i < n; ++i) pieces.push_back(parts[i]);
-        }
-    struct Crossing {
-        double x;
-        int dir;
-    };
-    std::vector<Crossing> xs;
+    std::vector<QuadCurve> pieces = monotonePieces(outline);
+    RowCrossings row;
     for (int v = 0; v < grid.height; ++v) {
-        double y = grid.texelCenterEm(0, v).y;
-        xs.clear();
-        for (const auto& c : pieces) {
-            if (c.p0.y == c.p2.y) continue;
-            bool up = c.p2.y > c.p0.y;
-            double ylo = up ? c.p0.y : c.p2.y, yhi = up ? c.p2.y : c.p0.y;
-            if (y < ylo || y >= yhi) continue;  // half-open, so a shared end point counts once
-            xs.push_back({monotoneCrossingX(c, y), up ? 1 : -1});
-        }
-        if (xs.empty()) continue;
-        std::sort(xs.begin(), xs.end(), [](const Crossing& p, const Crossing& q) { return p.x < q.x; });
-        int total = 0;
-        for (const auto& c : xs) total += c.dir;
-        std::size_t next = 0;
-        int left = 0;
-        for (int u = 0; u < grid.width; ++u) {
-            double x = grid.texelCenterEm(u, v).x;
-            while (next < xs.size() && xs[next].x <= x) left += xs[next++].dir;
-            if (total - left != 0) mask[static_cast<std::size_t>(v) * grid.width + u] = 1;
-        }
+        row.build(pieces, grid.texelCenterEm(0, v).y);
+        if (row.empty()) continue;
+        for (int u = 0; u < grid.width; ++u)
+            if (row.windingRightOf(grid.texelCenterEm(u, v).x) != 0) mask[static_cast<std::size_t>(v) * grid.width + u] = 1;
     }
     return mask;
 }
