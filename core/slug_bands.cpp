@@ -196,12 +196,23 @@ int autoBandCount(const Axis& a, double lo, double hi, double expandEm, double b
 
 }  // namespace
 
-void chooseSlugBandCounts(const std::vector<QuadCurve>& curves, const Box& emBox, const SlugBandOptions& o,
-                          int& hbands, int& vbands) {
-    hbands = o.hbands > 0 ? std::min(o.hbands, kSlugMaxFixedBands)
-                          : autoBandCount(axisOf(curves, true), emBox.lo.y, emBox.hi.y, o.expandEm, o.autoBudget);
-    vbands = o.vbands > 0 ? std::min(o.vbands, kSlugMaxFixedBands)
-                          : autoBandCount(axisOf(curves, false), emBox.lo.x, emBox.hi.x, o.expandEm, o.autoBudget);
+Result<void> checkSlugSettings(const SlugSettings& s) {
+    for (int n : {s.hbands, s.vbands})
+        if (n < 0 || n > kSlugMaxFixedBands)
+            return makeError("Slug: " + std::to_string(n) + " bands; counts are 1–32, or 0 for auto.");
+    if (s.precision != 16 && s.precision != 32)
+        return makeError("Slug: curve precision " + std::to_string(s.precision) + " bits; it is 16 or 32.");
+    if (!(s.ssMinPx > 0)) return makeError("Slug: ss_min_px must be a positive size.");
+    return {};
+}
+
+double slugBandGrowthEm(const SlugSettings& s) { return s.aa == SlugAa::Ss ? 0.5 / s.ssMinPx : 0.0; }
+
+void chooseSlugBandCounts(const std::vector<QuadCurve>& curves, const Box& emBox, const SlugSettings& s,
+                          double autoBudget, int& hbands, int& vbands) {
+    double grow = slugBandGrowthEm(s);
+    hbands = s.hbands > 0 ? s.hbands : autoBandCount(axisOf(curves, true), emBox.lo.y, emBox.hi.y, grow, autoBudget);
+    vbands = s.vbands > 0 ? s.vbands : autoBandCount(axisOf(curves, false), emBox.lo.x, emBox.hi.x, grow, autoBudget);
 }
 
 SlugGlyphBands buildGlyphBands(const std::vector<QuadCurve>& curves, const Box& emBox, int hbands, int vbands,
@@ -242,7 +253,7 @@ struct GlyphBuild {
     std::vector<SlugCell> cells;
 };
 
-GlyphBuild buildGlyph(const Outline& outline, uint32_t id, const SlugBandOptions& o) {
+GlyphBuild buildGlyph(const Outline& outline, uint32_t id, const SlugSettings& o, double autoBudget) {
     GlyphBuild g;
     g.info.glyph = id;
     g.contours = quantiseOutline(outline, o.precision);
@@ -255,10 +266,10 @@ GlyphBuild buildGlyph(const Outline& outline, uint32_t id, const SlugBandOptions
     g.info.emBox = box;
     g.info.empty = false;
     int hb = 0, vb = 0;
-    chooseSlugBandCounts(flat, box, o, hb, vb);
+    chooseSlugBandCounts(flat, box, o, autoBudget, hb, vb);
     g.info.hbands = hb;
     g.info.vbands = vb;
-    g.bands = buildGlyphBands(flat, box, hb, vb, o.expandEm, g.info.bandScaleX, g.info.bandScaleY,
+    g.bands = buildGlyphBands(flat, box, hb, vb, slugBandGrowthEm(o), g.info.bandScaleX, g.info.bandScaleY,
                               g.info.bandOffsetX, g.info.bandOffsetY);
     auto stats = [](const std::vector<std::vector<int>>& lists, int& mx, double& mean) {
         std::size_t total = 0;
@@ -332,13 +343,11 @@ std::size_t SlugData::gpuBytes() const {
 }
 
 Result<SlugData> buildSlugData(const std::vector<const Outline*>& outlines, const std::vector<uint32_t>& ids,
-                               const SlugBandOptions& options, const std::string& where) {
-    SlugBandOptions o = options;
-    if (o.precision != 32) o.precision = 16;
-    o.hbands = std::clamp(o.hbands, 0, kSlugMaxBands);
-    o.vbands = std::clamp(o.vbands, 0, kSlugMaxBands);
+                               const SlugSettings& o, const std::string& where, double autoBudget) {
+    auto valid = checkSlugSettings(o);
+    if (!valid.ok()) return makeError(where + ": " + valid.error());
     std::vector<GlyphBuild> built(outlines.size());
-    parallelFor(outlines.size(), [&](std::size_t i) { built[i] = buildGlyph(*outlines[i], ids[i], o); });
+    parallelFor(outlines.size(), [&](std::size_t i) { built[i] = buildGlyph(*outlines[i], ids[i], o, autoBudget); });
 
     SlugData d;
     d.precision = o.precision;
@@ -441,14 +450,15 @@ Result<SlugData> buildSlugData(const std::vector<const Outline*>& outlines, cons
     return d;
 }
 
-Result<SlugData> buildSlugData(const Font& font, const std::vector<uint32_t>& glyphs, const SlugBandOptions& options) {
+Result<SlugData> buildSlugData(const Font& font, const std::vector<uint32_t>& glyphs, const SlugSettings& settings,
+                               double autoBudget) {
     std::vector<const Outline*> outlines;
     for (uint32_t g : glyphs) {
         auto glyph = font.glyph(g);
         if (!glyph.ok()) return makeError(glyph.error());
         outlines.push_back(&glyph.value()->outline);
     }
-    return buildSlugData(outlines, glyphs, options, font.fileName());
+    return buildSlugData(outlines, glyphs, settings, font.fileName(), autoBudget);
 }
 
 }  // namespace gs

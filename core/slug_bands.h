@@ -15,7 +15,7 @@
 //   the lists of (texel x, texel y) of curves. Offsets count from `bandStart`; texel i of the
 //   texture is (i mod 4096, i div 4096), so a glyph's data may continue on the next row.
 // - Horizontal lists hold curves whose y-range meets the band (grown by kSlugBandOverlapEm and
-//   `expandEm`), sorted by descending max x (the early exit); straight horizontal curves are
+//   slugBandGrowthEm), sorted by descending max x (the early exit); straight horizontal curves are
 //   never listed there. Vertical lists likewise in x, sorted by descending max y. Each list is
 //   followed by the same curves sorted by ascending min (for rays towards −x / −y); a band
 //   whose list equals the previous band's shares it.
@@ -34,6 +34,7 @@
 
 #include "font_loader.h"
 #include "result.h"
+#include "settings.h"
 
 namespace gs {
 
@@ -45,13 +46,15 @@ constexpr int kSlugMaxFixedBands = 32;
 /// band index rounds either way in fp32) finds the curve in both bands.
 constexpr double kSlugBandOverlapEm = 1.0 / 16384.0;
 
-struct SlugBandOptions {
-    int hbands = 16;         // horizontal bands per glyph, 1–32; 0 = auto (1–64)
-    int vbands = 16;         // vertical bands per glyph, 1–32; 0 = auto (1–64)
-    double expandEm = 0;     // extra growth of every band, em (ss: half a pixel at ss_min_px)
-    int precision = 16;      // curve texture float bits: 16 (RGBA16F) or 32 (RGBA32F)
-    double autoBudget = 4;   // auto: list entries per direction ≤ autoBudget × curves + bands
-};
+/// The auto band count's entry budget: list entries per direction ≤ budget × curves + bands.
+constexpr double kSlugAutoBudget = 4;
+
+/// Why `s` cannot be built (band counts outside 1–32 and not 0 = auto, precision not 16 or 32,
+/// ss_min_px not positive), or nothing: the one check of SlugSettings, made by buildSlugData.
+Result<void> checkSlugSettings(const SlugSettings& s);
+/// Extra growth of every band, em, for the settings' AA: ss samples reach half a pixel at
+/// slug.ss_min_px, so its bands widen by that much; 0 for the others.
+double slugBandGrowthEm(const SlugSettings& s);
 
 /// One glyph's place in the textures: what a vertex needs to find its bands.
 struct SlugGlyphInfo {
@@ -98,21 +101,24 @@ struct SlugGlyphBands {
 SlugGlyphBands buildGlyphBands(const std::vector<QuadCurve>& curves, const Box& emBox, int hbands, int vbands,
                                double expandEm, float& scaleX, float& scaleY, float& offsetX, float& offsetY);
 
-/// Band counts for quantised curves over `emBox`: the options' fixed counts, or for a count of
+/// Band counts for quantised curves over `emBox`: the settings' fixed counts, or for a count of
 /// 0 (auto, 1–64) the one with the smallest largest list within the entry budget, ties going
 /// to the smaller mean list, then to fewer bands.
-void chooseSlugBandCounts(const std::vector<QuadCurve>& curves, const Box& emBox, const SlugBandOptions& options,
-                          int& hbands, int& vbands);
+void chooseSlugBandCounts(const std::vector<QuadCurve>& curves, const Box& emBox, const SlugSettings& settings,
+                          double autoBudget, int& hbands, int& vbands);
 
 /// The curves of `outline` as the texture stores them: quantised, contours closed exactly,
 /// degenerate (single-point) curves dropped.
 std::vector<std::vector<QuadCurve>> quantiseOutline(const Outline& outline, int precision);
 
-/// Builds the textures for `outlines` (one per glyph, `ids[i]` naming it); the error names
-/// `where` and the glyph when a glyph's band data passes the 16-bit offsets.
+/// Builds the textures for `outlines` (one per glyph, `ids[i]` naming it) with the settings'
+/// bands, precision and AA growth; the error names `where` and the glyph when a glyph's band
+/// data passes the 16-bit offsets, or the setting checkSlugSettings refuses.
 Result<SlugData> buildSlugData(const std::vector<const Outline*>& outlines, const std::vector<uint32_t>& ids,
-                               const SlugBandOptions& options, const std::string& where);
+                               const SlugSettings& settings, const std::string& where,
+                               double autoBudget = kSlugAutoBudget);
 /// The same for glyphs of a font (outlines loaded through the font's cache).
-Result<SlugData> buildSlugData(const Font& font, const std::vector<uint32_t>& glyphs, const SlugBandOptions& options);
+Result<SlugData> buildSlugData(const Font& font, const std::vector<uint32_t>& glyphs, const SlugSettings& settings,
+                               double autoBudget = kSlugAutoBudget);
 
 }  // namespace gs

@@ -1,11 +1,9 @@
-// The hybrids' vertex shader (thesis 5): one layout for SDF quads, Slug triangles and tiles.
+// The hybrids' vertex shader (thesis 5): one layout for SDF quads, Slug triangles and tiles —
+// the Slug vertex (slug_vertex.glsl) plus the field atlas coordinate.
 // A glyph's single quad (its exact em box) is dilated by half a pixel on screen, as Slug's is,
 // so it covers the anti-aliased fringe without drawing the field's padding.
-layout(location = 0) in vec2 aPos;    // layout px, y down
-layout(location = 1) in vec2 aUv;     // field atlas texels
-layout(location = 2) in vec2 aEm;     // em, y up
-layout(location = 3) in vec4 aGlyph;  // Slug band start, horizontal bands, vertical bands, 1 + corner or 0
-layout(location = 4) in vec4 aBand;   // Slug band transform
+#include "slug_vertex.glsl"
+layout(location = 4) in vec2 aUv;     // field atlas texels
 
 uniform mat4 uTransform;   // layout px → clip
 uniform vec2 uViewport;    // px
@@ -20,10 +18,8 @@ flat out vec4 vBand;
 #include "slug_dilate.glsl"
 
 void main() {
-    vec2 pos = aPos, em = aEm, uv = aUv;
-    if (aGlyph.w > 0.5) {
-        int corner = int(aGlyph.w + 0.5) - 1;
-        vec2 outward = vec2((corner & 1) != 0 ? 1.0 : -1.0, (corner & 2) != 0 ? 1.0 : -1.0);
+    vec2 pos = aPos, em = aEm, uv = aUv, outward;
+    if (slugDilatedCorner(outward)) {
         vec2 em0 = em;
         slugDilate(pos, em, outward, vec2(uSizePx, -uSizePx), uTransform, uViewport);
         uv += (em - em0) * uFieldRes;

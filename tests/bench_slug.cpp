@@ -19,7 +19,7 @@ using bench::kFonts;
 void BM_SlugBandsPerGlyph(benchmark::State& state) {
     const bench::BenchFont* font = bench::benchFontOf(state);
     if (!font) return;
-    SlugBandOptions o;
+    SlugSettings o;
     o.hbands = o.vbands = static_cast<int>(state.range(1));
     double lists = 0, entries = 0;
     int largest = 0;
@@ -32,7 +32,7 @@ void BM_SlugBandsPerGlyph(benchmark::State& state) {
             Box box;
             for (const auto& c : flat) box.add(curveBounds(c));
             int hb = 0, vb = 0;
-            chooseSlugBandCounts(flat, box, o, hb, vb);
+            chooseSlugBandCounts(flat, box, o, kSlugAutoBudget, hb, vb);
             float sx, sy, ox, oy;
             SlugGlyphBands b = buildGlyphBands(flat, box, hb, vb, 0.0, sx, sy, ox, oy);
             auto cells = buildSlugCells(flat, box, {vb, sx, ox}, {hb, sy, oy}, b.h, b.v);
@@ -59,7 +59,7 @@ BENCHMARK(BM_SlugBandsPerGlyph)
 void BM_SlugBuildData(benchmark::State& state) {
     const bench::BenchFont* font = bench::benchFontOf(state);
     if (!font) return;
-    SlugBandOptions o;
+    SlugSettings o;
     o.hbands = o.vbands = static_cast<int>(state.range(1));
     std::size_t bytes = 0;
     for (auto _ : state) {

@@ -122,7 +122,7 @@ TEST(SlugBands, CurveTextureSharesEndPointsAndNeverSplitsACurve) {
     o.contours.push_back(c);
     o.contours.push_back(test::square(0.1, 0.1, 0.2).contours[0]);
     for (int precision : {16, 32}) {
-        SlugBandOptions opt;
+        SlugSettings opt;
         opt.precision = precision;
         auto d = buildSlugData({&o}, {7}, opt, "synthetic");
         ASSERT_TRUE(d.ok()) << d.error();
@@ -204,7 +204,7 @@ TEST(SlugBands, ShaderWalkMatchesExactWindingEverywhere) {
             if (gi) glyphs.push_back(gi);
         }
         for (int bands : {16, 0, 3}) {
-            SlugBandOptions opt;
+            SlugSettings opt;
             opt.hbands = opt.vbands = bands;
             auto d = buildSlugData(*font, glyphs, opt);
             ASSERT_TRUE(d.ok()) << d.error();
@@ -240,7 +240,7 @@ TEST(SlugBands, AutoCountsLowerTheLargestBand) {
     ASSERT_TRUE(font);
     std::vector<uint32_t> glyphs;
     for (char32_t ch : std::u32string(U"ADGQ")) glyphs.push_back(font->glyphIndex(ch));
-    SlugBandOptions fixed, automatic;
+    SlugSettings fixed, automatic;
     automatic.hbands = automatic.vbands = 0;
     auto a = buildSlugData(*font, glyphs, fixed), b = buildSlugData(*font, glyphs, automatic);
     ASSERT_TRUE(a.ok() && b.ok());
@@ -252,6 +252,27 @@ TEST(SlugBands, AutoCountsLowerTheLargestBand) {
         EXPECT_LE(t.hMaxCurves, f.hMaxCurves);
         EXPECT_LE(t.vMaxCurves, f.vMaxCurves);
     }
+}
+
+TEST(SlugBands, SettingsOutsideTheirRangesAreRefusedWithOneSentence) {
+    Outline o = test::square(0, 0, 1);
+    struct Case {
+        SlugSettings s;
+        std::string mention;
+    } cases[4];
+    cases[0].s.hbands = 33, cases[0].mention = "33 bands";
+    cases[1].s.vbands = -1, cases[1].mention = "-1 bands";
+    cases[2].s.precision = 24, cases[2].mention = "precision 24";
+    cases[3].s.ssMinPx = 0, cases[3].mention = "ss_min_px";
+    for (const auto& c : cases) {
+        auto d = buildSlugData({&o}, {1}, c.s, "synthetic");
+        ASSERT_FALSE(d.ok()) << c.mention;
+        EXPECT_EQ(d.error().rfind("synthetic: Slug: ", 0), 0u) << d.error();
+        EXPECT_NE(d.error().find(c.mention), std::string::npos) << d.error();
+    }
+    SlugSettings automatic;
+    automatic.hbands = 0, automatic.vbands = 32, automatic.precision = 32;
+    EXPECT_TRUE(buildSlugData({&o}, {1}, automatic, "synthetic").ok());
 }
 
 TEST(SlugBands, EmptyGlyphHasNoQuad) {

@@ -1,20 +1,17 @@
-// The hybrids' vertex buffer: one layout for their SDF and Slug primitives (layout px, field
-// atlas texels, em, the glyph's Slug band header), read by shaders/hybrid.vert.
-// It decides nothing about regions (core/hybrid_regions does).
+// The hybrids' vertex buffer: one layout for their SDF and Slug primitives — the Slug vertex
+// (core/gl/slug_vertex.h: layout px, em, the glyph's band header and transform) plus the field
+// atlas texel — read by shaders/hybrid.vert. It decides nothing about regions (core/hybrid_regions does).
 #pragma once
 #include <vector>
 
-#include "gl_objects.h"
-#include "slug_bands.h"
+#include "slug_vertex.h"
+#include "triangle_buffer.h"
 
 namespace gs {
 
 struct HybridVertex {
-    float x, y;      // layout px, y down (attribute 0)
-    float u, v;      // field atlas texels (attribute 1)
-    float ex, ey;    // em, y up (attribute 2)
-    float glyph[4];  // Slug band start, horizontal bands, vertical bands, dilation corner (attribute 3)
-    float band[4];   // Slug band transform (attribute 4)
+    SlugVertex slug;  // locations 0–3
+    float u, v;       // field atlas texels (location kSlugVertexLocations)
 };
 
 /// Where a glyph instance sits: em → layout px and em → atlas texels, plus its Slug bands.
@@ -26,7 +23,8 @@ struct HybridPlacement {
     Vec2 atlasTexel{0.0};     // atlas position of that corner
     const SlugGlyphInfo* slug = nullptr;  // null: no Slug data (the shader must not pick Slug)
 
-    HybridVertex vertex(Vec2 em) const;
+    /// `dilateCorner`: as slugVertex's (0–3 the em-box corner to dilate, −1 none).
+    HybridVertex vertex(Vec2 em, int dilateCorner = -1) const;
 };
 
 class HybridBatch {
@@ -39,15 +37,13 @@ public:
     /// Replaces the vertices to upload by those added to `other` (built off the GL thread).
     void takeVertices(HybridBatch& other) { vertices_ = std::move(other.vertices_); }
     void upload();
-    void draw() const;
-    int vertexCount() const { return uploaded_; }
-    std::size_t gpuBytes() const { return static_cast<std::size_t>(uploaded_) * sizeof(HybridVertex); }
+    void draw() const { buffer_.draw(); }
+    int vertexCount() const { return buffer_.vertexCount(); }
+    std::size_t gpuBytes() const { return buffer_.gpuBytes(); }
 
 private:
     std::vector<HybridVertex> vertices_;
-    Buffer vbo_;
-    VertexArray vao_;
-    int uploaded_ = 0;
+    TriangleBuffer buffer_;
 };
 
 }  // namespace gs

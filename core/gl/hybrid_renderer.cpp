@@ -258,7 +258,7 @@ Result<std::shared_ptr<PreparedScene>> HybridRenderer::prepare(const Scene& scen
         if (data[g]->anySlug) slugGlyphs.push_back(g);
     SlugSettings slug;  // the hybrids' Slug: default bands and precision, hybrid.slug_aa
     slug.aa = settings_.hybrid.slugAa;
-    auto built = buildSlugData(*scene.font, slugGlyphs, slugBandOptions(slug));
+    auto built = buildSlugData(*scene.font, slugGlyphs, slug, slugAutoBudget());
     if (!built.ok()) return makeError(built.error());
     out->slug = std::move(built.value());
     std::map<uint32_t, const SlugGlyphInfo*> slugInfo;

@@ -21,29 +21,8 @@ void QuadBatch::addTriangle(const QuadVertex& a, const QuadVertex& b, const Quad
 }
 
 void QuadBatch::upload() {
-    if (!vao_) {
-        vao_ = makeVertexArray();
-        vbo_ = makeBuffer();
-        GLuint vao = vao_.get();
-        glVertexArrayVertexBuffer(vao, 0, vbo_.get(), 0, sizeof(QuadVertex));
-        glEnableVertexArrayAttrib(vao, 0);
-        glEnableVertexArrayAttrib(vao, 1);
-        glEnableVertexArrayAttrib(vao, 2);
-        glVertexArrayAttribFormat(vao, 0, 2, GL_FLOAT, GL_FALSE, offsetof(QuadVertex, x));
-        glVertexArrayAttribFormat(vao, 1, 2, GL_FLOAT, GL_FALSE, offsetof(QuadVertex, u));
-        glVertexArrayAttribFormat(vao, 2, 4, GL_FLOAT, GL_FALSE, offsetof(QuadVertex, a0));
-        for (int i = 0; i < 3; ++i) glVertexArrayAttribBinding(vao, i, 0);
-    }
-    // A fresh store each time: the scene changed, sizes may differ.
-    glNamedBufferData(vbo_.get(), static_cast<GLsizeiptr>(vertices_.size() * sizeof(QuadVertex)),
-                      vertices_.empty() ? nullptr : vertices_.data(), GL_STATIC_DRAW);
-    uploaded_ = static_cast<int>(vertices_.size());
-}
-
-void QuadBatch::draw() const {
-    if (uploaded_ == 0) return;
-    glBindVertexArray(vao_.get());
-    glDrawArrays(GL_TRIANGLES, 0, uploaded_);
+    buffer_.upload(vertices_.data(), vertices_.size(), sizeof(QuadVertex),
+                   {{0, 2, offsetof(QuadVertex, x)}, {1, 2, offsetof(QuadVertex, u)}, {2, 4, offsetof(QuadVertex, a0)}});
 }
 
 }  // namespace gs

@@ -1,16 +1,17 @@
-// A vertex buffer of glyph quads (two triangles each) in the one layout every method's
-// vertex shader reads: position (layout px), texture coordinate, four method-specific floats.
+// A vertex buffer of glyph quads (two triangles each) in the layout of shaders/quad.vert, which
+// the texture methods (atlas, SDF, MSDF) read: position (layout px), texture coordinate, four
+// method-specific floats. Slug and the hybrids use the Slug vertex (core/gl/slug_vertex.h).
 #pragma once
 #include <vector>
 
-#include "gl_objects.h"
+#include "triangle_buffer.h"
 
 namespace gs {
 
 struct QuadVertex {
     float x, y;            // layout px, y down (attribute 0)
     float u, v;            // texture coordinate, the method's units (attribute 1)
-    float a0, a1, a2, a3;  // per-glyph data, e.g. Slug band offsets (attribute 2)
+    float a0, a1, a2, a3;  // per-glyph data, the method's own (attribute 2)
 };
 
 class QuadBatch {
@@ -24,16 +25,14 @@ public:
     /// Uploads the vertices; call after adding.
     void upload();
     /// Draws every uploaded vertex as triangles with the bound program.
-    void draw() const;
-    int vertexCount() const { return uploaded_; }
-    std::size_t gpuBytes() const { return static_cast<std::size_t>(uploaded_) * sizeof(QuadVertex); }
+    void draw() const { buffer_.draw(); }
+    int vertexCount() const { return buffer_.vertexCount(); }
+    std::size_t gpuBytes() const { return buffer_.gpuBytes(); }
     const std::vector<QuadVertex>& vertices() const { return vertices_; }
 
 private:
     std::vector<QuadVertex> vertices_;
-    Buffer vbo_;
-    VertexArray vao_;
-    int uploaded_ = 0;
+    TriangleBuffer buffer_;
 };
 
 }  // namespace gs

@@ -60,20 +60,14 @@ void SlugTextures::bind(GLuint program, int curveUnit, int bandUnit) const {
     glUniform1i(glGetUniformLocation(program, "uSlugInlineStride"), stride_);
 }
 
-SlugBandOptions slugBandOptions(const SlugSettings& s) {
-    SlugBandOptions o;
-    o.hbands = s.hbands;
-    o.vbands = s.vbands;
-    o.precision = s.precision;
-    o.expandEm = s.aa == SlugAa::Ss ? 0.5 / s.ssMinPx : 0.0;
-    // Developer experiment: the auto band count's entry budget (core/slug_bands.h), default 4;
-    // read once per process (builds run on worker threads, where getenv must not race setenv).
+double slugAutoBudget() {
+    // Developer experiment: the auto band count's entry budget (kSlugAutoBudget, 4); read once per
+    // process (builds run on worker threads, where getenv must not race setenv).
     static const double budget = [] {
         const char* b = std::getenv("GS_SLUG_AUTO_BUDGET");
-        return b ? std::max(1.0, std::atof(b)) : SlugBandOptions{}.autoBudget;
+        return b ? std::max(1.0, std::atof(b)) : kSlugAutoBudget;
     }();
-    o.autoBudget = budget;
-    return o;
+    return budget;
 }
 
 std::vector<std::string> slugDefines(SlugAa aa, bool evenOdd) {
@@ -85,17 +79,6 @@ std::vector<std::string> slugDefines(SlugAa aa, bool evenOdd) {
 }
 
 // [SECTION] renderer
-
-namespace {
-
-struct SlugVertex {
-    float x, y;          // layout px
-    float u, v;          // em
-    float glyph[4];      // band start, h bands, v bands, corner
-    float band[4];       // band transform
-};
-
-}  // namespace
 
 Result<std::unique_ptr<MethodRenderer>> SlugRenderer::create(const Settings& s, bool plain) {
     std::unique_ptr<SlugRenderer> r(new SlugRenderer());
@@ -144,7 +127,7 @@ Result<std::shared_ptr<PreparedScene>> SlugRenderer::prepare(const Scene& scene,
     for (const auto& g : scene.glyphs) wanted.insert(g.glyph);
     std::vector<uint32_t> order(wanted.begin(), wanted.end());
     if (progress) progress->report("Slug bands", 0);
-    auto built = buildSlugData(*scene.font, order, slugBandOptions(settings_));
+    auto built = buildSlugData(*scene.font, order, settings_, slugAutoBudget());
     if (!built.ok()) return makeError(built.error());
     if (progress && progress->cancelled()) return makeError(id() + ": the build was cancelled.");
     out->data = std::move(built.value());
@@ -158,22 +141,8 @@ Result<std::shared_ptr<PreparedScene>> SlugRenderer::prepare(const Scene& scene,
         const SlugGlyphInfo* g = info[inst.glyph];
         if (!g || g->empty) continue;
         const Box& b = g->emBox;
-        auto vertex = [&](double ex, double ey, int corner) {
-            SlugVertex v{};
-            v.x = static_cast<float>(inst.penPx.x + ex * s);
-            v.y = static_cast<float>(inst.penPx.y - ey * s);
-            v.u = static_cast<float>(ex);
-            v.v = static_cast<float>(ey);
-            v.glyph[0] = static_cast<float>(g->bandStart);
-            v.glyph[1] = static_cast<float>(g->hbands);
-            v.glyph[2] = static_cast<float>(g->vbands);
-            v.glyph[3] = static_cast<float>(corner);
-            v.band[0] = g->bandScaleX;
-            v.band[1] = g->bandScaleY;
-            v.band[2] = g->bandOffsetX;
-            v.band[3] = g->bandOffsetY;
-            return v;
-        };
+        // Corners: bit 0 right, bit 1 top; each is dilated by half a pixel on screen.
+        auto vertex = [&](double ex, double ey, int corner) { return slugVertex(inst.penPx, s, {ex, ey}, g, corner); };
         SlugVertex bl = vertex(b.lo.x, b.lo.y, 0), br = vertex(b.hi.x, b.lo.y, 1);
         SlugVertex tl = vertex(b.lo.x, b.hi.y, 2), tr = vertex(b.hi.x, b.hi.y, 3);
         verts.insert(verts.end(), {tl, tr, br, tl, br, bl});
@@ -194,34 +163,18 @@ Result<void> SlugRenderer::upload(const Scene& scene, std::shared_ptr<PreparedSc
     const std::vector<SlugVertex>& verts = p->verts;
     const double s = scene.sizePx;
     const int drawn = p->drawn;
-    if (!vao_) {
-        vao_ = makeVertexArray();
-        vbo_ = makeBuffer();
-        GLuint vao = vao_.get();
-        glVertexArrayVertexBuffer(vao, 0, vbo_.get(), 0, sizeof(SlugVertex));
-        const GLuint offsets[4] = {offsetof(SlugVertex, x), offsetof(SlugVertex, u), offsetof(SlugVertex, glyph),
-                                   offsetof(SlugVertex, band)};
-        const GLint sizes[4] = {2, 2, 4, 4};
-        for (GLuint i = 0; i < 4; ++i) {
-            glEnableVertexArrayAttrib(vao, i);
-            glVertexArrayAttribFormat(vao, i, sizes[i], GL_FLOAT, GL_FALSE, offsets[i]);
-            glVertexArrayAttribBinding(vao, i, 0);
-        }
-    }
-    glNamedBufferData(vbo_.get(), static_cast<GLsizeiptr>(verts.size() * sizeof(SlugVertex)),
-                      verts.empty() ? nullptr : verts.data(), GL_STATIC_DRAW);
-    vertexCount_ = static_cast<int>(verts.size());
+    buffer_.upload(verts.data(), verts.size(), sizeof(SlugVertex), slugVertexFormat());
     sizePx_ = static_cast<float>(s);
     stats_.glyphCount = drawn;
     stats_.drawCalls = 1;
-    stats_.gpuBytes = textures_.gpuBytes() + verts.size() * sizeof(SlugVertex);
+    stats_.gpuBytes = textures_.gpuBytes() + buffer_.gpuBytes();
     // The build's CPU and GL stages, not the time the result waited between them.
     stats_.buildMs = p->cpuMs + msSince(start);
     return {};
 }
 
 void SlugRenderer::draw(const DrawParams& p) {
-    if (vertexCount_ == 0) return;
+    if (buffer_.vertexCount() == 0) return;
     bool debug = probe_ || p.debug == DebugView::Cost || p.debug == DebugView::Bands;
     GLuint prog = debug ? debugProgram_.get() : program_.get();
     glUseProgram(prog);
@@ -232,8 +185,7 @@ void SlugRenderer::draw(const DrawParams& p) {
     if (debug)
         glUniform1i(glGetUniformLocation(prog, "uDebug"), probe_ ? 3 : p.debug == DebugView::Cost ? 1 : 2);
     textures_.bind(prog);
-    glBindVertexArray(vao_.get());
-    glDrawArrays(GL_TRIANGLES, 0, vertexCount_);
+    buffer_.draw();
 }
 
 }  // namespace gs

@@ -6,6 +6,8 @@
 #include "gl_objects.h"
 #include "method_renderer.h"
 #include "slug_bands.h"
+#include "slug_vertex.h"
+#include "triangle_buffer.h"
 
 namespace gs {
 
@@ -25,8 +27,9 @@ private:
     std::size_t bytes_ = 0;
 };
 
-/// Band options for the settings: counts, precision, and ss's band growth (half a pixel at ss_min_px).
-SlugBandOptions slugBandOptions(const SlugSettings& s);
+/// The auto band count's entry budget: kSlugAutoBudget, or GS_SLUG_AUTO_BUDGET (a developer
+/// experiment that changes speed, not coverage).
+double slugAutoBudget();
 /// The shader defines of the settings' AA mode and fill rule (SLUG_AA_SS, SLUG_AA_WA, SLUG_EVEN_ODD).
 std::vector<std::string> slugDefines(SlugAa aa, bool evenOdd);
 
@@ -56,9 +59,7 @@ private:
     Program program_, debugProgram_;
     SlugTextures textures_;
     SlugData data_;
-    Buffer vbo_;
-    VertexArray vao_;
-    int vertexCount_ = 0;
+    TriangleBuffer buffer_;
     float sizePx_ = 1;
     bool probe_ = false;
     MethodStats stats_;

@@ -76,7 +76,7 @@ void runGenerators(const Outline& outline, uint32_t id, uint8_t knob) {
 
     // Slug: either precision, fixed and automatic band counts.
     for (int precision : {(knob & 4) ? 32 : 16}) {
-        SlugBandOptions o;
+        SlugSettings o;
         o.precision = precision;
         o.hbands = (knob & 1) ? 0 : 1 + (knob % 32);
         o.vbands = (knob & 2) ? 0 : 1 + ((knob >> 3) % 32);
