@@ -7,9 +7,11 @@
 #include <backends/imgui_impl_glfw.h>
 #include <backends/imgui_impl_opengl3.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <fstream>
 #include <iterator>
+#include <map>
 #include <optional>
 #include <vector>
 
@@ -20,6 +22,7 @@
 #include "inspector_options.h"
 #include "inspector_persist.h"
 #include "inspector_script.h"
+#include "ui_context.h"
 
 namespace gs::cli {
 
@@ -32,26 +35,67 @@ void onDrop(GLFWwindow* w, int count, const char** paths) {
     if (app && count > 0) app->dropFile(paths[0]);
 }
 
-// ImGui's built-in font (ProggyClean) has Latin-1 only, and our labels, ranges and messages also
-// use dashes, θ, ≤ and the like, which it would draw as '?'. Those few glyphs are merged in from
-// the bundled Open Sans at the same pixel size, so every layout keeps the built-in font's metrics.
-// Without the file the built-in font stays as it is.
-void addUiFonts(ImGuiIO& io) {
-    io.Fonts->AddFontDefault();
-    static std::vector<char> data;  // the atlas reads it until it is built; kept for the process
-    std::ifstream in(std::string(GS_SOURCE_DIR) + "/fonts/OpenSans-Regular.ttf", std::ios::binary);
-    data.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
-    if (data.empty()) return;
-    static const ImWchar ranges[] = {0x0391, 0x03C9,  // Greek (θ, π, Δ)
-                                     0x2010, 0x2027,  // dashes, quotes, bullet, ellipsis
-                                     0x2190, 0x21FF,  // arrows
-                                     0x2200, 0x22FF,  // mathematical operators (≤, ≥, −, √, ≈)
-                                     0};
+// [SECTION] UI font
+// The UI text is the bundled Open Sans, a readable proportional face, at kUiFontPx times the
+// window's content scale (the monitor's scale setting, glfwGetWindowContentScale), with the
+// arrows and maths signs Open Sans lacks merged in from the bundled Linux Libertine. Without
+// Open Sans, ImGui's built-in bitmap font (ProggyClean, Latin-1 only) at 13 px times the scale.
+
+const std::vector<char>& bundledFont(const std::string& file) {
+    static std::map<std::string, std::vector<char>> bytes;  // the atlas reads them on every rebuild
+    auto it = bytes.find(file);
+    if (it != bytes.end()) return it->second;
+    std::ifstream in(std::string(GS_SOURCE_DIR) + "/fonts/" + file, std::ios::binary);
+    return bytes[file] = std::vector<char>(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+}
+
+float contentScale(GLFWwindow* window) {
+    float x = 1, y = 1;
+    glfwGetWindowContentScale(window, &x, &y);
+    return std::clamp(std::max(x, y), 1.0f, 4.0f);
+}
+
+/// Rebuilds the font atlas's inputs for `scale`; the caller (re)makes the texture.
+void loadUiFonts(ImGuiIO& io, float scale) {
+    io.Fonts->Clear();
+    const std::vector<char>& sans = bundledFont("OpenSans-Regular.ttf");
+    if (sans.empty()) {
+        ImFontConfig cfg;
+        cfg.SizePixels = 13.0f * scale;
+        io.Fonts->AddFontDefault(&cfg);
+        return;
+    }
+    static const ImWchar sansRanges[] = {0x0020, 0x017F,  // Latin-1, Latin Extended-A
+                                         0x0370, 0x03FF,  // Greek (θ, π, Δ)
+                                         0x2000, 0x209F,  // dashes, quotes, bullet, ellipsis, super/subscripts
+                                         0x2200, 0x22FF,  // those of ≤, ≥, −, √, ≈ it has
+                                         0};
     ImFontConfig cfg;
-    cfg.MergeMode = true;
     cfg.FontDataOwnedByAtlas = false;
-    cfg.PixelSnapH = true;
-    io.Fonts->AddFontFromMemoryTTF(data.data(), static_cast<int>(data.size()), 13.0f, &cfg, ranges);
+    io.Fonts->AddFontFromMemoryTTF(const_cast<char*>(sans.data()), static_cast<int>(sans.size()), ui::kUiFontPx * scale,
+                                   &cfg, sansRanges);
+    const std::vector<char>& serif = bundledFont("LinLibertine_R.otf");
+    if (serif.empty()) return;
+    // Merged glyphs never replace one already in the font, so these only fill Open Sans's gaps.
+    static const ImWchar extraRanges[] = {0x2190, 0x21FF,  // arrows
+                                          0x2200, 0x22FF,  // mathematical operators
+                                          0};
+    ImFontConfig merge;
+    merge.MergeMode = true;
+    merge.FontDataOwnedByAtlas = false;
+    io.Fonts->AddFontFromMemoryTTF(const_cast<char*>(serif.data()), static_cast<int>(serif.size()),
+                                   ui::kUiFontPx * scale, &merge, extraRanges);
+}
+
+/// The fonts and the style's sizes at `scale`, from the unscaled style `base`.
+void applyUiScale(ImGuiIO& io, const ImGuiStyle& base, float scale, bool backendReady) {
+    loadUiFonts(io, scale);
+    if (backendReady) {
+        ImGui_ImplOpenGL3_DestroyFontsTexture();
+        ImGui_ImplOpenGL3_CreateFontsTexture();
+    }
+    ImGui::GetStyle() = base;
+    ImGui::GetStyle().ScaleAllSizes(scale);
 }
 
 }  // namespace
@@ -99,9 +143,11 @@ int runInspectorWindow(const std::vector<std::string>& argv, const std::string& 
     std::string dir = configDir();
     std::string ini = dir.empty() || run.noSave ? "" : dir + "/imgui.ini";
     io.IniFilename = ini.empty() ? nullptr : ini.c_str();
-    addUiFonts(io);
     ImGui::StyleColorsDark();
     ImGui::GetStyle().WindowRounding = 0;
+    const ImGuiStyle baseStyle = ImGui::GetStyle();
+    float uiScale = contentScale(window);
+    applyUiScale(io, baseStyle, uiScale, false);
     ImGui_ImplGlfw_InitForOpenGL(window, true);
     ImGui_ImplOpenGL3_Init("#version 450 core");
 
@@ -117,6 +163,8 @@ int runInspectorWindow(const std::vector<std::string>& argv, const std::string& 
         const int maxFrames = run.frames + 2000;
         while (!glfwWindowShouldClose(window)) {
             glfwPollEvents();
+            // Moved to a monitor of another scale: fonts and sizes follow.
+            if (float scale = contentScale(window); scale != uiScale) applyUiScale(io, baseStyle, uiScale = scale, true);
             ImGui_ImplOpenGL3_NewFrame();
             ImGui_ImplGlfw_NewFrame();
             if (script) script->apply(io, app.ui(), app.viewX(), app.viewY());

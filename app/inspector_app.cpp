@@ -134,8 +134,9 @@ void InspectorApp::drawSidePanel(ui::UiRequests& req) {
     ImGuiIO& io = ImGui::GetIO();
     ImGui::SetNextWindowPos(ImVec2(0, 0), ImGuiCond_Always);
     ImGui::SetNextWindowSize(ImVec2(state_.panelWidth, io.DisplaySize.y), ImGuiCond_Once);
-    ImGui::SetNextWindowSizeConstraints(ImVec2(240, io.DisplaySize.y),
-                                        ImVec2(std::max(240.0f, io.DisplaySize.x - 64), io.DisplaySize.y));
+    const float minWidth = ui::uiPx(240);  // wider on a monitor of a larger scale, as the font is
+    ImGui::SetNextWindowSizeConstraints(ImVec2(minWidth, io.DisplaySize.y),
+                                        ImVec2(std::max(minWidth, io.DisplaySize.x - 64), io.DisplaySize.y));
     ImGui::Begin("Glyphscope inspector", nullptr, ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoCollapse);
     ui_.mark("panel");
     state_.panelWidth = ImGui::GetWindowWidth();

@@ -27,14 +27,14 @@ void drawChartPanel(InspectorState& s, const InspectorStatus& status, UiRequests
         if (ImGui::Checkbox(m.id.c_str(), &on)) c.methods[m.id] = on;
         ui.mark("chart.method." + m.id);
     }
-    ImGui::SetNextItemWidth(-110);
+    ImGui::SetNextItemWidth(-uiPx(110));
     ImGui::InputText("sizes px/em", &c.sizes);
     ui.mark("chart.sizes");
-    ImGui::SetNextItemWidth(-110);
+    ImGui::SetNextItemWidth(-uiPx(110));
     ImGui::InputTextWithHint("glyphs", "printable ASCII", &c.glyphs);
     ui.mark("chart.glyphs");
     if (ImGui::IsItemHovered()) ImGui::SetTooltip("ascii, caps, or the characters to measure (the quality protocol's set if empty)");
-    ImGui::SetNextItemWidth(-110);
+    ImGui::SetNextItemWidth(-uiPx(110));
     ImGui::SliderInt("bench frames", &c.benchFrames, 1, 200);
     ui.mark("chart.frames");
     ImGui::BeginDisabled(st.running);

@@ -27,7 +27,7 @@ bool drawComparePanel(InspectorState& s, const InspectorStatus& status, UiContex
         if (ImGui::RadioButton("##edit", s.activePane == i)) s.activePane = i;
         ui.mark("pane." + std::to_string(i));
         ImGui::SameLine();
-        ImGui::SetNextItemWidth(150);
+        ImGui::SetNextItemWidth(uiPx(150));
         PaneState& p = s.panes[i];
         if (ImGui::BeginCombo("##m", p.method.c_str())) {
             for (const auto& m : methodList()) {

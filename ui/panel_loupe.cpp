@@ -29,7 +29,7 @@ ImU32 errorColour(double renderedCov, double referenceCov) {
 void drawLoupePanel(InspectorState& s, UiContext& ui) {
     ImGui::Checkbox("show the loupe", &s.loupe.enabled);
     ui.mark("loupe");
-    ImGui::SetNextItemWidth(-110);
+    ImGui::SetNextItemWidth(-uiPx(110));
     ImGui::SliderInt("radius px", &s.loupe.radius, 1, 12);
     ImGui::Checkbox("pinned (right-click the view to pin)", &s.loupe.pinned);
     ui.mark("loupe.pinned");

@@ -22,7 +22,7 @@ bool drawTextPanel(InspectorState& s, const InspectorStatus& status, UiRequests&
     }
     ui.mark("font");
     std::string& typed = ui.fontPathEdit;
-    ImGui::SetNextItemWidth(-60);
+    ImGui::SetNextItemWidth(-uiPx(60));
     bool enter = ImGui::InputTextWithHint("##fontpath", "any font file path (or drop one on the window)", &typed,
                                           ImGuiInputTextFlags_EnterReturnsTrue);
     ui.mark("fontpath");
@@ -43,7 +43,7 @@ bool drawTextPanel(InspectorState& s, const InspectorStatus& status, UiRequests&
         ImGui::TextColored(ImVec4(1, 0.7f, 0.2f, 1), "not in the font (drawn as .notdef): %s", m.c_str());
     }
     float size = static_cast<float>(d.sizePx);
-    ImGui::SetNextItemWidth(-110);
+    ImGui::SetNextItemWidth(-uiPx(110));
     if (ImGui::SliderFloat("size px/em", &size, 4, 1000, "%.1f", ImGuiSliderFlags_Logarithmic)) {
         d.sizePx = size;
         changed = true;

@@ -12,7 +12,7 @@ double maxZoom(const InspectorState& s) { return 8000.0 / s.doc.sizePx; }
 void drawViewPanel(InspectorState& s, UiRequests& req, UiContext& ui) {
     ViewState& v = s.view;
     float pxPerEm = static_cast<float>(displayPxPerEm(s));
-    ImGui::SetNextItemWidth(-110);
+    ImGui::SetNextItemWidth(-uiPx(110));
     if (ImGui::SliderFloat("screen px/em", &pxPerEm, 4, 8000, "%.1f", ImGuiSliderFlags_Logarithmic)) {
         v.zoom = std::clamp(pxPerEm / s.doc.sizePx, minZoom(s), maxZoom(s));
         ui.zoomTarget = 0;
@@ -20,7 +20,7 @@ void drawViewPanel(InspectorState& s, UiRequests& req, UiContext& ui) {
     ui.mark("zoom");
     ImGui::Text("zoom %.3g×; wheel zooms at the cursor, drag pans", v.zoom);
     float pan[2] = {static_cast<float>(v.panX), static_cast<float>(v.panY)};
-    ImGui::SetNextItemWidth(-110);
+    ImGui::SetNextItemWidth(-uiPx(110));
     if (ImGui::DragFloat2("pan px", pan, 1.0f)) v.panX = pan[0], v.panY = pan[1];
     ui.mark("pan");
     if (ImGui::Button("Reset view (R)")) req.resetView = true;
@@ -30,7 +30,7 @@ void drawViewPanel(InspectorState& s, UiRequests& req, UiContext& ui) {
     ui.mark("fit");
     ImGui::BeginDisabled(v.world);
     float rot = static_cast<float>(v.rotateDeg);
-    ImGui::SetNextItemWidth(-110);
+    ImGui::SetNextItemWidth(-uiPx(110));
     if (ImGui::SliderFloat("rotate deg", &rot, -180, 180, "%.1f")) v.rotateDeg = rot;
     ui.mark("rotate");
     ImGui::EndDisabled();
@@ -38,13 +38,13 @@ void drawViewPanel(InspectorState& s, UiRequests& req, UiContext& ui) {
     ui.mark("world");
     ImGui::BeginDisabled(!v.world);
     float yaw = static_cast<float>(v.yawDeg), pitch = static_cast<float>(v.pitchDeg), dist = static_cast<float>(v.distance);
-    ImGui::SetNextItemWidth(-110);
+    ImGui::SetNextItemWidth(-uiPx(110));
     if (ImGui::SliderFloat("yaw deg", &yaw, -85, 85, "%.1f")) v.yawDeg = yaw;
     ui.mark("yaw");
-    ImGui::SetNextItemWidth(-110);
+    ImGui::SetNextItemWidth(-uiPx(110));
     if (ImGui::SliderFloat("pitch deg", &pitch, -85, 85, "%.1f")) v.pitchDeg = pitch;
     ui.mark("pitch");
-    ImGui::SetNextItemWidth(-110);
+    ImGui::SetNextItemWidth(-uiPx(110));
     if (ImGui::SliderFloat("distance", &dist, 0.2f, 20, "%.2f", ImGuiSliderFlags_Logarithmic)) v.distance = dist;
     ui.mark("distance");
     if (ImGui::IsItemHovered()) ImGui::SetTooltip("in pane heights");

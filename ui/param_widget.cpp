@@ -81,7 +81,7 @@ bool drawParam(const ParamSpec& p, Settings& s, UiContext& ui, const std::string
     ImGui::TextUnformatted(label.c_str());
     if (ImGui::IsItemHovered())
         ImGui::SetTooltip("%s\nrange %s, default %s", p.meaning.c_str(), p.range.c_str(), p.defaultValue.c_str());
-    ImGui::SetNextItemWidth(-60);
+    ImGui::SetNextItemWidth(-uiPx(60));
     if (!shape.hasRange) {
         if (ImGui::BeginCombo("##v", current.c_str())) {
             for (const auto& name : shape.names) {

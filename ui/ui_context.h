@@ -8,6 +8,12 @@
 
 namespace gs::ui {
 
+/// The UI font's size at a content scale of 1 (ImGui's size, ascender to descender: about
+/// 12.5 px per em of Open Sans); app/inspector.cpp loads it times the monitor's scale.
+constexpr float kUiFontPx = 17;
+/// A width or height written for the font at kUiFontPx, scaled with the font in use.
+float uiPx(float px);
+
 struct UiContext {
     std::map<std::string, std::array<float, 4>> items;  // id → x0, y0, x1, y1 (window px)
     std::map<std::string, double> editing;              // param key → value while its slider is held
