@@ -30,7 +30,7 @@ public:
 private:
     std::vector<std::pair<double, int>> sorted_;  // (x, direction), scratch of build()
     std::vector<double> x_;                       // crossing x, ascending
-    std::vector<int> prefix_;                     // prefix_[i]: the directions of the first i crossings
+    std::vector<int> prefix_{0};                  // prefix_[i]: the directions of the first i crossings
     int total_ = 0;
 };
 

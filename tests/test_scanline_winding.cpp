@@ -43,6 +43,8 @@ TEST(ScanlineWinding, MonotonePiecesLeaveOutHorizontalOnes) {
     appendMonotonePieces({{0, 0}, {1, 2}, {2, 0}}, pieces);  // an arch: two monotone halves
     EXPECT_EQ(pieces.size(), 2u);
     RowCrossings row;
+    EXPECT_TRUE(row.empty());  // a row never built has no crossings
+    EXPECT_EQ(row.windingRightOf(0), 0);
     row.build(pieces, 0.5);
     EXPECT_EQ(row.windingRightOf(-1), 0);  // rising then falling: in and out again
     EXPECT_NE(row.windingRightOf(1), 0);
