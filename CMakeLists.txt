@@ -61,7 +61,7 @@ target_compile_definitions(gs_commands PUBLIC GLYPHSCOPE_VERSION="${PROJECT_VERS
 # The inspector's model without its window (state, options, persistence, copy-as-command, the
 # chart run): no ImGui, GLFW or OpenImageIO, so every build has it and the tests drive it in process.
 set(GS_INSPECTOR_MODEL_SOURCES ui/inspector_state.cpp app/inspector_persist.cpp app/inspector_options.cpp
-    app/inspector_command.cpp app/inspector_chart.cpp app/chart_data.cpp)
+    app/inspector_command.cpp app/inspector_chart.cpp app/chart_data.cpp app/chart.cpp)
 add_library(gs_inspector_model STATIC ${GS_INSPECTOR_MODEL_SOURCES})
 target_include_directories(gs_inspector_model PUBLIC app ui)
 target_link_libraries(gs_inspector_model PUBLIC gs_commands)
