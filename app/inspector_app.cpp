@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
+#include <cstdlib>
 #include <ctime>
 #include <filesystem>
 #include <fstream>
@@ -54,6 +55,9 @@ std::string isoDate() {
 InspectorApp::InspectorApp(GLFWwindow* window, ui::InspectorState state, std::string commandLine)
     : window_(window), state_(std::move(state)), commandLine_(std::move(commandLine)) {
     device_ = currentDeviceInfo();
+    const char* cacheEnv = std::getenv("GS_BUILD_CACHE");
+    const bool cacheOff = cacheEnv && std::string(cacheEnv) == "0";
+    for (auto& pv : panes_) pv.cache = cacheOff ? nullptr : &buildCache_;
     status_.device = device_.renderer + " — " + device_.version;
     status_.timerLabel = device_.software ? "CPU time around draw + glFinish (software renderer: GPU timer queries are wrong here)"
                                           : "GPU time (GL_TIME_ELAPSED timer query)";
@@ -327,6 +331,13 @@ nlohmann::json InspectorApp::screenshotJson(const std::string& image) const {
              {"gpu_bytes", p.stats.gpuBytes},
              {"draw_ms", p.drawMs},
              {"error_rmse", p.errorRmse},
+             {"change_ms", p.changeMs},
+             {"stages", [&] {
+                  nlohmann::json a = nlohmann::json::array();
+                  for (const auto& st : p.stats.stages)
+                      a.push_back({{"name", st.name}, {"built", st.built}, {"reused", st.reused}, {"ms", st.ms}});
+                  return a;
+              }()},
              {"supports", [&] {
                   nlohmann::json a = nlohmann::json::array();
                   for (const auto& o : overlayCatalogue())

@@ -70,6 +70,9 @@ private:
     ui::UiContext ui_;
     ui::InspectorStatus status_;
     std::string commandLine_;
+    // What the panes' builds reuse (programs, fields, regions, bands); before panes_, so it
+    // outlives their renderers and jobs. GS_BUILD_CACHE=0 turns it off (A/B timing).
+    BuildCache buildCache_;
     std::array<PaneView, ui::kMaxPanes> panes_;
     std::array<ui::PaneRect, ui::kMaxPanes> rects_{};
     std::map<std::string, std::shared_ptr<const Font>> fonts_;  // by path|face|tolerance

@@ -90,8 +90,9 @@ void PaneView::startRendererJob(const ui::PaneState& want, const std::shared_ptr
     jobFont_ = font;
     jobSceneKey_ = sceneKeyOf(font.get(), sizePx, text);
     status.label = methodLabel(want.method, want.settings);
-    // Shaders compile here, on the GL thread; the CPU stage goes to the worker.
-    auto made = createRenderer(want.method, want.settings);
+    changeStart_ = Clock::now();
+    // Shaders compile here, on the GL thread (or come from the cache); the CPU stage goes to the worker.
+    auto made = createRenderer(want.method, want.settings, cache);
     if (!made.ok()) return failBuild(key, made.error());
     auto ts = layout(font, text, sizePx);
     if (!ts.ok()) return failBuild(key, ts.error());
@@ -131,6 +132,7 @@ void PaneView::finishJob(bool wanted) {
         sceneKey_ = jobSceneKey_;
         failedSceneKey_.clear();
         ++generation_;
+        changeGeneration_ = generation_;
         ++status.builds;
         status.error.clear();
         status.builtMethod = jobWant_.method;
@@ -241,6 +243,15 @@ void PaneView::drawDirect(const PaneFrame& f) {
 }
 
 void PaneView::render(const PaneFrame& f) {
+    renderImage(f);
+    // The first frame that shows a new renderer: the time since its change was seen.
+    if (changeGeneration_ == generation_ && renderer_) {
+        status.changeMs = msSince(changeStart_);
+        changeGeneration_ = -1;
+    }
+}
+
+void PaneView::renderImage(const PaneFrame& f) {
     const ui::InspectorState& s = *f.state;
     paneIndex_ = f.pane;
     status.width = f.width;

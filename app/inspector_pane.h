@@ -8,6 +8,7 @@
 #include <optional>
 #include <string>
 
+#include "build_cache.h"
 #include "inspector_build.h"
 #include "inspector_state.h"
 #include "inspector_target.h"
@@ -47,6 +48,7 @@ public:
 
     ui::PaneStatus status;
     ViewTarget target;
+    BuildCache* cache = nullptr;   // what builds may reuse (the app's); null: build everything
     const cli::TextScene* textScene() const { return scene_ ? &*scene_ : nullptr; }
     const MethodRenderer* renderer() const { return renderer_.get(); }
 
@@ -57,6 +59,7 @@ private:
     void startSceneJob(const std::string& text, double sizePx, const std::string& key);
     void finishJob(bool wanted);
     void failBuild(const std::string& key, const std::string& why);
+    void renderImage(const PaneFrame& f);
     void drawDirect(const PaneFrame& f);
     void readTimer();
 
@@ -69,6 +72,10 @@ private:
     std::shared_ptr<const Font> jobFont_;
     std::string jobSceneKey_;
     int generation_ = 0;          // bumps when the renderer or its scene changes
+    // A parameter, method or font change: when its renderer job started, and the generation
+    // that will show it (status.changeMs is measured at the first frame that draws it).
+    std::chrono::steady_clock::time_point changeStart_;
+    int changeGeneration_ = -1;
     std::string compositeKey_;    // what the uploaded overlay image shows
     std::string directKey_;       // what the last direct draw showed
     std::chrono::steady_clock::time_point lastDirect_;

@@ -11,41 +11,57 @@ std::string res(int r) { return " (" + std::to_string(r) + " × " + std::to_stri
 std::string slugLabel(SlugAa aa) { return aa == SlugAa::Avg ? "Slug" : aa == SlugAa::Ss ? "Slug + SS" : "Slug + WA"; }
 
 // One row per method: id, thesis, description, family, the keys it reads, its corner threshold,
-// its debug views, its field views, its label.
+// its debug views, its field views, its label, its build stages with the keys each reads.
 std::vector<MethodInfo> builtInMethods() {
     using F = MethodFamily;
     using D = DebugView;
     return {
         {"atlas", "1.4.1", "pre-rasterized coverage bitmaps in an atlas, bilinear", F::Atlas,
          {"atlas.px", "atlas.source", "atlas.mipmaps"}, "hybrid.theta_max", {}, FieldViews::None,
-         [](const Settings&) { return std::string("Pre-rasterized"); }},
+         [](const Settings&) { return std::string("Pre-rasterized"); },
+         {{"bitmaps", {"atlas.px", "atlas.source"}}, {"upload", {"atlas.mipmaps"}}}},
         {"sdf", "3, 3.3", "single-channel signed distance field atlas", F::DistanceField,
          {"sdf.res", "sdf.spread", "sdf.step"}, "hybrid.theta_max", {}, FieldViews::Field,
-         [](const Settings& s) { return "SDF" + res(s.sdf.res); }},
+         [](const Settings& s) { return "SDF" + res(s.sdf.res); },
+         {{"fields", {"sdf.res", "sdf.spread"}}, {"program", {"sdf.step"}}}},
         {"msdf", "3.2", "multi-channel SDF (Chlumsky): edge colouring + median, overlap-safe, error-corrected",
          F::DistanceField,
          {"sdf.step", "msdf.res", "msdf.spread", "msdf.angle", "msdf.correction", "msdf.mode"}, "msdf.angle", {},
-         FieldViews::Field, [](const Settings& s) { return (s.msdf.mtsdf ? "MTSDF" : "MSDF") + res(s.msdf.res); }},
+         FieldViews::Field, [](const Settings& s) { return (s.msdf.mtsdf ? "MTSDF" : "MSDF") + res(s.msdf.res); },
+         {{"fields", {"msdf.res", "msdf.spread", "msdf.angle", "msdf.correction", "msdf.mode"}},
+          {"program", {"sdf.step", "msdf.mode"}}}},
         {"slug", "4", "winding number from quadratic curves in the pixel shader, banded", F::Slug,
          {"slug.hbands", "slug.vbands", "slug.aa", "slug.ss_min_px", "slug.precision", "slug.fill"}, "hybrid.theta_max",
-         {D::Cost, D::Bands}, FieldViews::None, [](const Settings& s) { return slugLabel(s.slug.aa); }},
+         {D::Cost, D::Bands}, FieldViews::None, [](const Settings& s) { return slugLabel(s.slug.aa); },
+         // The bands read slug.aa only through ss's growth (slugBandGrowthEm).
+         {{"bands", {"slug.hbands", "slug.vbands", "slug.precision", "slug.aa", "slug.ss_min_px"}},
+          {"program", {"slug.aa", "slug.fill"}}}},
         {"hybrid-stencil", "5.2", "Slug in corner triangles marked in the stencil buffer, SDF elsewhere", F::Hybrid,
          {"sdf.step", "hybrid.sdf_res", "hybrid.slug_aa", "hybrid.theta_max", "hybrid.side_texels"}, "hybrid.theta_max",
-         {D::Regions}, FieldViews::Field, [](const Settings&) { return std::string("Stencil"); }},
+         {D::Regions}, FieldViews::Field, [](const Settings&) { return std::string("Stencil"); },
+         {{"sdf", {"hybrid.sdf_res"}}, {"regions", {"hybrid.theta_max"}}, {"bands", {"hybrid.slug_aa"}},
+          {"geometry", {"hybrid.side_texels"}}, {"program", {"hybrid.slug_aa", "sdf.step"}}}},
         {"hybrid-tiles", "5.3", "glyph cut into tiles, corner tiles drawn with Slug, merged by largest rectangle",
          F::Hybrid,
          {"sdf.step", "hybrid.sdf_res", "hybrid.slug_aa", "hybrid.theta_max", "hybrid.corner_square_texels",
           "hybrid.min_tile_px"},
-         "hybrid.theta_max", {D::Regions}, FieldViews::Field, [](const Settings&) { return std::string("Tiling"); }},
+         "hybrid.theta_max", {D::Regions}, FieldViews::Field, [](const Settings&) { return std::string("Tiling"); },
+         {{"sdf", {"hybrid.sdf_res"}}, {"regions", {"hybrid.theta_max"}}, {"bands", {"hybrid.slug_aa"}},
+          {"geometry", {"hybrid.corner_square_texels", "hybrid.min_tile_px"}},
+          {"program", {"hybrid.slug_aa", "sdf.step"}}}},
         {"hybrid-combined", "5.4", "one quad; a second field (distance to corners) picks SDF or Slug per pixel",
          F::Hybrid,
          {"sdf.step", "hybrid.sdf_res", "hybrid.slug_aa", "hybrid.theta_max", "hybrid.corner_radius_texels"},
          "hybrid.theta_max", {D::Regions}, FieldViews::FieldAndSelector,
-         [](const Settings&) { return std::string("Combined shading"); }},
+         [](const Settings&) { return std::string("Combined shading"); },
+         {{"sdf", {"hybrid.sdf_res"}}, {"regions", {"hybrid.theta_max", "hybrid.corner_radius_texels"}},
+          {"bands", {"hybrid.slug_aa"}}, {"geometry", {}}, {"program", {"hybrid.slug_aa", "sdf.step"}}}},
         // hybrid-error's regions come from measured error, not corners: no hybrid.theta_max.
         {"hybrid-error", "9.2 (ours)", "as combined, but the Slug region comes from measured SDF error", F::Hybrid,
          {"sdf.step", "hybrid.sdf_res", "hybrid.slug_aa", "hybrid.max_error"}, "hybrid.theta_max", {D::Regions},
-         FieldViews::FieldAndSelector, [](const Settings&) { return std::string("Error-driven hybrid"); }},
+         FieldViews::FieldAndSelector, [](const Settings&) { return std::string("Error-driven hybrid"); },
+         {{"sdf", {"hybrid.sdf_res"}}, {"regions", {"hybrid.max_error", "hybrid.slug_aa", "sdf.step"}},
+          {"bands", {"hybrid.slug_aa"}}, {"geometry", {}}, {"program", {"hybrid.slug_aa", "sdf.step"}}}},
     };
 }
 

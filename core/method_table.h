@@ -24,6 +24,14 @@ enum class FieldViews {
     FieldAndSelector,  // and a selector channel (combined shading, hybrid-error)
 };
 
+/// A build stage of a method and the keys it reads itself; it is rebuilt when one of them or an
+/// earlier stage's result changes (a BuildCache keeps the rest). The GPU upload follows every
+/// build; "program" stages are the shaders' defines.
+struct BuildStage {
+    std::string name;                   // "fields", "sdf", "regions", "bands", "geometry", "program", ...
+    std::vector<std::string> params;
+};
+
 struct MethodInfo {
     std::string id;                     // e.g. "hybrid-stencil"
     std::string thesis;                 // section
@@ -34,6 +42,7 @@ struct MethodInfo {
     std::vector<DebugView> debugViews;  // besides None
     FieldViews fieldViews = FieldViews::None;
     std::function<std::string(const Settings&)> label;  // as the thesis's tables write it
+    std::vector<BuildStage> stages;     // in build order; together they read every key of `params`
 
     bool hasDebugView(DebugView v) const;
 };

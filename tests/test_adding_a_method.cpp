@@ -32,7 +32,7 @@ struct DummyMethod {
         "dummy", "(test)", "the SDF's builder and shader under another id", gs::MethodFamily::DistanceField,
         {"sdf.res", "sdf.spread"}, "hybrid.theta_max", {}, gs::FieldViews::Field,
         [](const gs::Settings& s) { return "Dummy " + std::to_string(s.sdf.res); }}};
-    gs::ScopedRendererRow renderer{gs::RendererRow{"dummy", [](const gs::Settings& s) {
+    gs::ScopedRendererRow renderer{gs::RendererRow{"dummy", [](const gs::Settings& s, gs::BuildCache*) {
         gs::SdfSettings sdf = s.sdf;
         return gs::FieldRenderer::create(
             {"dummy", "sdf.frag", {}, [sdf](const gs::Outline& o) { return gs::generateSdf(o, sdf); }});

@@ -88,6 +88,7 @@ struct PaneStatus {
     int builds = 0;                  // renderers built so far (tests check the view was rebuilt)
     MethodStats stats;
     double rebuildMs = 0;            // wall time of the last build job (prepare on the worker to upload), shaders excluded
+    double changeMs = 0;             // the last method, parameter or font change to the first frame showing it
     double drawMs = 0;               // smoothed time of the text draw
     OverlayAvailability available{};  // by Overlay: what the built method's row has
     double errorRmse = -1;           // grey levels, when the error overlay is on

@@ -2,6 +2,10 @@
 
 #include <imgui.h>
 
+#include <algorithm>
+#include <string>
+#include <vector>
+
 namespace gs::ui {
 
 void drawStatsPanel(const InspectorState& s, const InspectorStatus& status) {
@@ -27,13 +31,31 @@ void drawStatsPanel(const InspectorState& s, const InspectorStatus& status) {
     row("draw calls", [](const PaneStatus& p) { ImGui::Text("%d", p.stats.drawCalls); });
     row("build ms", [](const PaneStatus& p) { ImGui::Text("%.1f", p.stats.buildMs); });
     row("rebuild ms", [](const PaneStatus& p) { ImGui::Text("%.1f", p.rebuildMs); });
+    row("change to frame ms", [](const PaneStatus& p) { ImGui::Text("%.1f", p.changeMs); });
+    // The last build's stages: what it made anew and what it reused, and their times.
+    std::vector<std::string> stages;
+    for (int i = 0; i < s.paneCount; ++i)
+        for (const auto& st : status.panes[i].stats.stages)
+            if (std::find(stages.begin(), stages.end(), st.name) == stages.end()) stages.push_back(st.name);
+    for (const auto& name : stages)
+        row(name.c_str(), [&](const PaneStatus& p) {
+            for (const auto& st : p.stats.stages)
+                if (st.name == name) {
+                    if (st.built == 0) ImGui::TextDisabled("reused %d", st.reused);
+                    else ImGui::Text("built %d%s, %.1f ms", st.built, st.reused ? (", reused " + std::to_string(st.reused)).c_str() : "", st.ms);
+                    return;
+                }
+            ImGui::TextDisabled("-");
+        });
     row("GPU bytes", [](const PaneStatus& p) {
         double kib = static_cast<double>(p.stats.gpuBytes) / 1024.0;
         ImGui::Text(kib < 1024 ? "%.1f KiB" : "%.2f MiB", kib < 1024 ? kib : kib / 1024.0);
     });
     row("pane px", [](const PaneStatus& p) { ImGui::Text("%d×%d", p.width, p.height); });
     ImGui::EndTable();
-    ImGui::TextDisabled("build ms: the renderer's CPU and GL stages; rebuild ms: the whole job, waits included");
+    ImGui::TextDisabled("build ms: the renderer's CPU and GL stages; rebuild ms: the whole job, waits included; "
+                        "change to frame: from the change to the first frame drawing it; then each build stage, "
+                        "made anew or reused");
 }
 
 }  // namespace gs::ui

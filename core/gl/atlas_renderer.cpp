@@ -7,14 +7,15 @@
 #include "glyph_atlas.h"
 #include "parallel.h"
 #include "reference_rasterizer.h"
+#include "build_cache.h"
 #include "stopwatch.h"
 
 namespace gs {
 
-Result<std::unique_ptr<MethodRenderer>> AtlasRenderer::create(const Settings& s) {
+Result<std::unique_ptr<MethodRenderer>> AtlasRenderer::create(const Settings& s, BuildCache* cache) {
     std::unique_ptr<AtlasRenderer> r(new AtlasRenderer());
     r->settings_ = s.atlas;
-    auto prog = buildProgram("atlas.vert", "atlas.frag");
+    auto prog = cachedProgram(cache, "atlas.vert", "atlas.frag", {}, r->createLog_);
     if (!prog.ok()) return makeError(prog.error());
     r->program_ = std::move(prog.value());
     glGetIntegerv(GL_MAX_TEXTURE_SIZE, &r->maxTexture_);
@@ -25,6 +26,7 @@ struct AtlasRenderer::Prepared : PreparedScene {
     double sizePx = 0;                                 // the bitmaps' size, px per em
     std::vector<std::pair<uint32_t, Bitmap>> made;     // bitmaps the renderer did not have
     bool reusesCache = false;                          // the rest are expected in the cache (this size and font)
+    int wanted = 0;                                    // distinct glyphs of the scene
     double cpuMs = 0;
 };
 
@@ -91,6 +93,7 @@ Result<std::shared_ptr<PreparedScene>> AtlasRenderer::prepare(const Scene& scene
     out->sizePx = S;
     out->reusesCache = reuse;
     for (std::size_t i = 0; i < missing.size(); ++i) out->made.emplace_back(missing[i], std::move(made[i]));
+    out->wanted = static_cast<int>(wanted.size());
     out->cpuMs = msSince(start);
     return std::shared_ptr<PreparedScene>(std::move(out));
 }
@@ -106,6 +109,7 @@ Result<void> AtlasRenderer::upload(const Scene& scene, std::shared_ptr<PreparedS
     if (S != bitmapSizePx_ || scene.font != bitmapsFont_) bitmaps_.clear();
     bitmapSizePx_ = S;
     bitmapsFont_ = scene.font;
+    const int rasterized = static_cast<int>(p->made.size());
     for (auto& [g, bm] : p->made) bitmaps_[g] = std::move(bm);
     p->made.clear();
     std::set<uint32_t> wanted;
@@ -168,15 +172,19 @@ Result<void> AtlasRenderer::upload(const Scene& scene, std::shared_ptr<PreparedS
     stats_.gpuBytes = pixels.size() * (levels > 1 ? 4 : 3) / 3 + quads_.gpuBytes();
     // The build's CPU and GL stages, not the time the result waited between them.
     stats_.buildMs = p->cpuMs + msSince(start);
+    // The bitmaps are this renderer's own (a new renderer rasterizes again); no BuildCache for them.
+    stats_.stages = createLog_;
+    noteStage(stats_.stages, "bitmaps", rasterized, p->wanted - rasterized, p->cpuMs);
+    noteStage(stats_.stages, "upload", 1, 0, msSince(start));
     return {};
 }
 
 void AtlasRenderer::draw(const DrawParams& p) {
-    glUseProgram(program_.get());
-    glUniformMatrix4fv(glGetUniformLocation(program_.get(), "uTransform"), 1, GL_FALSE, &p.transform[0][0]);
-    glUniform4fv(glGetUniformLocation(program_.get(), "uColor"), 1, &p.color[0]);
+    glUseProgram(program_->get());
+    glUniformMatrix4fv(glGetUniformLocation(program_->get(), "uTransform"), 1, GL_FALSE, &p.transform[0][0]);
+    glUniform4fv(glGetUniformLocation(program_->get(), "uColor"), 1, &p.color[0]);
     glBindTextureUnit(0, texture_.get());
-    glUniform1i(glGetUniformLocation(program_.get(), "uAtlas"), 0);
+    glUniform1i(glGetUniformLocation(program_->get(), "uAtlas"), 0);
     quads_.draw();
 }
 

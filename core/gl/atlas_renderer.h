@@ -11,7 +11,7 @@ namespace gs {
 
 class AtlasRenderer : public MethodRenderer {
 public:
-    static Result<std::unique_ptr<MethodRenderer>> create(const Settings& s);
+    static Result<std::unique_ptr<MethodRenderer>> create(const Settings& s, BuildCache* cache = nullptr);
     std::string id() const override { return "atlas"; }
     Result<void> setScene(const Scene& scene) override;
     /// CPU stage: the bitmaps not yet rasterized at this size; upload() packs and uploads them.
@@ -27,7 +27,8 @@ private:
     };
     struct Prepared;
     AtlasSettings settings_;
-    Program program_;
+    std::shared_ptr<const Program> program_;
+    StageLog createLog_;
     Texture texture_;
     QuadBatch quads_;
     std::map<uint32_t, Bitmap> bitmaps_;

@@ -3,6 +3,7 @@
 #include <chrono>
 #include <set>
 
+#include "build_cache.h"
 #include "glyph_atlas.h"
 #include "msdf_generator.h"
 #include "parallel.h"
@@ -10,9 +11,10 @@
 
 namespace gs {
 
-Result<std::unique_ptr<MethodRenderer>> FieldRenderer::create(FieldMethod method) {
+Result<std::unique_ptr<MethodRenderer>> FieldRenderer::create(FieldMethod method, BuildCache* cache) {
     std::unique_ptr<FieldRenderer> r(new FieldRenderer());
-    auto prog = buildProgram("sdf.vert", method.fragShader, method.defines);
+    r->cache_ = cache;
+    auto prog = cachedProgram(cache, "sdf.vert", method.fragShader, method.defines, r->createLog_);
     if (!prog.ok()) return makeError(prog.error());
     r->program_ = std::move(prog.value());
     r->method_ = std::move(method);
@@ -31,20 +33,21 @@ FieldTexels FieldRenderer::fieldTexels(uint32_t glyph) const {
 
 const DistanceField* FieldRenderer::field(uint32_t glyph) const {
     auto it = fields_.find(glyph);
-    return it == fields_.end() ? nullptr : &it->second;
+    return it == fields_.end() ? nullptr : it->second.get();
 }
 
 double FieldRenderer::msPerGlyph() const {
     if (fields_.empty()) return 0;
     double total = 0;
-    for (const auto& [g, f] : fields_) total += f.buildMs;
+    for (const auto& [g, f] : fields_) total += f->buildMs;
     return total / static_cast<double>(fields_.size());
 }
 
 namespace {
 
 struct FieldPrepared : PreparedScene {
-    std::vector<std::pair<uint32_t, DistanceField>> made;  // fields the renderer did not have
+    std::vector<std::pair<uint32_t, std::shared_ptr<const DistanceField>>> made;  // fields the renderer did not have
+    StageLog stages;
     bool reusesCache = false;      // the rest are expected in the cache of `cacheFont`
     const Font* cacheFont = nullptr;
     double cpuMs = 0;
@@ -63,18 +66,30 @@ Result<std::shared_ptr<PreparedScene>> FieldRenderer::prepare(const Scene& scene
     std::vector<uint32_t> missing;
     for (uint32_t g : wanted)
         if (!sameFont || !fields_.count(g)) missing.push_back(g);
-    std::vector<DistanceField> made(missing.size());
+    // Fields the cache has (same generator inputs, font and glyph) are shared, not made again.
+    auto cacheKey = [&](uint32_t g) { return method_.fieldKey + "|" + fontKey(scene.font.get()) + std::to_string(g); };
+    const bool cached = cache_ && !method_.fieldKey.empty();
+    std::vector<std::shared_ptr<const DistanceField>> made(missing.size());
+    std::vector<std::size_t> todo;
+    for (std::size_t i = 0; i < missing.size(); ++i)
+        if (!cached || !(made[i] = cache_->find<DistanceField>(cacheKey(missing[i])))) todo.push_back(i);
     std::vector<std::string> errors(missing.size());
-    bool finished = parallelForWithProgress(missing.size(), progress, "fields", [&](std::size_t i) {
+    bool finished = parallelForWithProgress(todo.size(), progress, "fields", [&](std::size_t k) {
+        const std::size_t i = todo[k];
         auto glyph = scene.font->glyph(missing[i]);
         if (!glyph.ok()) errors[i] = glyph.error();
-        else if (!glyph.value()->outline.empty()) made[i] = method_.generate(glyph.value()->outline);
+        else made[i] = std::make_shared<const DistanceField>(glyph.value()->outline.empty() ? DistanceField{}
+                                                                 : method_.generate(glyph.value()->outline));
     });
     if (!finished) return makeError(id() + ": the build was cancelled.");
     for (const auto& e : errors)
         if (!e.empty()) return makeError(e);
+    if (cached)
+        for (std::size_t i : todo) cache_->store(cacheKey(missing[i]), made[i], made[i]->texels.size() + 64, scene.font);
     auto out = std::make_shared<FieldPrepared>();
     for (std::size_t i = 0; i < missing.size(); ++i) out->made.emplace_back(missing[i], std::move(made[i]));
+    noteStage(out->stages, "fields", static_cast<int>(todo.size()),
+              static_cast<int>(wanted.size() - todo.size()), msSince(start));
     out->reusesCache = sameFont;
     out->cacheFont = fieldsFont_.get();
     out->cpuMs = msSince(start);
@@ -92,6 +107,7 @@ Result<void> FieldRenderer::upload(const Scene& scene, std::shared_ptr<PreparedS
     fieldsFont_ = scene.font;
     for (auto& [g, f] : p->made) fields_[g] = std::move(f);
     p->made.clear();
+    const auto uploadStart = std::chrono::steady_clock::now();
     std::set<uint32_t> wanted;
     for (const auto& g : scene.glyphs) wanted.insert(g.glyph);
 
@@ -103,7 +119,7 @@ Result<void> FieldRenderer::upload(const Scene& scene, std::shared_ptr<PreparedS
         if (it == fields_.end())
             return makeError(id() + ": glyph " + std::to_string(g) +
                              " has no field; the scene changed between prepare() and upload().");
-        const DistanceField& f = it->second;
+        const DistanceField& f = *it->second;
         if (f.grid.width == 0) continue;
         order.push_back(g);
         sizes.push_back({0, 0, f.grid.width, f.grid.height});
@@ -122,7 +138,7 @@ Result<void> FieldRenderer::upload(const Scene& scene, std::shared_ptr<PreparedS
     std::vector<uint8_t> pixels(static_cast<std::size_t>(pack.width) * pack.height * texelBytes, 0);
     std::map<uint32_t, AtlasRect> where;
     for (std::size_t i = 0; i < order.size(); ++i) {
-        const DistanceField& f = fields_[order[i]];
+        const DistanceField& f = *fields_[order[i]];
         const AtlasRect& r = pack.rects[i];
         where[order[i]] = r;
         for (int v = 0; v < f.grid.height; ++v)
@@ -149,7 +165,7 @@ Result<void> FieldRenderer::upload(const Scene& scene, std::shared_ptr<PreparedS
     for (const auto& inst : scene.glyphs) {
         auto it = where.find(inst.glyph);
         if (it == where.end()) continue;
-        const FieldGrid& g = fields_[inst.glyph].grid;
+        const FieldGrid& g = fields_[inst.glyph]->grid;
         const AtlasRect& r = it->second;
         // The quad covers the whole field; field v grows upwards, layout y downwards.
         Vec2 lo = g.originEm, hi = g.originEm + Vec2(g.width, g.height) / g.res;
@@ -165,11 +181,14 @@ Result<void> FieldRenderer::upload(const Scene& scene, std::shared_ptr<PreparedS
     stats_.gpuBytes = pixels.size() + quads_.gpuBytes();
     // The build's CPU and GL stages, not the time the result waited between them.
     stats_.buildMs = p->cpuMs + msSince(start);
+    stats_.stages = createLog_;
+    for (const auto& st : p->stages) noteStage(stats_.stages, st.name, st.built, st.reused, st.ms);
+    noteStage(stats_.stages, "upload", 1, 0, msSince(uploadStart));
     return {};
 }
 
 void FieldRenderer::draw(const DrawParams& p) {
-    GLuint prog = program_.get();
+    GLuint prog = program_->get();
     glUseProgram(prog);
     glUniformMatrix4fv(glGetUniformLocation(prog, "uTransform"), 1, GL_FALSE, &p.transform[0][0]);
     glUniform4fv(glGetUniformLocation(prog, "uColor"), 1, &p.color[0]);

@@ -17,11 +17,13 @@ struct FieldMethod {
     std::string fragShader;                           // "sdf.frag", "msdf.frag"
     std::vector<std::string> defines;                 // e.g. "SMOOTH_STEP"
     std::function<DistanceField(const Outline&)> generate;
+    std::string fieldKey;                             // the generator's inputs (stageKey "fields"); "" = not cached
 };
 
 class FieldRenderer : public MethodRenderer {
 public:
-    static Result<std::unique_ptr<MethodRenderer>> create(FieldMethod method);
+    /// With a `cache`, the program and the fields whose fieldKey, font and glyph match are reused.
+    static Result<std::unique_ptr<MethodRenderer>> create(FieldMethod method, BuildCache* cache = nullptr);
     std::string id() const override { return method_.id; }
     Result<void> setScene(const Scene& scene) override;
     /// CPU stage: the fields of the glyphs not yet built (the expensive part); upload() packs
@@ -38,10 +40,12 @@ public:
 
 private:
     FieldMethod method_;
-    Program program_;
+    BuildCache* cache_ = nullptr;
+    std::shared_ptr<const Program> program_;
+    StageLog createLog_;                      // the program's compile or reuse
     Texture texture_;
     QuadBatch quads_;
-    std::map<uint32_t, DistanceField> fields_;
+    std::map<uint32_t, std::shared_ptr<const DistanceField>> fields_;
     std::shared_ptr<const Font> fieldsFont_;  // the font fields_ belongs to (glyph indices are per font)
     int atlasW_ = 0, atlasH_ = 0;
     float spread_ = 4;

@@ -1,11 +1,13 @@
 #include "hybrid_renderer.h"
 
+#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <cstdlib>
 #include <cstdio>
 #include <set>
 
+#include "build_cache.h"
 #include "glyph_atlas.h"
 #include "hybrid_regions.h"
 #include "hybrid_regions_error.h"
@@ -64,8 +66,9 @@ std::string describeRegions(const RegionCounts& c) {
 
 // [SECTION] creation
 
-Result<std::unique_ptr<MethodRenderer>> HybridRenderer::create(HybridMode mode, const Settings& s) {
+Result<std::unique_ptr<MethodRenderer>> HybridRenderer::create(HybridMode mode, const Settings& s, BuildCache* cache) {
     std::unique_ptr<HybridRenderer> r(new HybridRenderer());
+    r->cache_ = cache;
     r->mode_ = mode;
     r->settings_ = s;
     glGetIntegerv(GL_MAX_TEXTURE_SIZE, &r->maxTexture_);  // for prepare(), which makes no GL call
@@ -88,10 +91,10 @@ Result<std::unique_ptr<MethodRenderer>> HybridRenderer::create(HybridMode mode, 
     std::vector<std::string> defines = slugDefines(s.hybrid.slugAa, false);
     if (s.sdf.smoothStep) defines.push_back("SMOOTH_STEP");
     if (mode == HybridMode::Error) defines.push_back("HYBRID_ERROR");
-    auto build = [&](const std::string& frag, bool debug, Program& out) -> Result<void> {
+    auto build = [&](const std::string& frag, bool debug, std::shared_ptr<const Program>& out) -> Result<void> {
         std::vector<std::string> d = defines;
         if (debug) d.push_back("HYBRID_REGIONS");
-        auto p = buildProgram("hybrid.vert", frag, d);
+        auto p = cachedProgram(cache, "hybrid.vert", frag, d, r->createLog_);
         if (!p.ok()) return makeError(p.error());
         out = std::move(p.value());
         return {};
@@ -131,7 +134,7 @@ FieldTexels HybridRenderer::fieldTexels(uint32_t index) const {
 
 const HybridRenderer::GlyphData* HybridRenderer::glyph(uint32_t index) const {
     auto it = glyphs_.find(index);
-    return it == glyphs_.end() ? nullptr : &it->second;
+    return it == glyphs_.end() ? nullptr : it->second.get();
 }
 
 // [SECTION] per-glyph data
@@ -179,11 +182,10 @@ bool tilesDrawTheQuadsPixels(const DrawParams& p, double marginPx) {
 
 }  // namespace
 
-HybridRenderer::GlyphData HybridRenderer::build(const Outline& outline) const {
+HybridRenderer::GlyphData HybridRenderer::build(const Outline& outline, const HybridField& sdf) const {
     const HybridSettings& h = settings_.hybrid;
     GlyphData d;
-    // The hybrids' SDF: thesis 5's 64 per em, the SDF's default spread, 16 bits (hybrid_regions_field.h).
-    d.field = generateHybridSdf(outline, h.sdfRes, kHybridSpreadTexels);
+    d.field = sdf;
     d.emBox = outline.bounds();
     d.corners = detectCorners(outline, h.thetaMaxDeg);
     switch (mode_) {
@@ -222,8 +224,9 @@ HybridRenderer::GlyphData HybridRenderer::build(const Outline& outline) const {
 // [SECTION] scene: prepare (CPU, any thread) then upload (GL thread)
 
 struct HybridRenderer::Prepared : PreparedScene {
-    std::vector<std::pair<uint32_t, GlyphData>> made;  // glyphs new to the cache
-    SlugData slug;
+    std::vector<std::pair<uint32_t, std::shared_ptr<const GlyphData>>> made;  // glyphs new to this renderer
+    std::shared_ptr<const SlugData> slug;
+    StageLog stages;
     int atlasW = 0, atlasH = 0, channels = 1;
     std::vector<uint16_t> pixels;                       // the field atlas, `channels` a texel
     HybridBatch sdfBatch, slugBatch;                    // vertices only
@@ -247,20 +250,61 @@ Result<std::shared_ptr<PreparedScene>> HybridRenderer::prepare(const Scene& scen
     std::vector<uint32_t> missing;
     for (uint32_t g : wanted)
         if (!cached || !glyphs_.count(g)) missing.push_back(g);
-    std::vector<GlyphData> made(missing.size());
+    // Per glyph two stages, each looked up in the BuildCache by its inputs: the hybrids' SDF
+    // (the method table's "sdf" stage: the same for the four modes) and the regions over it
+    // (the "regions" stage, with the SDF's inputs and the selector-tile choice).
+    const std::string font = fontKey(scene.font.get());
+    const std::string sdfKey = "hybrid " + stageKey(id(), "sdf", settings_) + "|" + font;
+    const std::string regionsKey = id() + " " + stageKey(id(), "sdf", settings_) + " " +
+                                   stageKey(id(), "regions", settings_) + "|tiles=" +
+                                   std::to_string(static_cast<int>(selectorTiles_)) + "|" + font;
+    std::vector<std::shared_ptr<const GlyphData>> made(missing.size());
     std::vector<std::string> errors(missing.size());
+    std::atomic<int> sdfBuilt{0}, regionsBuilt{0};
+    std::atomic<long> sdfMicros{0};
+    auto buildStart = std::chrono::steady_clock::now();
     bool finished = parallelForWithProgress(missing.size(), progress, "fields and regions", [&](std::size_t i) {
+        const std::string g = std::to_string(missing[i]);
+        if (cache_)
+            if ((made[i] = cache_->find<GlyphData>(regionsKey + g))) return;
         auto glyph = scene.font->glyph(missing[i]);
-        if (!glyph.ok()) errors[i] = glyph.error();
-        else if (!glyph.value()->outline.empty()) made[i] = build(glyph.value()->outline);
+        if (!glyph.ok()) {
+            errors[i] = glyph.error();
+            return;
+        }
+        const Outline& outline = glyph.value()->outline;
+        if (outline.empty()) {
+            made[i] = std::make_shared<const GlyphData>();
+            return;
+        }
+        std::shared_ptr<const HybridField> sdf = cache_ ? cache_->find<HybridField>(sdfKey + g) : nullptr;
+        if (!sdf) {
+            auto t0 = std::chrono::steady_clock::now();
+            // The hybrids' SDF: thesis 5's 64 per em, the SDF's default spread, 16 bits (hybrid_regions_field.h).
+            sdf = std::make_shared<const HybridField>(generateHybridSdf(outline, settings_.hybrid.sdfRes, kHybridSpreadTexels));
+            sdfMicros += static_cast<long>(1000 * msSince(t0));
+            ++sdfBuilt;
+            if (cache_) cache_->store(sdfKey + g, sdf, sdf->texels.size() * sizeof(uint16_t) + 64, scene.font);
+        }
+        made[i] = std::make_shared<const GlyphData>(build(outline, *sdf));
+        ++regionsBuilt;
+        if (cache_)
+            cache_->store(regionsKey + g, made[i],
+                          made[i]->field.texels.size() * sizeof(uint16_t) + made[i]->corners.size() * sizeof(Corner) + 256,
+                          scene.font);
     });
     if (!finished) return makeError(id() + ": the build was cancelled.");
     for (const auto& e : errors)
         if (!e.empty()) return makeError(e);
+    const int glyphCount = static_cast<int>(wanted.size());
+    // Times are the stage's share of the parallel section: the SDFs' summed time, the rest the regions'.
+    const double sectionMs = msSince(buildStart), sdfMs = std::min(sectionMs, sdfMicros / 1000.0);
+    noteStage(out->stages, "sdf", sdfBuilt, glyphCount - sdfBuilt, sdfMs);
+    noteStage(out->stages, "regions", regionsBuilt, glyphCount - regionsBuilt, sectionMs - sdfMs);
     std::map<uint32_t, const GlyphData*> data;
     for (uint32_t g : wanted)
-        if (auto it = glyphs_.find(g); cached && it != glyphs_.end()) data[g] = &it->second;
-    for (std::size_t i = 0; i < missing.size(); ++i) data[missing[i]] = &made[i];
+        if (auto it = glyphs_.find(g); cached && it != glyphs_.end()) data[g] = it->second.get();
+    for (std::size_t i = 0; i < missing.size(); ++i) data[missing[i]] = made[i].get();
 
     // Slug data only for the glyphs that draw any pixel with Slug.
     if (progress) progress->report("Slug bands", 0);
@@ -269,11 +313,15 @@ Result<std::shared_ptr<PreparedScene>> HybridRenderer::prepare(const Scene& scen
         if (data[g]->anySlug) slugGlyphs.push_back(g);
     SlugSettings slug;  // the hybrids' Slug: default bands and precision, hybrid.slug_aa
     slug.aa = settings_.hybrid.slugAa;
-    auto built = buildSlugData(*scene.font, slugGlyphs, slug, slugAutoBudget());
+    auto bandsStart = std::chrono::steady_clock::now();
+    bool bandsReused = false;
+    auto built = cachedSlugData(cache_, scene.font, slugGlyphs, slug, slugAutoBudget(), bandsReused);
     if (!built.ok()) return makeError(built.error());
     out->slug = std::move(built.value());
+    noteStage(out->stages, "bands", bandsReused ? 0 : 1, bandsReused ? 1 : 0, msSince(bandsStart));
+    auto geometryStart = std::chrono::steady_clock::now();
     std::map<uint32_t, const SlugGlyphInfo*> slugInfo;
-    for (const auto& g : out->slug.glyphs) slugInfo[g.glyph] = &g;
+    for (const auto& g : out->slug->glyphs) slugInfo[g.glyph] = &g;
 
     // The field atlas: R16, RG16 (combined) or RGBA16 (error).
     if (progress) progress->report("atlas and regions", 0);
@@ -368,6 +416,7 @@ Result<std::shared_ptr<PreparedScene>> HybridRenderer::prepare(const Scene& scen
     }
     for (std::size_t i = 0; i < missing.size(); ++i) out->made.emplace_back(missing[i], std::move(made[i]));
     out->sizePx = s;
+    noteStage(out->stages, "geometry", 1, 0, msSince(geometryStart));
     out->cpuMs = msSince(start);
     return std::shared_ptr<PreparedScene>(std::move(out));
 }
@@ -382,7 +431,7 @@ Result<void> HybridRenderer::upload(const Scene& scene, std::shared_ptr<Prepared
     for (auto& [g, d] : p->made) glyphs_[g] = std::move(d);
     p->made.clear();
     slugData_ = std::move(p->slug);
-    auto up = slugTextures_.upload(slugData_);
+    auto up = slugTextures_.upload(*slugData_);
     if (!up.ok()) return up;
     atlasW_ = p->atlasW;
     atlasH_ = p->atlasH;
@@ -413,6 +462,9 @@ Result<void> HybridRenderer::upload(const Scene& scene, std::shared_ptr<Prepared
                       slugBatch_.gpuBytes() + quadBatch_.gpuBytes();
     // The build's CPU and GL stages, not the time the result waited between them.
     stats_.buildMs = p->cpuMs + msSince(start);
+    stats_.stages = createLog_;
+    for (const auto& st : p->stages) noteStage(stats_.stages, st.name, st.built, st.reused, st.ms);
+    noteStage(stats_.stages, "upload", 1, 0, msSince(start));
     return {};
 }
 
@@ -439,8 +491,9 @@ void HybridRenderer::draw(const DrawParams& p) {
         glDepthFunc(GL_LESS);
         glDepthMask(GL_TRUE);
     }
-    GLuint slugProg = (debug ? slugDebug_ : slugProgram_).get();
-    GLuint sdfProg = (debug ? sdfDebug_ : sdfProgram_).get();
+    auto name = [](const std::shared_ptr<const Program>& prog) { return prog ? prog->get() : 0u; };
+    GLuint slugProg = name(debug ? slugDebug_ : slugProgram_);
+    GLuint sdfProg = name(debug ? sdfDebug_ : sdfProgram_);
     switch (mode_) {
         case HybridMode::Stencil:
             // Thesis 5.2: the corner triangles with Slug mark the stencil; the SDF quads skip those pixels.

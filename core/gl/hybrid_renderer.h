@@ -41,7 +41,10 @@ std::string describeRegions(const RegionCounts& counts);
 
 class HybridRenderer : public MethodRenderer {
 public:
-    static Result<std::unique_ptr<MethodRenderer>> create(HybridMode mode, const Settings& settings);
+    /// With a `cache`, the programs, the hybrids' SDFs (shared by the four modes), each glyph's
+    /// regions and the Slug data whose inputs are unchanged are reused.
+    static Result<std::unique_ptr<MethodRenderer>> create(HybridMode mode, const Settings& settings,
+                                                          BuildCache* cache = nullptr);
     std::string id() const override;
     Result<void> setScene(const Scene& scene) override;
     /// The per-glyph fields, selectors and regions, Slug bands, the packed atlas and the
@@ -74,20 +77,23 @@ private:
     double selectorTilePx_ = 0;  // Large: the smallest texel in pixels; the smallest tile side
     int maxTexture_ = 0;          // GL_MAX_TEXTURE_SIZE, read at create()
     Settings settings_;
-    Program sdfProgram_, slugProgram_, sdfDebug_, slugDebug_;  // stencil, tiles; combined uses slug*
-    std::map<uint32_t, GlyphData> glyphs_;
+    BuildCache* cache_ = nullptr;
+    std::shared_ptr<const Program> sdfProgram_, slugProgram_, sdfDebug_, slugDebug_;  // stencil, tiles; combined uses slug*
+    StageLog createLog_;
+    std::map<uint32_t, std::shared_ptr<const GlyphData>> glyphs_;
     std::shared_ptr<const Font> glyphsFont_;  // the font glyphs_ belongs to (glyph indices are per font)
     Texture field_;
     int atlasW_ = 0, atlasH_ = 0;
     SlugTextures slugTextures_;
-    SlugData slugData_;
+    std::shared_ptr<const SlugData> slugData_;
     HybridBatch sdfBatch_, slugBatch_;  // combined and error draw everything from slugBatch_
     HybridBatch quadBatch_;             // combined, error with tiles: one quad per glyph (see draw())
     float sizePx_ = 1;
     MethodStats stats_;
 
     struct Prepared;
-    GlyphData build(const Outline& outline) const;
+    /// The regions of a glyph over its hybrid SDF `sdf` (channel 0 of the result's field).
+    GlyphData build(const Outline& outline, const HybridField& sdf) const;
     void useProgram(GLuint program, const DrawParams& p, bool slug) const;
 };
 

@@ -21,6 +21,8 @@
 
 namespace gs {
 
+class BuildCache;
+
 /// A glyph of the scene: pen position in layout pixels (y down) at `sizePx` per em.
 struct GlyphInstance {
     uint32_t glyph = 0;
@@ -40,11 +42,30 @@ struct DrawParams {
     DebugView debug = DebugView::None;
 };
 
+/// One stage of the last build: how many of its items (glyphs, glyph sets, programs) it made and
+/// how many it reused (from the renderer's own data or a BuildCache), and its time.
+struct StageStat {
+    std::string name;              // the method table's stage names, "upload", "program"
+    int built = 0, reused = 0;
+    double ms = 0;
+};
+using StageLog = std::vector<StageStat>;
+/// Adds to stage `name` of `log` (appended in first-noted order).
+inline void noteStage(StageLog& log, const std::string& name, int built, int reused, double ms) {
+    for (auto& s : log)
+        if (s.name == name) {
+            s.built += built, s.reused += reused, s.ms += ms;
+            return;
+        }
+    log.push_back({name, built, reused, ms});
+}
+
 struct MethodStats {
     double buildMs = 0;            // CPU time to build the GPU data of the last scene
     std::size_t gpuBytes = 0;      // textures + buffers
     int glyphCount = 0;            // glyph quads drawn
     int drawCalls = 1;
+    StageLog stages;               // the last build's stages (programs: those of creation)
 };
 
 /// What a renderer's CPU stage made for one scene (fields, bands, regions, vertices); opaque.
@@ -124,14 +145,17 @@ bool parallelForWithProgress(std::size_t n, BuildProgress* progress, const char*
 /// One row of the renderer factory (renderer_factory.cpp): a method id and how to make its renderer.
 struct RendererRow {
     std::string id;
-    std::function<Result<std::unique_ptr<MethodRenderer>>(const Settings&)> create;
+    /// `cache` may be null: then everything is built afresh.
+    std::function<Result<std::unique_ptr<MethodRenderer>>(const Settings&, BuildCache* cache)> create;
 };
 /// The factory's rows, in the method table's order (a test checks both hold the same ids).
 const std::vector<RendererRow>& rendererTable();
 
 /// Creates the renderer of method `id` (docs/cli.md ids) from its row, with its settings;
-/// compiles its shaders.
-Result<std::unique_ptr<MethodRenderer>> createRenderer(const std::string& id, const Settings& settings);
+/// compiles its shaders. With a `cache` (build_cache.h, which must outlive the renderer) it
+/// reuses programs and the CPU stages whose inputs are unchanged since an earlier build.
+Result<std::unique_ptr<MethodRenderer>> createRenderer(const std::string& id, const Settings& settings,
+                                                       BuildCache* cache = nullptr);
 
 /// Tests only: adds `row` to the factory until the returned guard is destroyed (with a
 /// ScopedMethodRow, a dummy method). Not thread-safe.

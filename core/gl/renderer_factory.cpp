@@ -6,6 +6,7 @@
 #include <glm/gtc/matrix_transform.hpp>
 
 #include "atlas_renderer.h"
+#include "build_cache.h"
 #include "field_renderer.h"
 #include "hybrid_renderer.h"
 #include "msdf_generator.h"
@@ -20,28 +21,37 @@ std::vector<std::string> stepDefines(const Settings& s) {
     return s.sdf.smoothStep ? std::vector<std::string>{"SMOOTH_STEP"} : std::vector<std::string>{};
 }
 
+// The cache key of a field method's generator inputs: the method table's "fields" stage.
+std::string fieldKey(const std::string& method, const Settings& s) {
+    std::string k = stageKey(method, "fields", s);
+    return k.empty() ? k : method + ":" + k;
+}
+
 std::vector<RendererRow> builtInRenderers() {
     return {
-        {"atlas", [](const Settings& s) { return AtlasRenderer::create(s); }},
+        {"atlas", [](const Settings& s, BuildCache* c) { return AtlasRenderer::create(s, c); }},
         {"sdf",
-         [](const Settings& s) {
+         [](const Settings& s, BuildCache* c) {
              SdfSettings sdf = s.sdf;
-             return FieldRenderer::create(
-                 {"sdf", "sdf.frag", stepDefines(s), [sdf](const Outline& o) { return generateSdf(o, sdf); }});
+             return FieldRenderer::create({"sdf", "sdf.frag", stepDefines(s),
+                                           [sdf](const Outline& o) { return generateSdf(o, sdf); }, fieldKey("sdf", s)},
+                                          c);
          }},
         {"msdf",
-         [](const Settings& s) {
+         [](const Settings& s, BuildCache* c) {
              MsdfSettings msdf = s.msdf;
              std::vector<std::string> defines = stepDefines(s);
              if (msdf.mtsdf) defines.push_back("MTSDF");
-             return FieldRenderer::create(
-                 {"msdf", "msdf.frag", defines, [msdf](const Outline& o) { return generateMsdf(o, msdf); }});
+             return FieldRenderer::create({"msdf", "msdf.frag", defines,
+                                           [msdf](const Outline& o) { return generateMsdf(o, msdf); }, fieldKey("msdf", s)},
+                                          c);
          }},
-        {"slug", [](const Settings& s) { return SlugRenderer::create(s); }},
-        {"hybrid-stencil", [](const Settings& s) { return HybridRenderer::create(HybridMode::Stencil, s); }},
-        {"hybrid-tiles", [](const Settings& s) { return HybridRenderer::create(HybridMode::Tiles, s); }},
-        {"hybrid-combined", [](const Settings& s) { return HybridRenderer::create(HybridMode::Combined, s); }},
-        {"hybrid-error", [](const Settings& s) { return HybridRenderer::create(HybridMode::Error, s); }},
+        {"slug", [](const Settings& s, BuildCache* c) { return SlugRenderer::create(s, false, c); }},
+        {"hybrid-stencil", [](const Settings& s, BuildCache* c) { return HybridRenderer::create(HybridMode::Stencil, s, c); }},
+        {"hybrid-tiles", [](const Settings& s, BuildCache* c) { return HybridRenderer::create(HybridMode::Tiles, s, c); }},
+        {"hybrid-combined",
+         [](const Settings& s, BuildCache* c) { return HybridRenderer::create(HybridMode::Combined, s, c); }},
+        {"hybrid-error", [](const Settings& s, BuildCache* c) { return HybridRenderer::create(HybridMode::Error, s, c); }},
     };
 }
 
@@ -54,9 +64,9 @@ std::vector<RendererRow>& rows() {
 
 const std::vector<RendererRow>& rendererTable() { return rows(); }
 
-Result<std::unique_ptr<MethodRenderer>> createRenderer(const std::string& id, const Settings& s) {
+Result<std::unique_ptr<MethodRenderer>> createRenderer(const std::string& id, const Settings& s, BuildCache* cache) {
     for (const auto& row : rows())
-        if (row.id == id) return row.create(s);
+        if (row.id == id) return row.create(s, cache);
     return makeError("Unknown method '" + id + "' (glyphscope methods lists them).");
 }
 

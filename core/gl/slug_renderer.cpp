@@ -7,6 +7,7 @@
 #include <map>
 #include <set>
 
+#include "build_cache.h"
 #include "stopwatch.h"
 
 namespace gs {
@@ -80,8 +81,9 @@ std::vector<std::string> slugDefines(SlugAa aa, bool evenOdd) {
 
 // [SECTION] renderer
 
-Result<std::unique_ptr<MethodRenderer>> SlugRenderer::create(const Settings& s, bool plain) {
+Result<std::unique_ptr<MethodRenderer>> SlugRenderer::create(const Settings& s, bool plain, BuildCache* cache) {
     std::unique_ptr<SlugRenderer> r(new SlugRenderer());
+    r->cache_ = cache;
     r->settings_ = s.slug;
     std::vector<std::string> defines = slugDefines(s.slug.aa, s.slug.evenOdd);
     if (plain) defines.push_back("SLUG_PLAIN");
@@ -97,11 +99,11 @@ Result<std::unique_ptr<MethodRenderer>> SlugRenderer::create(const Settings& s, 
             a = b + 1;
         }
     }
-    auto prog = buildProgram("slug.vert", "slug.frag", defines);
+    auto prog = cachedProgram(cache, "slug.vert", "slug.frag", defines, r->createLog_);
     if (!prog.ok()) return makeError(prog.error());
     r->program_ = std::move(prog.value());
     defines.push_back("SLUG_DEBUG");
-    auto debug = buildProgram("slug.vert", "slug.frag", defines);
+    auto debug = cachedProgram(cache, "slug.vert", "slug.frag", defines, r->createLog_);
     if (!debug.ok()) return makeError(debug.error());
     r->debugProgram_ = std::move(debug.value());
     return std::unique_ptr<MethodRenderer>(std::move(r));
@@ -110,7 +112,8 @@ Result<std::unique_ptr<MethodRenderer>> SlugRenderer::create(const Settings& s, 
 namespace {
 
 struct SlugPrepared : PreparedScene {
-    SlugData data;
+    std::shared_ptr<const SlugData> data;
+    StageLog stages;
     std::vector<SlugVertex> verts;
     int drawn = 0;
     double cpuMs = 0;
@@ -127,13 +130,15 @@ Result<std::shared_ptr<PreparedScene>> SlugRenderer::prepare(const Scene& scene,
     for (const auto& g : scene.glyphs) wanted.insert(g.glyph);
     std::vector<uint32_t> order(wanted.begin(), wanted.end());
     if (progress) progress->report("Slug bands", 0);
-    auto built = buildSlugData(*scene.font, order, settings_, slugAutoBudget());
+    bool reused = false;
+    auto built = cachedSlugData(cache_, scene.font, order, settings_, slugAutoBudget(), reused);
     if (!built.ok()) return makeError(built.error());
     if (progress && progress->cancelled()) return makeError(id() + ": the build was cancelled.");
     out->data = std::move(built.value());
+    noteStage(out->stages, "bands", reused ? 0 : 1, reused ? 1 : 0, msSince(start));
     if (progress) progress->report("Slug bands", 1);
     std::map<uint32_t, const SlugGlyphInfo*> info;
-    for (const auto& g : out->data.glyphs) info[g.glyph] = &g;
+    for (const auto& g : out->data->glyphs) info[g.glyph] = &g;
 
     std::vector<SlugVertex>& verts = out->verts;
     const double s = scene.sizePx;
@@ -158,7 +163,7 @@ Result<void> SlugRenderer::upload(const Scene& scene, std::shared_ptr<PreparedSc
     auto* p = dynamic_cast<SlugPrepared*>(prepared.get());
     if (!p) return makeError(id() + ": upload() was given another renderer's prepared scene.");
     data_ = std::move(p->data);
-    auto up = textures_.upload(data_);
+    auto up = textures_.upload(*data_);
     if (!up.ok()) return up;
     const std::vector<SlugVertex>& verts = p->verts;
     const double s = scene.sizePx;
@@ -170,13 +175,16 @@ Result<void> SlugRenderer::upload(const Scene& scene, std::shared_ptr<PreparedSc
     stats_.gpuBytes = textures_.gpuBytes() + buffer_.gpuBytes();
     // The build's CPU and GL stages, not the time the result waited between them.
     stats_.buildMs = p->cpuMs + msSince(start);
+    stats_.stages = createLog_;
+    for (const auto& st : p->stages) noteStage(stats_.stages, st.name, st.built, st.reused, st.ms);
+    noteStage(stats_.stages, "upload", 1, 0, msSince(start));
     return {};
 }
 
 void SlugRenderer::draw(const DrawParams& p) {
     if (buffer_.vertexCount() == 0) return;
     bool debug = probe_ || p.debug == DebugView::Cost || p.debug == DebugView::Bands;
-    GLuint prog = debug ? debugProgram_.get() : program_.get();
+    GLuint prog = debug ? debugProgram_->get() : program_->get();
     glUseProgram(prog);
     glUniformMatrix4fv(glGetUniformLocation(prog, "uTransform"), 1, GL_FALSE, &p.transform[0][0]);
     glUniform2f(glGetUniformLocation(prog, "uViewport"), p.viewportPx.x, p.viewportPx.y);

@@ -37,7 +37,8 @@ class SlugRenderer : public MethodRenderer {
 public:
     /// `plain`: the thesis's band walk only (SLUG_PLAIN: no cell shortcut, rays towards +x, +y);
     /// the same coverage, slower — for comparisons.
-    static Result<std::unique_ptr<MethodRenderer>> create(const Settings& settings, bool plain = false);
+    static Result<std::unique_ptr<MethodRenderer>> create(const Settings& settings, bool plain = false,
+                                                          BuildCache* cache = nullptr);
     std::string id() const override { return "slug"; }
     Result<void> setScene(const Scene& scene) override;
     /// CPU stage: curve and band data and the vertices; upload() makes the textures and buffer.
@@ -46,16 +47,18 @@ public:
     void draw(const DrawParams& params) override;
     MethodStats stats() const override { return stats_; }
     /// The data of the last scene (glyph order: ascending glyph index), for overlays and reports.
-    const SlugData& data() const { return data_; }
+    const SlugData& data() const { return *data_; }
     /// Tests: draw() writes (raw coverage, 1 where a root was NaN or infinite, curves evaluated, 1)
     /// unblended, for a float target.
     void setProbe(bool on) { probe_ = on; }
 
 private:
     SlugSettings settings_;
-    Program program_, debugProgram_;
+    BuildCache* cache_ = nullptr;
+    std::shared_ptr<const Program> program_, debugProgram_;
+    StageLog createLog_;
     SlugTextures textures_;
-    SlugData data_;
+    std::shared_ptr<const SlugData> data_ = std::make_shared<const SlugData>();
     TriangleBuffer buffer_;
     float sizePx_ = 1;
     bool probe_ = false;

@@ -1,0 +1,190 @@
+// The build cache (core/gl/build_cache.h): a parameter change rebuilds only the stages whose
+// inputs it changed, going back to an earlier setting reuses what that built, and the pixels
+// are always those of a build from scratch.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <set>
+
+#include "build_cache.h"
+#include "gpu_test_env.h"
+#include "offscreen_render.h"
+#include "test_helpers.h"
+#include "text_layout.h"
+
+using namespace gs;
+
+namespace {
+
+Scene sceneOf(const std::shared_ptr<const Font>& font, const std::u32string& text, double size) {
+    auto layout = layoutText(*font, text, size, defaultOrigin(*font, size));
+    EXPECT_TRUE(layout.ok()) << layout.error();
+    Scene s;
+    s.font = font;
+    s.sizePx = size;
+    for (const auto& g : layout.value().glyphs) s.glyphs.push_back({g.glyph, g.penPx});
+    return s;
+}
+
+struct Built {
+    MethodStats stats;
+    std::vector<uint8_t> rgba;
+};
+
+// A new renderer of `method` with `s` (through `cache` when given), its scene set, drawn.
+Built build(const std::string& method, const Settings& s, BuildCache* cache, const Scene& scene) {
+    Built b;
+    auto r = createRenderer(method, s, cache);
+    EXPECT_TRUE(r.ok()) << method << ": " << r.error();
+    if (!r.ok()) return b;
+    auto set = r.value()->setScene(scene);
+    EXPECT_TRUE(set.ok()) << method << ": " << set.error();
+    b.stats = r.value()->stats();
+    OffscreenTarget target;
+    RenderRequest req;
+    req.width = 220;
+    req.height = 48;
+    req.transform = imageTransform(req.width, req.height);
+    auto px = renderRgba(*r.value(), target, req);
+    EXPECT_TRUE(px.ok()) << px.error();
+    if (px.ok()) b.rgba = px.value();
+    return b;
+}
+
+// Items of stage `name` made anew (-1: the build has no such stage).
+int built(const Built& b, const std::string& name) {
+    for (const auto& s : b.stats.stages)
+        if (s.name == name) return s.built;
+    return -1;
+}
+int reused(const Built& b, const std::string& name) {
+    for (const auto& s : b.stats.stages)
+        if (s.name == name) return s.reused;
+    return -1;
+}
+
+Settings with(const std::string& assignment) {
+    Settings s;
+    auto r = applySetting(s, assignment);
+    EXPECT_TRUE(r.ok()) << r.error();
+    return s;
+}
+
+std::shared_ptr<const Font> openSans() {
+    auto f = Font::load(test::fontPath("OpenSans-Regular.ttf"));
+    EXPECT_TRUE(f.ok()) << f.error();
+    return f.ok() ? std::shared_ptr<const Font>(f.value()) : nullptr;
+}
+
+}  // namespace
+
+TEST(BuildCache, AHybridThetaChangeRebuildsNoSdfAndGoingBackRebuildsNothing) {
+    GS_REQUIRE_GPU();
+    auto font = openSans();
+    ASSERT_TRUE(font);
+    Scene scene = sceneOf(font, U"Hamburg", 24);
+    const int glyphs = 7;
+    BuildCache cache;
+    Built first = build("hybrid-combined", Settings{}, &cache, scene);
+    EXPECT_EQ(built(first, "sdf"), glyphs);
+    EXPECT_EQ(built(first, "regions"), glyphs);
+    EXPECT_GT(built(first, "program"), 0);
+    // θmax moves the corners: new regions over the same SDFs, the same programs.
+    Built theta = build("hybrid-combined", with("hybrid.theta_max=120"), &cache, scene);
+    EXPECT_EQ(built(theta, "sdf"), 0);
+    EXPECT_EQ(reused(theta, "sdf"), glyphs);
+    EXPECT_EQ(built(theta, "regions"), glyphs);
+    EXPECT_EQ(built(theta, "program"), 0);
+    EXPECT_EQ(theta.rgba, build("hybrid-combined", with("hybrid.theta_max=120"), nullptr, scene).rgba)
+        << "a cached build draws what a build from scratch draws";
+    // Back to 170: everything comes from the cache, and the same pixels as the first build.
+    Built back = build("hybrid-combined", Settings{}, &cache, scene);
+    for (const char* stage : {"sdf", "regions", "bands", "program"}) EXPECT_EQ(built(back, stage), 0) << stage;
+    EXPECT_EQ(back.rgba, first.rgba);
+    // Another hybrid shares the SDFs (its regions are its own).
+    Built stencil = build("hybrid-stencil", Settings{}, &cache, scene);
+    EXPECT_EQ(built(stencil, "sdf"), 0);
+    EXPECT_EQ(built(stencil, "regions"), glyphs);
+    // Without a cache every stage is built.
+    Built fresh = build("hybrid-combined", Settings{}, nullptr, scene);
+    EXPECT_EQ(built(fresh, "sdf"), glyphs);
+    EXPECT_EQ(fresh.rgba, first.rgba);
+}
+
+TEST(BuildCache, AStepOrAaChangeRebuildsNoCpuData) {
+    GS_REQUIRE_GPU();
+    auto font = openSans();
+    ASSERT_TRUE(font);
+    Scene scene = sceneOf(font, U"Hamburg", 24);
+    BuildCache cache;
+    // sdf.step is a shader define: the fields stay, a program is compiled.
+    Built linear = build("sdf", Settings{}, &cache, scene);
+    EXPECT_EQ(built(linear, "fields"), 7);
+    Built smooth = build("sdf", with("sdf.step=smooth"), &cache, scene);
+    EXPECT_EQ(built(smooth, "fields"), 0);
+    EXPECT_EQ(built(smooth, "program"), 1);
+    EXPECT_EQ(smooth.rgba, build("sdf", with("sdf.step=smooth"), nullptr, scene).rgba);
+    EXPECT_NE(smooth.rgba, linear.rgba) << "the step changed the pixels";
+    // slug.aa between avg and wa changes only the shader; ss widens the bands: new bands.
+    Built avg = build("slug", Settings{}, &cache, scene);
+    EXPECT_EQ(built(avg, "bands"), 1);
+    Built wa = build("slug", with("slug.aa=wa"), &cache, scene);
+    EXPECT_EQ(built(wa, "bands"), 0);
+    EXPECT_EQ(reused(wa, "bands"), 1);
+    EXPECT_GT(built(wa, "program"), 0);
+    EXPECT_EQ(wa.rgba, build("slug", with("slug.aa=wa"), nullptr, scene).rgba);
+    Built ss = build("slug", with("slug.aa=ss"), &cache, scene);
+    EXPECT_EQ(built(ss, "bands"), 1);
+    // A key a stage reads rebuilds it: msdf.angle remakes the fields.
+    build("msdf", Settings{}, &cache, scene);
+    Built angle = build("msdf", with("msdf.angle=150"), &cache, scene);
+    EXPECT_EQ(built(angle, "fields"), 7);
+}
+
+TEST(BuildCache, ProgramsAreKeptBySourceAndDefines) {
+    GS_REQUIRE_GPU();
+    BuildCache cache;
+    bool reused = true;
+    auto a = cache.program("sdf.vert", "sdf.frag", {}, reused);
+    ASSERT_TRUE(a.ok()) << a.error();
+    EXPECT_FALSE(reused);
+    auto b = cache.program("sdf.vert", "sdf.frag", {}, reused);
+    ASSERT_TRUE(b.ok());
+    EXPECT_TRUE(reused);
+    EXPECT_EQ(a.value()->get(), b.value()->get());
+    auto c = cache.program("sdf.vert", "sdf.frag", {"SMOOTH_STEP"}, reused);
+    ASSERT_TRUE(c.ok());
+    EXPECT_FALSE(reused);
+    EXPECT_NE(c.value()->get(), a.value()->get());
+    EXPECT_FALSE(cache.program("sdf.vert", "nosuch.frag", {}, reused).ok());
+}
+
+TEST(BuildCache, TheOldestEntriesGoPastTheBudget) {
+    BuildCache cache(100);
+    auto value = [](int v) { return std::make_shared<const int>(v); };
+    cache.store("a", value(1), 40, nullptr);
+    cache.store("b", value(2), 40, nullptr);
+    ASSERT_TRUE(cache.find<int>("a"));  // a is now the most recent
+    cache.store("c", value(3), 40, nullptr);
+    EXPECT_FALSE(cache.find<int>("b")) << "the least recently used goes first";
+    ASSERT_TRUE(cache.find<int>("a"));
+    EXPECT_EQ(*cache.find<int>("c"), 3);
+    EXPECT_EQ(cache.entries(), 2u);
+    EXPECT_EQ(cache.bytes(), 80u);
+}
+
+TEST(BuildCache, EveryKeyOfAMethodIsReadByOneOfItsStages) {
+    for (const auto& m : methodList()) {
+        std::set<std::string> staged;
+        for (const auto& st : m.stages)
+            for (const auto& k : st.params) {
+                staged.insert(k);
+                EXPECT_NE(std::find(m.params.begin(), m.params.end(), k), m.params.end())
+                    << m.id << ": stage " << st.name << " reads " << k << ", which the method does not";
+            }
+        for (const auto& k : m.params) EXPECT_TRUE(staged.count(k)) << m.id << ": no stage reads " << k;
+        EXPECT_FALSE(stageKey(m.id, m.stages.front().name, Settings{}).empty()) << m.id;
+    }
+    EXPECT_EQ(stageKey("hybrid-combined", "sdf", with("hybrid.sdf_res=32")), "sdf|hybrid.sdf_res=32");
+    EXPECT_EQ(stageKey("hybrid-error", "sdf", Settings{}), stageKey("hybrid-tiles", "sdf", Settings{}));
+}
