@@ -11,6 +11,7 @@ FieldGrid fieldGridFor(const Outline& outline, double res, double spreadTexels, 
     g.channels = channels;
     Box b = outline.bounds();
     if (b.empty()) b = Box{Vec2(0.0), Vec2(0.0)};
+    g.boundsEm = b;
     double pad = std::ceil(spreadTexels) + 1.0;
     // Snap the origin to the texel lattice of the em square so fields of different glyphs
     // sample the same way.

@@ -22,6 +22,10 @@ constexpr double kClashTexels = 0.1;
 // ... and corrected only where that lowers the squared error by at least this factor.
 constexpr double kImproveRatio = 1.11;
 constexpr int kRefinePasses = 2;
+// A 16-bit field moves a texel to the error parabola's minimum, at most this far (texels), in
+// up to this many passes (each pass visits the texels next to one that moved).
+constexpr double kMaxShiftTexels = 0.25;
+constexpr int kRefinePasses16 = 4;
 // Texels whose four cells already err less than this (squared texels) are left alone.
 constexpr double kRefineFloor = 1e-4;
 
@@ -45,11 +49,13 @@ const SampleWeights kWeights;
 
 class Fitter {
 public:
-    Fitter(DistanceField& field, const std::vector<uint8_t>& trueBytes, const ExactFieldFn& exact)
-        : f_(field), g_(field.grid), W_(g_.width), H_(g_.height), C_(g_.channels), true_(trueBytes), exact_(exact) {
+    Fitter(const FieldGrid& grid, std::vector<uint16_t>& codes, int levels, const std::vector<uint16_t>& trueCodes,
+           const ExactFieldFn& exact)
+        : codes_(codes), g_(grid), W_(g_.width), H_(g_.height), C_(g_.channels), levels_(levels), true_(trueCodes),
+          exact_(exact) {
         val_.resize(static_cast<std::size_t>(W_) * H_ * 3);
         for (std::size_t i = 0; i < true_.size(); ++i)
-            for (int c = 0; c < 3; ++c) val_[i * 3 + c] = decode(f_.texels[i * C_ + c]);
+            for (int c = 0; c < 3; ++c) val_[i * 3 + c] = decode(codes_[i * C_ + c]);
         // Cells (u, v) for u in [−1, W − 1], v in [−1, H − 1]: the ring outside the field is
         // never active, so neighbours need no bounds checks.
         cells_.resize(static_cast<std::size_t>(W_ + 1) * (H_ + 1));
@@ -82,16 +88,26 @@ public:
             for (int u = 0; u < W_; ++u)
                 if (touchesActive(u, v)) todo.push_back(texel(u, v));
         std::vector<uint8_t> moved(true_.size(), 0), queued(true_.size(), 0);
-        for (int pass = 0; pass < kRefinePasses && !todo.empty(); ++pass) {
+        const int passes = levels_ == 255 ? kRefinePasses : kRefinePasses16;
+        for (int pass = 0; pass < passes && !todo.empty(); ++pass) {
             std::vector<std::size_t> next;
             for (std::size_t i : todo) {
                 const int u = static_cast<int>(i % W_), v = static_cast<int>(i / W_);
                 if (regionError(u - 1, v - 1, u, v) < kRefineFloor) continue;
-                // One step against the gradient, tried only where the error, as a parabola
-                // in the shift, falls over one step: |g| δ > c δ² / 2.
+                // The error as a parabola in the shift s: e(s) = e + g s + c s² / 2. An 8-bit
+                // field takes one code against the gradient, tried only where the parabola
+                // falls over one code (|g| δ > c δ² / 2); a 16-bit one goes to the minimum
+                // −g / c (then half of it), rounded to codes.
                 double grad, curvature;
                 gradient(u, v, grad, curvature);
-                if (std::abs(grad) <= 0.5 * curvature * codeStep_ || !tryStep(u, v, grad > 0.0 ? -1 : 1)) continue;
+                if (std::abs(grad) <= 0.5 * curvature * codeStep_) continue;
+                if (levels_ == 255) {
+                    if (!tryStep(u, v, grad > 0.0 ? -1 : 1)) continue;
+                } else {
+                    const double limit = kMaxShiftTexels / codeStep_;
+                    const int step = static_cast<int>(std::lround(std::clamp(-grad / curvature / codeStep_, -limit, limit)));
+                    if (step == 0 || (!tryStep(u, v, step) && (step / 2 == 0 || !tryStep(u, v, step / 2)))) continue;
+                }
                 moved[i] = 1;
                 for (int dv = -1; dv <= 1; ++dv)
                     for (int du = -1; du <= 1; ++du) {
@@ -119,7 +135,7 @@ private:
 
     std::size_t texel(int u, int v) const { return static_cast<std::size_t>(v) * W_ + u; }
     std::size_t cell(int u, int v) const { return static_cast<std::size_t>(v + 1) * (W_ + 1) + (u + 1); }
-    double decode(uint8_t b) const { return (b / 255.0 - 0.5) * 2.0 * g_.spreadTexels; }
+    double decode(int code) const { return (static_cast<double>(code) / levels_ - 0.5) * 2.0 * g_.spreadTexels; }
     const double* channels(int u, int v) const { return &val_[texel(u, v) * 3]; }
 
     // Whether a cell can draw anything near an edge: a texel median near zero, medians of
@@ -225,16 +241,16 @@ private:
                 cells_[cell(u + du, v + dv)].valid = false;
     }
 
-    void setTexel(std::size_t i, const uint8_t bytes[3]) {
+    void setTexel(std::size_t i, const uint16_t code[3]) {
         touch(static_cast<int>(i % W_), static_cast<int>(i / W_));
         for (int c = 0; c < 3; ++c) {
-            f_.texels[i * C_ + c] = bytes[c];
-            val_[i * 3 + c] = decode(bytes[c]);
+            codes_[i * C_ + c] = code[c];
+            val_[i * 3 + c] = decode(code[c]);
         }
     }
 
-    void saveTexel(std::size_t i, uint8_t bytes[3]) const {
-        for (int c = 0; c < 3; ++c) bytes[c] = f_.texels[i * C_ + c];
+    void saveTexel(std::size_t i, uint16_t code[3]) const {
+        for (int c = 0; c < 3; ++c) code[c] = codes_[i * C_ + c];
     }
 
     // Saves the cells of [u0, u1] × [v0, v1] so a rejected change can be undone without
@@ -256,7 +272,7 @@ private:
     // if it is clearly better over every cell those texels touch.
     int correctCell(int u, int v) {
         const std::size_t idx[4] = {texel(u, v), texel(u + 1, v), texel(u, v + 1), texel(u + 1, v + 1)};
-        uint8_t saved[4][3];
+        uint16_t saved[4][3];
         for (int k = 0; k < 4; ++k) saveTexel(idx[k], saved[k]);
         const double before = regionError(u - 1, v - 1, u + 1, v + 1);
         saveCells(u - 1, v - 1, u + 1, v + 1, scratch_);
@@ -266,7 +282,7 @@ private:
             bool useful = false;
             for (int k = 0; k < 4; ++k)
                 if ((mask >> k & 1) && !fallback_[idx[k]]) {
-                    const uint8_t t[3] = {true_[idx[k]], true_[idx[k]], true_[idx[k]]};
+                    const uint16_t t[3] = {true_[idx[k]], true_[idx[k]], true_[idx[k]]};
                     setTexel(idx[k], t);
                     useful = true;
                 }
@@ -281,7 +297,7 @@ private:
         int changed = 0;
         for (int k = 0; k < 4; ++k)
             if ((bestMask >> k & 1) && !fallback_[idx[k]]) {
-                const uint8_t t[3] = {true_[idx[k]], true_[idx[k]], true_[idx[k]]};
+                const uint16_t t[3] = {true_[idx[k]], true_[idx[k]], true_[idx[k]]};
                 setTexel(idx[k], t);
                 fallback_[idx[k]] = 1;
                 ++changed;
@@ -292,13 +308,13 @@ private:
     // Moves every channel of texel (u, v) by `step` codes if that lowers the error around it.
     bool tryStep(int u, int v, int step) {
         const std::size_t i = texel(u, v);
-        uint8_t saved[3], moved[3];
+        uint16_t saved[3], moved[3];
         saveTexel(i, saved);
         bool possible = false;
         for (int c = 0; c < 3; ++c) {
             int m = saved[c] + step;
-            possible = possible || (m >= 0 && m <= 255);
-            moved[c] = static_cast<uint8_t>(std::clamp(m, 0, 255));
+            possible = possible || (m >= 0 && m <= levels_);
+            moved[c] = static_cast<uint16_t>(std::clamp(m, 0, levels_));
         }
         if (!possible) return false;
         const double before = regionError(u - 1, v - 1, u, v);
@@ -310,12 +326,13 @@ private:
         return false;
     }
 
-    DistanceField& f_;
+    std::vector<uint16_t>& codes_;
     const FieldGrid& g_;
     const int W_, H_, C_;
-    const std::vector<uint8_t>& true_;
+    const int levels_;              // 255 or 65535
+    const std::vector<uint16_t>& true_;
     const ExactFieldFn& exact_;
-    const double codeStep_ = 2.0 * g_.spreadTexels / 255.0;  // texels between 8-bit codes
+    const double codeStep_ = 2.0 * g_.spreadTexels / levels_;  // texels between codes
     std::vector<double> val_;       // decoded channels, 3 a texel
     std::vector<Cell> cells_;
     std::vector<Cell> scratch_;
@@ -324,11 +341,11 @@ private:
 
 }  // namespace
 
-FieldFitStats fitMsdfTexels(DistanceField& field, const std::vector<uint8_t>& trueBytes, const ExactFieldFn& exact,
-                            bool correct, bool refine) {
+FieldFitStats fitMsdfTexels(const FieldGrid& grid, std::vector<uint16_t>& codes, int levels,
+                            const std::vector<uint16_t>& trueCodes, const ExactFieldFn& exact, bool correct, bool refine) {
     FieldFitStats st;
-    if (field.grid.width < 2 || field.grid.height < 2 || field.grid.channels < 3) return st;
-    Fitter fit(field, trueBytes, exact);
+    if (grid.width < 2 || grid.height < 2 || grid.channels < 3) return st;
+    Fitter fit(grid, codes, levels, trueCodes, exact);
     if (correct) st.correctedTexels = fit.correct();
     if (refine) st.refinedTexels = fit.refine();
     return st;

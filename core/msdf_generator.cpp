@@ -104,7 +104,13 @@ DistanceField generateMsdf(const Outline& outline, const MsdfSettings& settings,
     field.grid = fieldGridFor(outline, settings.res, settings.spreadTexels, C);
     const FieldGrid& g = field.grid;
     const std::size_t n = static_cast<std::size_t>(g.width) * g.height;
-    field.texels.assign(n * C, encodeDistance(-g.spreadTexels, g.spreadTexels));
+    // The codes of every channel, 0..levels; an 8-bit field's are narrowed at the end.
+    const bool wide = settings.bits == 16;
+    const int levels = wide ? 65535 : 255;
+    auto encode = [&](double texels) -> uint16_t {
+        return wide ? encodeDistance16(texels, g.spreadTexels) : encodeDistance(texels, g.spreadTexels);
+    };
+    std::vector<uint16_t> codes(n * C, encode(-g.spreadTexels));
     MsdfStats st;
 
     // Edges of the visible boundary, coloured contour by contour.
@@ -121,7 +127,7 @@ DistanceField generateMsdf(const Outline& outline, const MsdfSettings& settings,
         const double radiusEm = g.spreadTexels / g.res;
         MsdfEdgeSet set(edges, g, radiusEm);
         std::vector<int8_t> sign = insideMask(outline, g);
-        std::vector<uint8_t> trueBytes(n);
+        std::vector<uint16_t> trueCodes(n);
         for (int v = 0; v < g.height; ++v)
             for (int u = 0; u < g.width; ++u) {
                 std::size_t i = static_cast<std::size_t>(v) * g.width + u;
@@ -139,9 +145,9 @@ DistanceField generateMsdf(const Outline& outline, const MsdfSettings& settings,
                 // Beyond the cells an edge passes through the median only serves a minified
                 // pixel's ramp, which true distance serves better.
                 if (std::abs(trueTexels) > kFarTexels) ch = {s * q.trueDistance, s * q.trueDistance, s * q.trueDistance};
-                trueBytes[i] = encodeDistance(trueTexels, g.spreadTexels);
-                for (int c = 0; c < 3; ++c) field.texels[i * C + c] = encodeDistance(ch[c] * g.res, g.spreadTexels);
-                if (C == 4) field.texels[i * C + 3] = trueBytes[i];
+                trueCodes[i] = encode(trueTexels);
+                for (int c = 0; c < 3; ++c) codes[i * C + c] = encode(ch[c] * g.res);
+                if (C == 4) codes[i * C + 3] = trueCodes[i];
             }
         RowWinding winding(outline);
         ExactFieldFn exact = [&](Vec2 p) {
@@ -149,10 +155,14 @@ DistanceField generateMsdf(const Outline& outline, const MsdfSettings& settings,
             if (!set.median(p, m, d) || (m > 0.0) != (s > 0.0)) m = s * d;
             return m * g.res;
         };
-        FieldFitStats fit = fitMsdfTexels(field, trueBytes, exact, settings.correction, true);
+        FieldFitStats fit = fitMsdfTexels(g, codes, levels, trueCodes, exact, settings.correction, true);
         st.correctedTexels = fit.correctedTexels;
         st.refinedTexels = fit.refinedTexels;
     }
+    field.texels.resize(codes.size());
+    for (std::size_t i = 0; i < codes.size(); ++i)
+        field.texels[i] = wide ? narrowCode(codes[i]) : static_cast<uint8_t>(codes[i]);
+    if (wide) field.texels16 = std::move(codes);
     field.buildMs = msSince(start);
     if (stats) *stats = st;
     return field;
@@ -169,9 +179,9 @@ double reconstructTexels(const DistanceField& field, Vec2 p, int channel) {
     int u1 = std::min(u0 + 1, g.width - 1), v1 = std::min(v0 + 1, g.height - 1);
     double fx = tc.x - u0, fy = tc.y - v0;
     auto value = [&](int c) {
-        double a = field.at(u0, v0, c) * (1 - fx) + field.at(u1, v0, c) * fx;
-        double b = field.at(u0, v1, c) * (1 - fx) + field.at(u1, v1, c) * fx;
-        double enc = (a * (1 - fy) + b * fy) / 255.0;
+        double a = field.value(u0, v0, c) * (1 - fx) + field.value(u1, v0, c) * fx;
+        double b = field.value(u0, v1, c) * (1 - fx) + field.value(u1, v1, c) * fx;
+        double enc = a * (1 - fy) + b * fy;
         return (enc - 0.5) * 2.0 * g.spreadTexels;
     };
     if (channel >= 0) return value(channel);

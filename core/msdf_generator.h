@@ -2,8 +2,8 @@
 // pseudo-distance to coloured edges of the glyph's visible boundary (overlaps resolved), the
 // sign of every texel from the winding number, an error-correction pass that turns texels
 // whose bilinear median would draw a false edge back into true distance, and a refinement of
-// the 8-bit codes against the exact field between texels. MTSDF adds the true distance as a
-// fourth channel. It does not pack atlases (glyph_atlas) or draw (shaders/msdf.frag).
+// the 8- or 16-bit codes against the exact field between texels. MTSDF adds the true distance as
+// a fourth channel. It does not pack atlases (glyph_atlas) or draw (shaders/msdf.frag).
 #pragma once
 #include <algorithm>
 
@@ -20,8 +20,9 @@ struct MsdfStats {
     int refinedTexels = 0;    // texels nudged by one 8-bit step towards the exact field
 };
 
-/// The 8-bit MSDF (3 channels) or MTSDF (4, true distance in the last) of one glyph, on
-/// fieldGridFor(outline, res, spread, channels); inside positive, encoded as the SDF is.
+/// The MSDF (3 channels) or MTSDF (4, true distance in the last) of one glyph, on
+/// fieldGridFor(outline, res, spread, channels); inside positive, encoded as the SDF is, in 8 bits
+/// or (settings.bits = 16) in DistanceField::texels16.
 DistanceField generateMsdf(const Outline& outline, const MsdfSettings& settings, MsdfStats* stats = nullptr);
 
 /// Median of three, the MSDF reconstruction.

@@ -81,8 +81,16 @@ DistanceField generateSdf(const Outline& outline, const SdfSettings& settings) {
         }
     std::vector<int8_t> sign = insideMask(outline, g);
     field.texels.resize(dist.size());
-    for (std::size_t i = 0; i < dist.size(); ++i)
-        field.texels[i] = encodeDistance(sign[i] * dist[i] * g.res, g.spreadTexels);
+    if (settings.bits == 16) field.texels16.resize(dist.size());
+    for (std::size_t i = 0; i < dist.size(); ++i) {
+        const double d = sign[i] * dist[i] * g.res;
+        if (settings.bits == 16) {
+            field.texels16[i] = encodeDistance16(d, g.spreadTexels);
+            field.texels[i] = narrowCode(field.texels16[i]);
+        } else {
+            field.texels[i] = encodeDistance(d, g.spreadTexels);
+        }
+    }
     field.buildMs = msSince(start);
     return field;
 }

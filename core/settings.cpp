@@ -9,6 +9,25 @@ namespace gs {
 namespace {
 
 const std::vector<std::string> kSdfUsers = {"sdf"};
+const std::vector<std::string> kMsdfGeneratorUsers = {"msdf", "mtsdf"};
+
+// Bits a stored distance: 8 or 16, a number in JSON.
+ParamSpec bitsChoice(std::string key, std::string def, std::string meaning, std::vector<std::string> methods,
+                     int& (*field)(Settings&)) {
+    ParamSpec p;
+    p.key = key;
+    p.defaultValue = def;
+    p.range = "8|16";
+    p.meaning = meaning;
+    p.methods = methods;
+    p.set = [key, field](Settings& s, const std::string& v) -> Result<void> {
+        if (v != "8" && v != "16") return makeError(key + ": '" + v + "' is not one of 8|16.");
+        field(s) = v == "8" ? 8 : 16;
+        return {};
+    };
+    p.get = [field](const Settings& s) { return std::to_string(field(const_cast<Settings&>(s))); };
+    return p;
+}
 const std::vector<std::string> kHybrids = {"hybrid-stencil", "hybrid-tiles", "hybrid-combined", "hybrid-error"};
 
 Result<double> parseNumber(const std::string& key, const std::string& v, double lo, double hi) {
@@ -164,6 +183,8 @@ std::vector<ParamSpec> buildRegistry() {
                         [](Settings& s) -> int& { return s.sdf.res; }));
     r.push_back(real("sdf.spread", "4", "texels", 0.5, 64, "distance clamp (thesis 3.3 spread)", kSdfUsers,
                      [](Settings& s) -> double& { return s.sdf.spreadTexels; }));
+    r.push_back(bitsChoice("sdf.bits", "8", "bits a distance: 8 (R8, thesis 3.3) or 16 (R16)", kSdfUsers,
+                           [](Settings& s) -> int& { return s.sdf.bits; }));
     r.push_back(choice("sdf.step", "linear", {"linear", "smooth"}, "step function (thesis 3.3, Fig. 3.2)",
                        {"sdf", "msdf", "hybrid-stencil", "hybrid-tiles", "hybrid-combined", "hybrid-error"},
                        [](const Settings& s) { return s.sdf.smoothStep ? 1 : 0; },
@@ -173,14 +194,44 @@ std::vector<ParamSpec> buildRegistry() {
     r.push_back(real("msdf.spread", "4", "texels", 0.5, 64, "MSDF distance clamp", {"msdf"},
                      [](Settings& s) -> double& { return s.msdf.spreadTexels; }));
     r.push_back(real("msdf.angle", "171.9", "degrees", 0, 180,
-                     "corner threshold, the convention of hybrid.theta_max (msdfgen's 3 rad)", {"msdf"},
+                     "corner threshold, the convention of hybrid.theta_max (msdfgen's 3 rad)", kMsdfGeneratorUsers,
                      [](Settings& s) -> double& { return s.msdf.angleDeg; }));
-    r.push_back(choice("msdf.correction", "on", {"off", "on"}, "error correction of channel clashes", {"msdf"},
+    r.push_back(choice("msdf.correction", "on", {"off", "on"}, "error correction of channel clashes", kMsdfGeneratorUsers,
                        [](const Settings& s) { return s.msdf.correction ? 1 : 0; },
                        [](Settings& s, int v) { s.msdf.correction = v == 1; }));
     r.push_back(choice("msdf.mode", "msdf", {"msdf", "mtsdf"}, "mtsdf: true distance in alpha", {"msdf"},
                        [](const Settings& s) { return s.msdf.mtsdf ? 1 : 0; },
                        [](Settings& s, int v) { s.msdf.mtsdf = v == 1; }));
+    r.push_back(bitsChoice("msdf.bits", "8", "bits a channel: 8 (RGBA8) or 16 (RGBA16)", {"msdf"},
+                           [](Settings& s) -> int& { return s.msdf.bits; }));
+    r.push_back(choice("msdf.filter", "gather", {"gather", "hardware"},
+                       "who filters: the shader in float from textureGather, or the texture unit in one fetch", {"msdf"},
+                       [](const Settings& s) { return static_cast<int>(s.msdf.filter); },
+                       [](Settings& s, int v) { s.msdf.filter = static_cast<FieldFilter>(v); }));
+    const std::vector<std::string> mtsdf = {"mtsdf"};
+    r.push_back(integer("mtsdf.res", "64", "samples/em", 4, 1024, "MTSDF samples per em", mtsdf,
+                        [](Settings& s) -> int& { return s.mtsdf.res; }));
+    r.push_back(real("mtsdf.spread", "6", "texels", 0.5, 64, "MTSDF distance clamp", mtsdf,
+                     [](Settings& s) -> double& { return s.mtsdf.spreadTexels; }));
+    r.push_back(bitsChoice("mtsdf.bits", "16", "bits a channel: 8 (RGBA8) or 16 (RGBA16)", mtsdf,
+                           [](Settings& s) -> int& { return s.mtsdf.bits; }));
+    r.push_back(choice("mtsdf.filter", "hardware", {"gather", "hardware"},
+                       "who filters: the shader in float from textureGather, or the texture unit in one fetch", mtsdf,
+                       [](const Settings& s) { return static_cast<int>(s.mtsdf.filter); },
+                       [](Settings& s, int v) { s.mtsdf.filter = static_cast<FieldFilter>(v); }));
+    r.push_back(choice("mtsdf.step", "box", {"linear", "smooth", "box"},
+                       "coverage from distance: step over a pixel, or the pixel square's area inside the edge", mtsdf,
+                       [](const Settings& s) { return static_cast<int>(s.mtsdf.step); },
+                       [](Settings& s, int v) { s.mtsdf.step = static_cast<FieldStep>(v); }));
+    r.push_back(real("mtsdf.footprint_from", "3", "texels/px", 0, 64,
+                     "texels per pixel from which a pixel takes 2 × 2 samples (mtsdf.step=box); 0: never", mtsdf,
+                     [](Settings& s) -> double& { return s.mtsdf.footprintFromTexels; }));
+    r.push_back(real("mtsdf.blend_from", "0.25", "texels/px", 0, 16,
+                     "texels per pixel where the true distance (alpha) starts to take over from the median", mtsdf,
+                     [](Settings& s) -> double& { return s.mtsdf.blendFromTexels; }));
+    r.push_back(real("mtsdf.blend_width", "1.5", "texels/px", 0, 16,
+                     "texels per pixel over which it takes over (0: a switch)", mtsdf,
+                     [](Settings& s) -> double& { return s.mtsdf.blendWidthTexels; }));
     r.push_back(bandCount("slug.hbands", "horizontal bands per glyph", [](Settings& s) -> int& { return s.slug.hbands; }));
     r.push_back(bandCount("slug.vbands", "vertical bands per glyph", [](Settings& s) -> int& { return s.slug.vbands; }));
     r.push_back(choice("slug.aa", "avg", {"avg", "ss", "wa"}, "anti-aliasing (thesis 4.2.1)", {"slug"},
@@ -225,6 +276,7 @@ const std::vector<MethodInfo>& methodList() {
         {"atlas", "1.4.1", "pre-rasterized coverage bitmaps in an atlas, bilinear"},
         {"sdf", "3, 3.3", "single-channel signed distance field atlas"},
         {"msdf", "3.2", "multi-channel SDF (Chlumsky): edge colouring + median, overlap-safe, error-corrected"},
+        {"mtsdf", "3.2, 9.1 (ours)", "MSDF + true distance in alpha, 16-bit, one filtered fetch: median magnified, distance minified"},
         {"slug", "4", "winding number from quadratic curves in the pixel shader, banded"},
         {"hybrid-stencil", "5.2", "Slug in corner triangles marked in the stencil buffer, SDF elsewhere"},
         {"hybrid-tiles", "5.3", "glyph cut into tiles, corner tiles drawn with Slug, merged by largest rectangle"},
@@ -261,13 +313,24 @@ std::vector<std::string> paramsOf(const std::string& method) {
     return keys;
 }
 
+MsdfSettings mtsdfGeneratorSettings(const Settings& s) {
+    MsdfSettings m = s.msdf;
+    m.res = s.mtsdf.res;
+    m.spreadTexels = s.mtsdf.spreadTexels;
+    m.bits = s.mtsdf.bits;
+    m.filter = s.mtsdf.filter;
+    m.mtsdf = true;
+    return m;
+}
+
 std::string toString(SlugAa aa) { return aa == SlugAa::Avg ? "avg" : aa == SlugAa::Ss ? "ss" : "wa"; }
 
 std::string methodLabel(const std::string& method, const Settings& s) {
     auto res = [](int r) { return " (" + std::to_string(r) + " × " + std::to_string(r) + ")"; };
     if (method == "atlas") return "Pre-rasterized";
     if (method == "sdf") return "SDF" + res(s.sdf.res);
-    if (method == "msdf") return (s.msdf.mtsdf ? "MTSDF" : "MSDF") + res(s.msdf.res);
+    if (method == "msdf") return (s.msdf.mtsdf ? "MSDF + true distance" : "MSDF") + res(s.msdf.res);
+    if (method == "mtsdf") return "MTSDF" + res(s.mtsdf.res);
     if (method == "slug") return s.slug.aa == SlugAa::Avg ? "Slug" : s.slug.aa == SlugAa::Ss ? "Slug + SS" : "Slug + WA";
     if (method == "hybrid-stencil") return "Stencil";
     if (method == "hybrid-tiles") return "Tiling";

@@ -12,6 +12,12 @@ namespace gs {
 
 enum class SlugAa { Avg, Ss, Wa };
 enum class AtlasSource { Reference, FreeType, FreeTypeHinted };
+// Who filters a multi-channel field: the shader, in float, from textureGather of each channel
+// (the median needs unrounded channels), or the texture unit, in one fetch.
+enum class FieldFilter { Gather, Hardware };
+// Coverage from a distance: a linear or smooth step over one pixel (thesis 3.3), or the area of
+// the pixel square inside a straight edge along the distance's screen-space gradient.
+enum class FieldStep { Linear, Smooth, Box };
 
 struct FontSettings {
     double cubicToleranceEm = 0.001;  // em, (0, 0.1]: max deviation when splitting cubics
@@ -25,6 +31,7 @@ struct SdfSettings {
     int res = 64;                     // samples per em, 4–1024
     double spreadTexels = 4;          // distance clamp, texels, 0.5–64
     bool smoothStep = false;          // false = linear step (thesis 3.3), true = smoothstep
+    int bits = 8;                     // bits a distance, 8 (R8, thesis 3.3) or 16 (R16)
 };
 struct MsdfSettings {
     int res = 64;                     // samples per em, 4–1024
@@ -32,6 +39,21 @@ struct MsdfSettings {
     double angleDeg = 171.9;          // corner threshold, degrees, 0–180 (msdfgen's 3 rad)
     bool correction = true;           // error correction of channel clashes
     bool mtsdf = false;               // true distance in a fourth channel
+    int bits = 8;                     // bits a channel, 8 (RGBA8) or 16 (RGBA16)
+    FieldFilter filter = FieldFilter::Gather;
+};
+// `mtsdf` (ours): the MSDF generator's four channels (msdf.angle, msdf.correction apply), drawn
+// with the median where a texel covers a pixel or more and the true distance where a pixel covers
+// several texels.
+struct MtsdfSettings {
+    int res = 64;                     // samples per em, 4–1024
+    double spreadTexels = 6;          // texels, 0.5–64 (tilted views minify far past 12 px)
+    int bits = 16;                    // 8 or 16
+    FieldFilter filter = FieldFilter::Hardware;
+    double blendFromTexels = 0.25;    // texels per pixel where the true distance starts to take over, 0–16
+    double blendWidthTexels = 1.5;    // texels per pixel over which it takes over, 0–16 (0: a switch)
+    FieldStep step = FieldStep::Box;
+    double footprintFromTexels = 3;   // texels per pixel from which a pixel takes 2 × 2 samples (box step), 0–64; 0: never
 };
 struct SlugSettings {
     int hbands = 16, vbands = 16;     // 1–32; 0 = auto
@@ -56,6 +78,7 @@ struct Settings {
     AtlasSettings atlas;
     SdfSettings sdf;
     MsdfSettings msdf;
+    MtsdfSettings mtsdf;
     SlugSettings slug;
     HybridSettings hybrid;
 };
@@ -93,5 +116,9 @@ std::string methodLabel(const std::string& method, const Settings& s);
 Result<void> applySetting(Settings& s, const std::string& assignment);
 
 std::string toString(SlugAa aa);
+
+/// The MSDF generator's settings for the `mtsdf` method: its own resolution, spread and bits,
+/// msdf.angle and msdf.correction, four channels.
+MsdfSettings mtsdfGeneratorSettings(const Settings& s);
 
 }  // namespace gs

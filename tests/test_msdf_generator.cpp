@@ -351,6 +351,36 @@ TEST(MsdfGenerator, MtsdfKeepsTrueDistanceInAlpha) {
         }
 }
 
+TEST(MsdfGenerator, SixteenBitCodesAreTheEightBitFieldWithoutItsStep) {
+    // A 16-bit field keeps its 8-bit view (`texels`) at the nearest 8-bit code of each 16-bit
+    // code, and its refinement goes to the error parabola's minimum instead of one 8-bit step:
+    // reconstructed as the shader does (linear step), it is nearer the exact coverage at 192 px.
+    // Measured: 'R' 0.63 against 0.94 grey RMSE, 'a' 0.94 against 1.07, 'W' 0.73 against 0.97.
+    auto font = test::loadFont("OpenSans-Regular.ttf");
+    ASSERT_TRUE(font);
+    double sum8 = 0, sum16 = 0;
+    for (char c : {'R', 'a', 'W'}) {
+        const Outline& o = font->glyph(font->glyphIndex(static_cast<char32_t>(c))).value()->outline;
+        MsdfSettings s;
+        s.mtsdf = true;
+        DistanceField narrow = generateMsdf(o, s);
+        s.bits = 16;
+        DistanceField wide = generateMsdf(o, s);
+        ASSERT_TRUE(wide.is16Bit());
+        EXPECT_FALSE(narrow.is16Bit());
+        ASSERT_EQ(wide.texels.size(), wide.texels16.size());
+        for (std::size_t i = 0; i < wide.texels.size(); ++i)
+            ASSERT_EQ(wide.texels[i], std::lround(wide.texels16[i] * 255.0 / 65535.0)) << i;
+        const double size = 192;
+        const int w = 200, h = 230;
+        double e8 = errorOnCpu(narrow, o, {10, 200}, size, w, h).rmse, e16 = errorOnCpu(wide, o, {10, 200}, size, w, h).rmse;
+        EXPECT_LT(e16, 0.92 * e8) << c;
+        sum8 += e8;
+        sum16 += e16;
+    }
+    EXPECT_LT(sum16, 0.85 * sum8);
+}
+
 TEST(MsdfGenerator, EmptyAndTinyOutlines) {
     DistanceField empty = generateMsdf(Outline{}, MsdfSettings{});
     EXPECT_EQ(empty.grid.channels, 3);

@@ -1,5 +1,6 @@
 #include "field_renderer.h"
 
+#include <algorithm>
 #include <chrono>
 #include <set>
 
@@ -11,7 +12,7 @@ namespace gs {
 
 Result<std::unique_ptr<MethodRenderer>> FieldRenderer::create(FieldMethod method) {
     std::unique_ptr<FieldRenderer> r(new FieldRenderer());
-    auto prog = buildProgram("sdf.vert", method.fragShader, method.defines);
+    auto prog = buildProgram(method.boxQuads ? "field_dilate.vert" : "sdf.vert", method.fragShader, method.defines);
     if (!prog.ok()) return makeError(prog.error());
     r->program_ = std::move(prog.value());
     r->method_ = std::move(method);
@@ -87,6 +88,7 @@ Result<void> FieldRenderer::upload(const Scene& scene, std::shared_ptr<PreparedS
     std::vector<uint32_t> order;
     std::vector<AtlasRect> sizes;
     int channels = 1;
+    bool wide = false;  // 16-bit codes (every field of a renderer has the same bits)
     for (uint32_t g : wanted) {
         auto it = fields_.find(g);
         if (it == fields_.end())
@@ -97,7 +99,9 @@ Result<void> FieldRenderer::upload(const Scene& scene, std::shared_ptr<PreparedS
         order.push_back(g);
         sizes.push_back({0, 0, f.grid.width, f.grid.height});
         channels = f.grid.channels;
+        wide = f.is16Bit();
         spread_ = static_cast<float>(f.grid.spreadTexels);
+        fieldRes_ = static_cast<float>(f.grid.res);
     }
     GLint maxTex = 0;
     glGetIntegerv(GL_MAX_TEXTURE_SIZE, &maxTex);
@@ -106,9 +110,12 @@ Result<void> FieldRenderer::upload(const Scene& scene, std::shared_ptr<PreparedS
         return makeError(method_.id + ": the field atlas needs " + std::to_string(pack.width) + "×" +
                          std::to_string(pack.height) + " texels, past this GPU's limit of " + std::to_string(maxTex) +
                          "; lower the resolution or the text.");
-    // One or four bytes a texel: MSDF's three channels travel in RGBA8 (alpha = MTSDF or unused).
-    int texelBytes = channels == 1 ? 1 : 4;
-    std::vector<uint8_t> pixels(static_cast<std::size_t>(pack.width) * pack.height * texelBytes, 0);
+    // One or four channels a texel: MSDF's three travel in RGBA (alpha = MTSDF or unused), of 8
+    // or 16 bits. Texels between fields read 0 ("far outside").
+    const int texelChannels = channels == 1 ? 1 : 4;
+    const std::size_t count = static_cast<std::size_t>(pack.width) * pack.height * texelChannels;
+    std::vector<uint8_t> pixels(wide ? 0 : count, 0);
+    std::vector<uint16_t> pixels16(wide ? count : 0, 0);
     std::map<uint32_t, AtlasRect> where;
     for (std::size_t i = 0; i < order.size(); ++i) {
         const DistanceField& f = fields_[order[i]];
@@ -116,18 +123,22 @@ Result<void> FieldRenderer::upload(const Scene& scene, std::shared_ptr<PreparedS
         where[order[i]] = r;
         for (int v = 0; v < f.grid.height; ++v)
             for (int u = 0; u < f.grid.width; ++u)
-                for (int c = 0; c < texelBytes; ++c) {
-                    uint8_t value = c < f.grid.channels ? f.at(u, v, c) : 255;
-                    pixels[(static_cast<std::size_t>(r.y + v) * pack.width + r.x + u) * texelBytes + c] = value;
+                for (int c = 0; c < texelChannels; ++c) {
+                    std::size_t at = (static_cast<std::size_t>(r.y + v) * pack.width + r.x + u) * texelChannels + c;
+                    std::size_t from = (static_cast<std::size_t>(v) * f.grid.width + u) * f.grid.channels + c;
+                    if (wide) pixels16[at] = c < f.grid.channels ? f.texels16[from] : 65535;
+                    else pixels[at] = c < f.grid.channels ? f.texels[from] : 255;
                 }
     }
     atlasW_ = pack.width;
     atlasH_ = pack.height;
     texture_ = makeTexture(GL_TEXTURE_2D);
-    glTextureStorage2D(texture_.get(), 1, texelBytes == 1 ? GL_R8 : GL_RGBA8, pack.width, pack.height);
+    const GLenum internal = texelChannels == 1 ? (wide ? GL_R16 : GL_R8) : (wide ? GL_RGBA16 : GL_RGBA8);
+    glTextureStorage2D(texture_.get(), 1, internal, pack.width, pack.height);
     glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
-    glTextureSubImage2D(texture_.get(), 0, 0, 0, pack.width, pack.height, texelBytes == 1 ? GL_RED : GL_RGBA,
-                        GL_UNSIGNED_BYTE, pixels.data());
+    glTextureSubImage2D(texture_.get(), 0, 0, 0, pack.width, pack.height, texelChannels == 1 ? GL_RED : GL_RGBA,
+                        wide ? GL_UNSIGNED_SHORT : GL_UNSIGNED_BYTE,
+                        wide ? static_cast<const void*>(pixels16.data()) : static_cast<const void*>(pixels.data()));
     glTextureParameteri(texture_.get(), GL_TEXTURE_MIN_FILTER, GL_LINEAR);
     glTextureParameteri(texture_.get(), GL_TEXTURE_MAG_FILTER, GL_LINEAR);
     glTextureParameteri(texture_.get(), GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
@@ -140,9 +151,14 @@ Result<void> FieldRenderer::upload(const Scene& scene, std::shared_ptr<PreparedS
         if (it == where.end()) continue;
         const FieldGrid& g = fields_[inst.glyph].grid;
         const AtlasRect& r = it->second;
+        const double s = scene.sizePx;
+        if (method_.boxQuads) {
+            addBoxQuad(g, r, inst.penPx, s);
+            ++drawn;
+            continue;
+        }
         // The quad covers the whole field; field v grows upwards, layout y downwards.
         Vec2 lo = g.originEm, hi = g.originEm + Vec2(g.width, g.height) / g.res;
-        double s = scene.sizePx;
         quads_.addQuad(static_cast<float>(inst.penPx.x + lo.x * s), static_cast<float>(inst.penPx.y - hi.y * s),
                        static_cast<float>(inst.penPx.x + hi.x * s), static_cast<float>(inst.penPx.y - lo.y * s),
                        static_cast<float>(r.x), static_cast<float>(r.y + r.h), static_cast<float>(r.x + r.w),
@@ -150,11 +166,31 @@ Result<void> FieldRenderer::upload(const Scene& scene, std::shared_ptr<PreparedS
         ++drawn;
     }
     quads_.upload();
+    sizePx_ = static_cast<float>(scene.sizePx);
     stats_.glyphCount = drawn;
-    stats_.gpuBytes = pixels.size() + quads_.gpuBytes();
+    stats_.gpuBytes = pixels.size() + pixels16.size() * sizeof(uint16_t) + quads_.gpuBytes();
     // The build's CPU and GL stages, not the time the result waited between them.
     stats_.buildMs = p->cpuMs + msSince(start);
     return {};
+}
+
+void FieldRenderer::addBoxQuad(const FieldGrid& g, const AtlasRect& r, Vec2 penPx, double sizePx) {
+    const Box& b = g.boundsEm;
+    const Vec2 fieldHi = g.originEm + Vec2(g.width, g.height) / g.res;
+    // How far a corner may move out and keep its bilinear taps on the field's own texels.
+    const double paddingEm = std::min({b.lo.x - g.originEm.x, b.lo.y - g.originEm.y, fieldHi.x - b.hi.x,
+                                       fieldHi.y - b.hi.y}) - 0.5 / g.res;
+    auto corner = [&](double ex, double ey, float outX, float outY) {
+        Vec2 em(ex, ey);
+        Vec2 uv = Vec2(r.x, r.y) + (em - g.originEm) * g.res;
+        return QuadVertex{static_cast<float>(penPx.x + ex * sizePx), static_cast<float>(penPx.y - ey * sizePx),
+                          static_cast<float>(uv.x), static_cast<float>(uv.y), outX, outY,
+                          static_cast<float>(std::max(paddingEm, 0.0)), 0.0f};
+    };
+    QuadVertex a = corner(b.lo.x, b.lo.y, -1, -1), c = corner(b.hi.x, b.lo.y, 1, -1);
+    QuadVertex d = corner(b.hi.x, b.hi.y, 1, 1), e = corner(b.lo.x, b.hi.y, -1, 1);
+    quads_.addTriangle(a, c, d);
+    quads_.addTriangle(a, d, e);
 }
 
 void FieldRenderer::draw(const DrawParams& p) {
@@ -164,6 +200,12 @@ void FieldRenderer::draw(const DrawParams& p) {
     glUniform4fv(glGetUniformLocation(prog, "uColor"), 1, &p.color[0]);
     glUniform2f(glGetUniformLocation(prog, "uAtlasSize"), static_cast<float>(atlasW_), static_cast<float>(atlasH_));
     glUniform1f(glGetUniformLocation(prog, "uSpread"), spread_);
+    if (method_.boxQuads) {
+        glUniform2f(glGetUniformLocation(prog, "uViewport"), p.viewportPx.x, p.viewportPx.y);
+        glUniform1f(glGetUniformLocation(prog, "uSizePx"), sizePx_);
+        glUniform1f(glGetUniformLocation(prog, "uFieldRes"), fieldRes_);
+    }
+    for (const auto& [name, value] : method_.uniforms) glUniform1f(glGetUniformLocation(prog, name.c_str()), value);
     glBindTextureUnit(0, texture_.get());
     glUniform1i(glGetUniformLocation(prog, "uField"), 0);
     quads_.draw();

@@ -1,11 +1,13 @@
-// The distance-field methods (`sdf`, `msdf`): per-glyph fields from a generator, packed in
-// one atlas (R8 for SDF, RGBA8 for MSDF/MTSDF), one quad per glyph covering the field.
+// The distance-field methods (`sdf`, `msdf`, `mtsdf`): per-glyph fields from a generator, packed
+// in one atlas (R8 or R16 for SDF, RGBA8 or RGBA16 for MSDF/MTSDF: the fields' bits), one quad per
+// glyph covering the field.
 // Which generator and fragment shader is the caller's choice (see renderer_factory.cpp).
 #pragma once
 #include <functional>
 #include <map>
 
 #include "distance_field.h"
+#include "glyph_atlas.h"
 #include "gl_objects.h"
 #include "method_renderer.h"
 #include "quad_batch.h"
@@ -13,10 +15,14 @@
 namespace gs {
 
 struct FieldMethod {
-    std::string id;                                   // "sdf", "msdf"
+    std::string id;                                   // "sdf", "msdf", "mtsdf"
     std::string fragShader;                           // "sdf.frag", "msdf.frag"
     std::vector<std::string> defines;                 // e.g. "SMOOTH_STEP"
     std::function<DistanceField(const Outline&)> generate;
+    std::vector<std::pair<std::string, float>> uniforms;  // set at every draw, e.g. {"uBlendFrom", 1}
+    // Quads of the outline's box dilated by half a pixel on screen (field_dilate.vert) instead of
+    // the whole field: the same pixels, without drawing the field's padding.
+    bool boxQuads = false;
 };
 
 class FieldRenderer : public MethodRenderer {
@@ -36,6 +42,8 @@ public:
     double msPerGlyph() const;
 
 private:
+    // Two triangles over the outline's box of field `g` (atlas rect `r`) at the pen, for field_dilate.vert.
+    void addBoxQuad(const FieldGrid& g, const AtlasRect& r, Vec2 penPx, double sizePx);
     FieldMethod method_;
     Program program_;
     Texture texture_;
@@ -44,6 +52,7 @@ private:
     std::shared_ptr<const Font> fieldsFont_;  // the font fields_ belongs to (glyph indices are per font)
     int atlasW_ = 0, atlasH_ = 0;
     float spread_ = 4;
+    float fieldRes_ = 64, sizePx_ = 1;  // texels per em, layout px per em: box quads' dilation
     MethodStats stats_;
 };
 

@@ -1,4 +1,7 @@
 // Maps method ids to renderers; each method's settings are read here and nowhere else.
+#include <cstdlib>
+#include <string>
+
 #include <glm/gtc/matrix_transform.hpp>
 
 #include "atlas_renderer.h"
@@ -10,6 +13,21 @@
 
 namespace gs {
 
+namespace {
+
+// GS_FIELD_QUADS=box|field: every field method draws dilated quads of the outline's box, or the
+// whole field's quad; unset, mtsdf draws box quads and sdf and msdf the field's (thesis 3.3).
+// An experiment of speed: the two draw the same pixels (test FieldQuads). Read once per process.
+const char* fieldQuadsOverride() {
+    static const std::string value = [] {
+        const char* v = std::getenv("GS_FIELD_QUADS");
+        return std::string(v ? v : "");
+    }();
+    return value.empty() ? nullptr : value.c_str();
+}
+
+}  // namespace
+
 Result<std::unique_ptr<MethodRenderer>> createRenderer(const std::string& id, const Settings& s) {
     std::vector<std::string> step;
     if (s.sdf.smoothStep) step.push_back("SMOOTH_STEP");
@@ -19,14 +37,34 @@ Result<std::unique_ptr<MethodRenderer>> createRenderer(const std::string& id, co
     if (id == "hybrid-combined") return HybridRenderer::create(HybridMode::Combined, s);
     if (id == "hybrid-error") return HybridRenderer::create(HybridMode::Error, s);
     if (id == "slug") return SlugRenderer::create(s);
+    const char* quads = fieldQuadsOverride();
+    if (quads && std::string(quads) != "box" && std::string(quads) != "field")
+        return makeError(std::string("GS_FIELD_QUADS: '") + quads + "' is not one of box|field.");
+    auto boxQuads = [quads](bool byDefault) { return quads ? std::string(quads) == "box" : byDefault; };
     if (id == "sdf") {
         SdfSettings sdf = s.sdf;
-        return FieldRenderer::create({"sdf", "sdf.frag", step, [sdf](const Outline& o) { return generateSdf(o, sdf); }});
+        return FieldRenderer::create(
+            {"sdf", "sdf.frag", step, [sdf](const Outline& o) { return generateSdf(o, sdf); }, {}, boxQuads(false)});
     }
-    if (id == "msdf") {
-        MsdfSettings msdf = s.msdf;
+    if (id == "msdf" || id == "mtsdf") {
+        // msdf.mode=mtsdf hands over to the true distance from 1 to 2 texels a pixel; mtsdf
+        // where its settings say.
+        MsdfSettings msdf = id == "msdf" ? s.msdf : mtsdfGeneratorSettings(s);
+        float from = 1, width = 1;
+        if (id == "mtsdf") {
+            from = static_cast<float>(s.mtsdf.blendFromTexels);
+            width = static_cast<float>(s.mtsdf.blendWidthTexels);
+            step.clear();  // mtsdf.step, not sdf.step
+            if (s.mtsdf.step == FieldStep::Smooth) step.push_back("SMOOTH_STEP");
+            if (s.mtsdf.step == FieldStep::Box) step.push_back("BOX_STEP");
+            if (s.mtsdf.step == FieldStep::Box && s.mtsdf.footprintFromTexels > 0) step.push_back("FOOTPRINT");
+        }
         if (msdf.mtsdf) step.push_back("MTSDF");
-        return FieldRenderer::create({"msdf", "msdf.frag", step, [msdf](const Outline& o) { return generateMsdf(o, msdf); }});
+        if (msdf.filter == FieldFilter::Hardware) step.push_back("HARDWARE_FILTER");
+        return FieldRenderer::create({id, "msdf.frag", step, [msdf](const Outline& o) { return generateMsdf(o, msdf); },
+                                      {{"uBlendFrom", from}, {"uBlendWidth", width},
+                                       {"uFootprintFrom", static_cast<float>(s.mtsdf.footprintFromTexels)}},
+                                      boxQuads(id == "mtsdf")});
     }
     return makeError("Unknown method '" + id + "' (glyphscope methods lists them).");
 }
