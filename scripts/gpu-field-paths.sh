@@ -2,49 +2,57 @@
 # Runs on the NVIDIA device machine (after `. .gpu-bundle/env.sh`, see README): the distance-field
 # methods' filtering paths in one call, time and quality of the same configurations, JSON into OUT.
 # Usage: scripts/gpu-field-paths.sh OUT_DIR [PARTS]
-#   PARTS: comma-separated, any of bench,quads,quality,stability,initials (default all)
+#   PARTS: comma-separated, any of bench,quality,stability (default all, in that order)
 #   bench:     atlas, sdf (8 / 16 bits), msdf (8 / 16 bits × gather / hardware filter) and mtsdf
 #              (8 / 16 bits × gather / hardware × footprint filter from 0 (never) / 1.5 / 3 texels a
-#              pixel) on Open Sans and Blankenburg at 12–192 px, each call with its own atlas
-#   quads:     the same methods at their defaults with GS_FIELD_QUADS=box and =field (speed only)
+#              pixel) on Open Sans and Blankenburg at 12–192 px, each call with its own atlas; the
+#              same methods at their defaults with GS_FIELD_QUADS=box and =field (speed only); EB
+#              Garamond Initials: sdf 64 / 128, msdf, mtsdf 64 / 128, hybrid-error
 #   quality:   the RMSE protocol of every bench configuration, and of mtsdf with GS_FIELD_QUADS=field
 #   stability: the stability suite of sdf, msdf, mtsdf and mtsdf without the footprint filter
-#   initials:  EB Garamond Initials: sdf 64 / 128, msdf, mtsdf 64 / 128, hybrid-error (bench, quality)
+# Typical: a few minutes in all on the H100; each step has its own time limit (status.txt).
 set -uo pipefail
-out=${1:?output folder}; parts=${2:-bench,quads,quality,stability,initials}
+out=${1:?output folder}; parts=${2:-bench,quality,stability}
 has() { [[ ",$parts," == *",$1,"* ]]; }
 mkdir -p "$out"
 nvidia-smi --query-gpu=name,driver_version,clocks.sm,clocks.max.sm --format=csv > "$out/gpu.txt" 2>&1 || true
 timing="--frames 200 --warmup 20 --repeats 3 --budget 1.5"
+fonts="OpenSans-Regular Blankenburg_UNZ1A"
 paths=(--set sdf.bits=8,16 --set msdf.bits=8,16 --set msdf.filter=gather,hardware
        --set mtsdf.bits=8,16 --set mtsdf.filter=gather,hardware --set mtsdf.footprint_from=0,1.5,3)
+initials=(--font fonts/EBGaramond-Initials.ttf --set sdf.res=64,128 --set mtsdf.res=64,128 --set mtsdf.footprint_from=0,3)
 step() {  # name, limit in s, command...
   local name=$1 limit=$2; shift 2
   local t0=$SECONDS
   timeout "$limit" "$@" 2> "$out/$name.log"
   echo "$name rc=$? $((SECONDS - t0))s" >> "$out/status.txt"
 }
-for f in OpenSans-Regular Blankenburg_UNZ1A; do
-  has bench && step "bench-$f" 240 glyphscope-bench bench --font fonts/$f.ttf --methods atlas,sdf,msdf,mtsdf \
-    "${paths[@]}" $timing --json "$out/bench-$f.json"
-  if has quads; then
+if has bench; then
+  for f in $fonts; do
+    step "bench-$f" 150 glyphscope-bench bench --font fonts/$f.ttf --methods atlas,sdf,msdf,mtsdf \
+      "${paths[@]}" $timing --json "$out/bench-$f.json"
     for q in box field; do
-      GS_FIELD_QUADS=$q step "bench-quads-$q-$f" 90 glyphscope-bench bench --font fonts/$f.ttf \
+      GS_FIELD_QUADS=$q step "bench-quads-$q-$f" 60 glyphscope-bench bench --font fonts/$f.ttf \
         --methods atlas,sdf,msdf,mtsdf --set mtsdf.footprint_from=0,3 $timing --json "$out/bench-quads-$q-$f.json"
     done
-  fi
-  has quality && step "quality-$f" 240 glyphscope-bench quality --font fonts/$f.ttf --methods sdf,msdf,mtsdf \
-    "${paths[@]}" --json "$out/quality-$f.json"
-  has quality && GS_FIELD_QUADS=field step "quality-quads-field-$f" 60 glyphscope-bench quality --font fonts/$f.ttf \
-    --methods mtsdf --json "$out/quality-quads-field-$f.json"
-  has stability && step "stability-$f" 180 glyphscope-bench stability --font fonts/$f.ttf --methods sdf,msdf,mtsdf \
-    --set mtsdf.footprint_from=0,3 --json "$out/stability-$f.json"
-done
-if has initials; then
-  f=EBGaramond-Initials
-  step "bench-$f" 120 glyphscope-bench bench --font fonts/$f.ttf --methods atlas,sdf,msdf,mtsdf,hybrid-error \
-    --set sdf.res=64,128 --set mtsdf.res=64,128 --set mtsdf.footprint_from=0,3 $timing --json "$out/bench-$f.json"
-  step "quality-$f" 180 glyphscope-bench quality --font fonts/$f.ttf --methods sdf,msdf,mtsdf,hybrid-error \
-    --set sdf.res=64,128 --set mtsdf.res=64,128 --set mtsdf.footprint_from=0,3 --json "$out/quality-$f.json"
+  done
+  step "bench-EBGaramond-Initials" 60 glyphscope-bench bench "${initials[@]}" --methods atlas,sdf,msdf,mtsdf,hybrid-error \
+    $timing --json "$out/bench-EBGaramond-Initials.json"
+fi
+if has quality; then
+  for f in $fonts; do
+    step "quality-$f" 120 glyphscope-bench quality --font fonts/$f.ttf --methods sdf,msdf,mtsdf \
+      "${paths[@]}" --json "$out/quality-$f.json"
+    GS_FIELD_QUADS=field step "quality-quads-field-$f" 30 glyphscope-bench quality --font fonts/$f.ttf \
+      --methods mtsdf --json "$out/quality-quads-field-$f.json"
+  done
+  step "quality-EBGaramond-Initials" 90 glyphscope-bench quality "${initials[@]}" --methods sdf,msdf,mtsdf,hybrid-error \
+    --json "$out/quality-EBGaramond-Initials.json"
+fi
+if has stability; then
+  for f in $fonts; do
+    step "stability-$f" 90 glyphscope-bench stability --font fonts/$f.ttf --methods sdf,msdf,mtsdf \
+      --set mtsdf.footprint_from=0,3 --json "$out/stability-$f.json"
+  done
 fi
 exit 0

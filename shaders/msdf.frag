@@ -72,7 +72,8 @@ float fieldDistance(vec2 uvTexels, float tpp) {
 // distance and the box step at its scale: a footprint filter where one distance per pixel
 // cannot tell a stem thinner than the pixel from a wide one. The edge's direction comes from
 // the four distances themselves. Texels per pixel from coarse derivatives are one value per
-// 2 × 2 quad, so a quad takes one branch and the derivatives in the other stay defined.
+// 2 × 2 quad where the GPU computes them once a quad (and constant over an upright or rotated
+// glyph anyway), so a quad takes one branch and the derivatives in the other stay defined.
 uniform float uFootprintFrom;
 
 /// `dx`, `dy`: atlas texels per screen pixel along x and y.

@@ -53,6 +53,7 @@ void checkField(const DistanceField& f, int channels) {
     CHECK(f.grid.width > 0 && f.grid.height > 0);
     CHECK(f.grid.channels == channels);
     CHECK(f.texels.size() == static_cast<std::size_t>(f.grid.width) * f.grid.height * channels);
+    CHECK(!f.is16Bit() || f.texels16.size() == f.texels.size());
 }
 
 void runGenerators(const Outline& outline, uint32_t id, uint8_t knob) {
@@ -60,12 +61,14 @@ void runGenerators(const Outline& outline, uint32_t id, uint8_t knob) {
     SdfSettings sdf;
     sdf.res = 8 + (knob & 7);
     sdf.spreadTexels = 1 + (knob >> 6);
+    sdf.bits = (knob & 2) ? 16 : 8;
     checkField(generateSdf(outline, sdf), 1);
     MsdfSettings msdf;
     msdf.res = 8 + (knob & 7);
     msdf.correction = (knob & 8) != 0;
     msdf.mtsdf = (knob & 16) != 0;
     msdf.angleDeg = (knob & 32) ? 171.9 : 90.0;
+    msdf.bits = (knob & 2) ? 16 : 8;  // the 16-bit refinement's steps and clamps
     DistanceField m = generateMsdf(outline, msdf);
     checkField(m, msdf.mtsdf ? 4 : 3);
     for (int v = 0; v < m.grid.height; v += 3)
