@@ -15,13 +15,13 @@ const std::set<std::string> kFlags = {"--reset", "--no-save", "--fit"};
 
 }  // namespace
 
-const char* inspectorHelp() {
-    return R"(glyphscope [options]   the inspector (a window; without a display: the headless comparison)
+std::string inspectorHelp() {
+    std::string help = R"(glyphscope [options]   the inspector (a window; without a display: the headless comparison)
   --font F --face N --text S --size PX --fg RGB --bg RGB
   --method M | --compare M1,M2[,M3,M4]       one pane, or 2 or 4 panes with a locked camera
   --set [PANE:]key=value ...                 a parameter (every pane, or pane 1-4)
   --zoom Z --pan X,Y | --fit --rotate DEG | --camera YAW,PITCH,DIST
-  --overlay error,points,corners,wireframe,field,selector,regions,cost,bands
+  --overlay LIST                             of: %OVERLAYS%
   --loupe X,Y                                show the loupe pinned at pane-1 pixel X,Y
   --window WxH --panel-width PX
   --screenshot FILE [--frames N]             save the window as PNG (+ FILE.json) and exit
@@ -29,6 +29,10 @@ const char* inspectorHelp() {
   --ui-script "click ID; type TEXT; key enter; wait N; shot FILE; ..."
   --reset (ignore the saved state)  --no-save (do not save it on exit)
 )";
+    // The overlay names come from the catalogue.
+    const std::string mark = "%OVERLAYS%";
+    help.replace(help.find(mark), mark.size(), overlayNames(false));
+    return help;
 }
 
 Result<cli::Args> parseInspectorArgs(const std::vector<std::string>& argv) {
@@ -36,7 +40,6 @@ Result<cli::Args> parseInspectorArgs(const std::vector<std::string>& argv) {
 }
 
 Result<void> applyInspectorArgs(const cli::Args& a, ui::InspectorState& s, RunOptions& run) {
-    using cli::parseDouble;
     run.reset = a.flags.count("--reset") > 0;
     run.noSave = a.flags.count("--no-save") > 0;
     run.fit = a.flags.count("--fit") > 0;
@@ -47,13 +50,13 @@ Result<void> applyInspectorArgs(const cli::Args& a, ui::InspectorState& s, RunOp
         s.doc.fontPath = ec ? a.get("--font") : abs.string();
     }
     if (a.has("--face")) {
-        auto f = cli::parseInt("--face", a.get("--face"), 0, 1 << 16);
+        auto f = parseInteger("--face", a.get("--face"), 0, 1 << 16);
         if (!f.ok()) return makeError(f.error());
         s.doc.face = f.value();
     }
     if (a.has("--text")) s.doc.text = a.get("--text");
     if (a.has("--size")) {
-        auto v = parseDouble("--size", a.get("--size"), 1, 2000);
+        auto v = parseNumber("--size", a.get("--size"), 1, 2000);
         if (!v.ok()) return makeError(v.error());
         s.doc.sizePx = v.value();
     }
@@ -66,18 +69,19 @@ Result<void> applyInspectorArgs(const cli::Args& a, ui::InspectorState& s, RunOp
         }
     if (a.has("--method") && a.has("--compare")) return makeError("--method and --compare cannot be combined.");
     if (a.has("--method")) {
-        std::string m = a.get("--method");
-        if (!isMethod(m)) return makeError(cli::parseMethods(m).error());
+        auto m = cli::parseMethod(a.get("--method"), "--method");
+        if (!m.ok()) return makeError(m.error());
         s.paneCount = 1;
         s.activePane = 0;
-        s.panes[0].method = m;
+        s.panes[0].method = m.value();
     }
     if (a.has("--compare")) {
         auto list = cli::splitList(a.get("--compare"));
         if (list.size() != 2 && list.size() != 4) return makeError("--compare: give 2 or 4 methods, e.g. sdf,atlas.");
         for (std::size_t i = 0; i < list.size(); ++i) {
-            if (!isMethod(list[i])) return makeError(cli::parseMethods(list[i]).error());
-            s.panes[i].method = list[i];
+            auto m = cli::parseMethod(list[i], "--compare");
+            if (!m.ok()) return makeError(m.error());
+            s.panes[i].method = m.value();
         }
         s.paneCount = static_cast<int>(list.size());
         s.activePane = 0;
@@ -86,7 +90,7 @@ Result<void> applyInspectorArgs(const cli::Args& a, ui::InspectorState& s, RunOp
         std::string assignment = set;
         int only = -1;
         if (auto colon = set.find(':'); colon != std::string::npos && colon < set.find('=')) {
-            auto n = cli::parseInt("--set", set.substr(0, colon), 1, s.paneCount);
+            auto n = parseInteger("--set", set.substr(0, colon), 1, s.paneCount);
             if (!n.ok()) return makeError("--set '" + set + "': the pane must be 1 to " + std::to_string(s.paneCount) + ".");
             only = n.value() - 1;
             assignment = set.substr(colon + 1);
@@ -107,7 +111,7 @@ Result<void> applyInspectorArgs(const cli::Args& a, ui::InspectorState& s, RunOp
         }
     }
     if (a.has("--rotate")) {
-        auto r = parseDouble("--rotate", a.get("--rotate"), -360, 360);
+        auto r = parseNumber("--rotate", a.get("--rotate"), -360, 360);
         if (!r.ok()) return makeError(r.error());
         s.view.rotateDeg = r.value();
         s.view.world = false;
@@ -123,7 +127,7 @@ Result<void> applyInspectorArgs(const cli::Args& a, ui::InspectorState& s, RunOp
         s.view.yawDeg = v[0], s.view.pitchDeg = v[1], s.view.distance = v[2];
     }
     if (a.has("--zoom")) {
-        auto z = parseDouble("--zoom", a.get("--zoom"), 1e-3, 1e4);
+        auto z = parseNumber("--zoom", a.get("--zoom"), 1e-3, 1e4);
         if (!z.ok()) return makeError(z.error());
         s.view.zoom = z.value();
     }
@@ -133,19 +137,10 @@ Result<void> applyInspectorArgs(const cli::Args& a, ui::InspectorState& s, RunOp
         s.view.panX = p.value()[0], s.view.panY = p.value()[1];
     }
     if (a.has("--overlay")) {
+        auto list = parseOverlayList("--overlay", a.get("--overlay"), false);
+        if (!list.ok()) return makeError(list.error());
         s.overlays = ui::OverlayState{};
-        for (const auto& name : cli::splitList(a.get("--overlay"))) {
-            if (name == "error") s.overlays.error = true;
-            else if (name == "points") s.overlays.points = true;
-            else if (name == "wireframe") s.overlays.wireframe = true;
-            else if (name == "corners") s.overlays.corners = true;
-            else if (name == "field") s.overlays.field = true;
-            else if (name == "selector") s.overlays.field = true, s.overlays.fieldChannel = 1;
-            else if (name == "regions") s.overlays.debug = DebugView::Regions;
-            else if (name == "cost") s.overlays.debug = DebugView::Cost;
-            else if (name == "bands") s.overlays.debug = DebugView::Bands;
-            else return makeError("--overlay: unknown overlay '" + name + "' (error, points, corners, wireframe, field, selector, regions, cost, bands).");
-        }
+        for (Overlay o : list.value()) s.overlays.set(o, true);
     }
     if (a.has("--loupe")) {
         auto p = cli::parseTuple("--loupe", a.get("--loupe"), 2);
@@ -154,21 +149,26 @@ Result<void> applyInspectorArgs(const cli::Args& a, ui::InspectorState& s, RunOp
         s.loupe.pinX = static_cast<int>(p.value()[0]), s.loupe.pinY = static_cast<int>(p.value()[1]);
     }
     if (a.has("--window")) {
-        int w = 0, h = 0;
-        char x = 0;
-        if (std::sscanf(a.get("--window").c_str(), "%d%c%d", &w, &x, &h) != 3 || x != 'x' || w < 320 || h < 240 ||
-            w > 8192 || h > 8192)
-            return makeError("--window: '" + a.get("--window") + "' must be WxH, e.g. 1280x800 (at least 320x240).");
-        s.windowW = w, s.windowH = h;
+        const std::string v = a.get("--window");
+        auto parts = cli::splitList(v, 'x');
+        bool ok = parts.size() == 2;
+        int size[2] = {0, 0};
+        for (int i = 0; ok && i < 2; ++i) {
+            auto n = parseInteger("--window", parts[i], i ? 240 : 320, 8192);
+            ok = n.ok();
+            if (ok) size[i] = n.value();
+        }
+        if (!ok) return makeError("--window: '" + v + "' must be WxH, e.g. 1280x800 (at least 320x240).");
+        s.windowW = size[0], s.windowH = size[1];
     }
     if (a.has("--panel-width")) {
-        auto p = parseDouble("--panel-width", a.get("--panel-width"), 200, 2000);
+        auto p = parseNumber("--panel-width", a.get("--panel-width"), 200, 2000);
         if (!p.ok()) return makeError(p.error());
         s.panelWidth = static_cast<float>(p.value());
     }
     if (a.has("--screenshot")) run.screenshot = a.get("--screenshot");
     if (a.has("--frames")) {
-        auto n = cli::parseInt("--frames", a.get("--frames"), 1, 100000);
+        auto n = parseInteger("--frames", a.get("--frames"), 1, 100000);
         if (!n.ok()) return makeError(n.error());
         run.frames = n.value();
     }

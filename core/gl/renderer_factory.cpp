@@ -1,4 +1,7 @@
-// Maps method ids to renderers; each method's settings are read here and nowhere else.
+// The renderer factory: one row per method id of the method table (method_table.h), making
+// that method's renderer from the settings; each method's settings are read here and in its
+// renderer, nowhere else. Also the standard transforms.
+#include <algorithm>
 #include <cstdlib>
 #include <string>
 
@@ -15,58 +18,93 @@ namespace gs {
 
 namespace {
 
+std::vector<std::string> stepDefines(const Settings& s) {
+    return s.sdf.smoothStep ? std::vector<std::string>{"SMOOTH_STEP"} : std::vector<std::string>{};
+}
+
 // GS_FIELD_QUADS=box|field: every field method draws dilated quads of the outline's box, or the
 // whole field's quad; unset, mtsdf draws box quads and sdf and msdf the field's (thesis 3.3).
-// An experiment of speed: the two draw the same pixels (test FieldQuads). Read once per process.
-const char* fieldQuadsOverride() {
+// An experiment of speed: the two draw the same pixels (test GpuMtsdf.BoxQuadsDrawTheFieldQuadsPixels).
+// Read once per process.
+Result<bool> boxQuads(bool byDefault) {
     static const std::string value = [] {
         const char* v = std::getenv("GS_FIELD_QUADS");
         return std::string(v ? v : "");
     }();
-    return value.empty() ? nullptr : value.c_str();
+    if (value.empty()) return byDefault;
+    if (value != "box" && value != "field") return makeError("GS_FIELD_QUADS: '" + value + "' is not one of box|field.");
+    return value == "box";
+}
+
+// msdf (msdf.mode=mtsdf hands over to the true distance from 1 to 2 texels a pixel, with the
+// linear step) and mtsdf (where, and with which step, its settings say).
+Result<std::unique_ptr<MethodRenderer>> multiChannel(const std::string& id, const Settings& s) {
+    const bool mt = id == "mtsdf";
+    MsdfSettings msdf = mt ? mtsdfGeneratorSettings(s) : s.msdf;
+    std::vector<std::string> defines;
+    float from = 1, width = 1, footprint = 0;
+    if (mt) {
+        from = static_cast<float>(s.mtsdf.blendFromTexels);
+        width = static_cast<float>(s.mtsdf.blendWidthTexels);
+        if (s.mtsdf.step == FieldStep::Smooth) defines.push_back("SMOOTH_STEP");
+        if (s.mtsdf.step == FieldStep::Box) {
+            defines.push_back("BOX_STEP");
+            footprint = static_cast<float>(s.mtsdf.footprintFromTexels);
+            if (footprint > 0) defines.push_back("FOOTPRINT");
+        }
+    } else {
+        defines = stepDefines(s);
+    }
+    if (msdf.mtsdf) defines.push_back("MTSDF");
+    if (msdf.filter == FieldFilter::Hardware) defines.push_back("HARDWARE_FILTER");
+    auto box = boxQuads(mt);
+    if (!box.ok()) return makeError(box.error());
+    return FieldRenderer::create({id, "msdf.frag", defines, [msdf](const Outline& o) { return generateMsdf(o, msdf); },
+                                  {{"uBlendFrom", from}, {"uBlendWidth", width}, {"uFootprintFrom", footprint}},
+                                  box.value()});
+}
+
+std::vector<RendererRow> builtInRenderers() {
+    return {
+        {"atlas", [](const Settings& s) { return AtlasRenderer::create(s); }},
+        {"sdf",
+         [](const Settings& s) -> Result<std::unique_ptr<MethodRenderer>> {
+             SdfSettings sdf = s.sdf;
+             auto box = boxQuads(false);
+             if (!box.ok()) return makeError(box.error());
+             return FieldRenderer::create({"sdf", "sdf.frag", stepDefines(s),
+                                           [sdf](const Outline& o) { return generateSdf(o, sdf); }, {}, box.value()});
+         }},
+        {"msdf", [](const Settings& s) { return multiChannel("msdf", s); }},
+        {"mtsdf", [](const Settings& s) { return multiChannel("mtsdf", s); }},
+        {"slug", [](const Settings& s) { return SlugRenderer::create(s); }},
+        {"hybrid-stencil", [](const Settings& s) { return HybridRenderer::create(HybridMode::Stencil, s); }},
+        {"hybrid-tiles", [](const Settings& s) { return HybridRenderer::create(HybridMode::Tiles, s); }},
+        {"hybrid-combined", [](const Settings& s) { return HybridRenderer::create(HybridMode::Combined, s); }},
+        {"hybrid-error", [](const Settings& s) { return HybridRenderer::create(HybridMode::Error, s); }},
+    };
+}
+
+std::vector<RendererRow>& rows() {
+    static std::vector<RendererRow> r = builtInRenderers();
+    return r;
 }
 
 }  // namespace
 
+const std::vector<RendererRow>& rendererTable() { return rows(); }
+
 Result<std::unique_ptr<MethodRenderer>> createRenderer(const std::string& id, const Settings& s) {
-    std::vector<std::string> step;
-    if (s.sdf.smoothStep) step.push_back("SMOOTH_STEP");
-    if (id == "atlas") return AtlasRenderer::create(s);
-    if (id == "hybrid-stencil") return HybridRenderer::create(HybridMode::Stencil, s);
-    if (id == "hybrid-tiles") return HybridRenderer::create(HybridMode::Tiles, s);
-    if (id == "hybrid-combined") return HybridRenderer::create(HybridMode::Combined, s);
-    if (id == "hybrid-error") return HybridRenderer::create(HybridMode::Error, s);
-    if (id == "slug") return SlugRenderer::create(s);
-    const char* quads = fieldQuadsOverride();
-    if (quads && std::string(quads) != "box" && std::string(quads) != "field")
-        return makeError(std::string("GS_FIELD_QUADS: '") + quads + "' is not one of box|field.");
-    auto boxQuads = [quads](bool byDefault) { return quads ? std::string(quads) == "box" : byDefault; };
-    if (id == "sdf") {
-        SdfSettings sdf = s.sdf;
-        return FieldRenderer::create(
-            {"sdf", "sdf.frag", step, [sdf](const Outline& o) { return generateSdf(o, sdf); }, {}, boxQuads(false)});
-    }
-    if (id == "msdf" || id == "mtsdf") {
-        // msdf.mode=mtsdf hands over to the true distance from 1 to 2 texels a pixel; mtsdf
-        // where its settings say.
-        MsdfSettings msdf = id == "msdf" ? s.msdf : mtsdfGeneratorSettings(s);
-        float from = 1, width = 1;
-        if (id == "mtsdf") {
-            from = static_cast<float>(s.mtsdf.blendFromTexels);
-            width = static_cast<float>(s.mtsdf.blendWidthTexels);
-            step.clear();  // mtsdf.step, not sdf.step
-            if (s.mtsdf.step == FieldStep::Smooth) step.push_back("SMOOTH_STEP");
-            if (s.mtsdf.step == FieldStep::Box) step.push_back("BOX_STEP");
-            if (s.mtsdf.step == FieldStep::Box && s.mtsdf.footprintFromTexels > 0) step.push_back("FOOTPRINT");
-        }
-        if (msdf.mtsdf) step.push_back("MTSDF");
-        if (msdf.filter == FieldFilter::Hardware) step.push_back("HARDWARE_FILTER");
-        return FieldRenderer::create({id, "msdf.frag", step, [msdf](const Outline& o) { return generateMsdf(o, msdf); },
-                                      {{"uBlendFrom", from}, {"uBlendWidth", width},
-                                       {"uFootprintFrom", static_cast<float>(s.mtsdf.footprintFromTexels)}},
-                                      boxQuads(id == "mtsdf")});
-    }
+    for (const auto& row : rows())
+        if (row.id == id) return row.create(s);
     return makeError("Unknown method '" + id + "' (glyphscope methods lists them).");
+}
+
+ScopedRendererRow::ScopedRendererRow(RendererRow row) : id_(row.id) { rows().push_back(std::move(row)); }
+
+ScopedRendererRow::~ScopedRendererRow() {
+    auto& r = rows();
+    r.erase(std::remove_if(r.begin(), r.end(), [&](const RendererRow& row) { return row.id == id_; }), r.end());
 }
 
 glm::mat4 imageTransform(double width, double height, double rotateDeg) {
