@@ -23,6 +23,8 @@ find_package(glm REQUIRED)
 find_package(nlohmann_json REQUIRED)
 pkg_check_modules(EPOXY REQUIRED IMPORTED_TARGET epoxy)
 pkg_check_modules(EGL REQUIRED IMPORTED_TARGET egl)
+pkg_check_modules(HARFBUZZ REQUIRED IMPORTED_TARGET harfbuzz)
+pkg_check_modules(FRIBIDI REQUIRED IMPORTED_TARGET fribidi)
 
 # Shaders are embedded into the binaries so results never depend on the working directory.
 file(GLOB GS_SHADER_FILES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/shaders/*.vert ${CMAKE_SOURCE_DIR}/shaders/*.frag
@@ -38,7 +40,7 @@ add_custom_command(
 file(GLOB GS_CORE_SOURCES CONFIGURE_DEPENDS core/*.cpp)
 add_library(gs_core STATIC ${GS_CORE_SOURCES})
 target_include_directories(gs_core PUBLIC core)
-target_link_libraries(gs_core PUBLIC Freetype::Freetype glm::glm)
+target_link_libraries(gs_core PUBLIC Freetype::Freetype glm::glm PkgConfig::HARFBUZZ PkgConfig::FRIBIDI)
 find_package(Threads REQUIRED)
 target_link_libraries(gs_core PUBLIC Threads::Threads)
 if(GLYPHSCOPE_FUZZ)

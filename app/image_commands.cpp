@@ -3,6 +3,7 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <optional>
 
 #include "commands.h"
 #include "image_io.h"
@@ -11,6 +12,7 @@
 #include "scene_reference.h"
 #include "session.h"
 #include "text_scene.h"
+#include "text_shaper.h"
 
 namespace gs::cli {
 
@@ -33,15 +35,23 @@ Result<Settings> settingsForMethods(const std::vector<std::string>& methods, con
     return s;
 }
 
-// A glyph of the text that the font has but cannot load is a bad font: a runtime error (exit 1),
-// where makeTextScene's other complaints (an image past the size limit) are usage errors.
-Result<void> loadTextGlyphs(const Font& font, const std::string& text) {
-    for (char32_t c : decodeUtf8(text)) {
-        if (c == U'\n') continue;
-        auto g = font.glyph(font.glyphIndex(c));
-        if (!g.ok()) return makeError(g.error());
+// The text's scene; a glyph that the font has but cannot load is a bad font: a runtime error
+// (exit 1), where makeTextScene's other complaints (an image past the size limit) are usage errors.
+int textScene(const std::shared_ptr<const Font>& font, const TextOptions& t, bool fit, std::optional<TextScene>& out) {
+    bool layoutFailed = false;
+    auto ts = fit ? makeTextScene(font, t.text, t.sizePx, 0, 0, nullptr, t.shaping, &layoutFailed)
+                  : makeTextScene(font, t.text, t.sizePx, t.width, t.height, t.hasOrigin ? &t.origin : nullptr,
+                                  t.shaping, &layoutFailed);
+    if (!ts.ok()) return fail(layoutFailed ? kExitRuntime : kExitUsage, ts.error());
+    for (char32_t c : ts.value().layout.missing) {
+        char b[16];
+        std::snprintf(b, sizeof b, "%04X", static_cast<unsigned>(c));
+        warn(font->fileName() + " has no glyph for U+" + b + " '" + encodeUtf8(c) + "'; drawn as .notdef.");
     }
-    return {};
+    for (const auto& f : featuresMissingFrom(*font, t.shaping.features))
+        warn(font->fileName() + " has no feature '" + f + "' (in neither GSUB nor GPOS): it changes nothing.");
+    out = ts.value();
+    return kExitOk;
 }
 
 std::vector<uint32_t> sceneGlyphs(const Scene& scene) {
@@ -53,8 +63,9 @@ std::vector<uint32_t> sceneGlyphs(const Scene& scene) {
 }  // namespace
 
 int runRender(const std::vector<std::string>& argv, const std::string&) {
-    auto args = parseArgs(argv, {"--font", "--method", "--size", "--text", "--width", "--height", "--origin", "--face",
-                                 "--set", "--rotate", "--camera", "--fg", "--bg", "--overlay", "--out"});
+    auto args = parseArgs(argv, withTextOptions({"--font", "--method", "--size", "--text", "--width", "--height",
+                                                 "--origin", "--face", "--set", "--rotate", "--camera", "--fg", "--bg",
+                                                 "--overlay", "--out"}));
     if (!args.ok()) return fail(kExitUsage, args.error());
     const Args& a = args.value();
     for (const char* k : {"--font", "--method", "--out"})
@@ -93,31 +104,24 @@ int runRender(const std::vector<std::string>& argv, const std::string&) {
         }
     auto overlays = parseOverlays(a.get("--overlay"));
     if (!overlays.ok()) return fail(kExitUsage, overlays.error());
+    auto variations = readVariations(a);
+    if (!variations.ok()) return fail(kExitUsage, variations.error());
 
-    auto session = Session::open(a.get("--font"), face.value(), settings.value().font);
-    if (!session.ok()) return fail(kExitRuntime, session.error());
-    Session& s = *session.value();
-    auto loaded = loadTextGlyphs(*s.font, text.value().text);
-    if (!loaded.ok()) return fail(kExitRuntime, loaded.error());
-    auto ts = makeTextScene(s.font, text.value().text, text.value().sizePx, text.value().width, text.value().height,
-                            text.value().hasOrigin ? &text.value().origin : nullptr);
-    if (!ts.ok()) return fail(kExitUsage, ts.error());
-    for (char32_t c : ts.value().layout.missing)
-        warn(s.font->fileName() + " has no glyph for U+" + [&] {
-            char b[16];
-            std::snprintf(b, sizeof b, "%04X", static_cast<unsigned>(c));
-            return std::string(b);
-        }() + " '" + encodeUtf8(c) + "'; drawn as .notdef.");
+    std::unique_ptr<Session> session;
+    if (int rc = Session::open(a.get("--font"), face.value(), settings.value().font, variations.value(), session)) return rc;
+    Session& s = *session;
+    std::optional<TextScene> ts;
+    if (int rc = textScene(s.font, text.value(), false, ts)) return rc;
     auto renderer = createRenderer(method, settings.value());
     if (!renderer.ok()) return fail(kExitRuntime, renderer.error());
     for (Overlay o : overlays.value())
         if (!overlaySupported(o, *renderer.value()))
             return fail(kExitUsage, "--overlay " + overlayName(o) + ": method " + method + " has no such output.");
-    auto fits = checkAtlasLimit(method, settings.value(), *s.font, sceneGlyphs(ts.value().scene), text.value().sizePx);
+    auto fits = checkAtlasLimit(method, settings.value(), *s.font, sceneGlyphs(ts->scene), text.value().sizePx);
     if (!fits.ok()) return fail(kExitRuntime, fits.error());
-    auto built = renderer.value()->setScene(ts.value().scene);
+    auto built = renderer.value()->setScene(ts->scene);
     if (!built.ok()) return fail(kExitRuntime, built.error());
-    int W = ts.value().width, H = ts.value().height;
+    int W = ts->width, H = ts->height;
     RenderRequest req;
     req.width = W;
     req.height = H;
@@ -125,7 +129,7 @@ int runRender(const std::vector<std::string>& argv, const std::string&) {
     req.fg = fg;
     req.bg = bg;
     OffscreenTarget target;
-    OverlayContext oc{*s.font, ts.value(), req, *renderer.value(), target, camera.empty() ? 1.0 : 4.0};
+    OverlayContext oc{*s.font, *ts, req, *renderer.value(), target, camera.empty() ? 1.0 : 4.0};
     auto image = renderWithOverlays(oc, overlays.value(), colour);
     if (!image.ok()) return fail(kExitRuntime, image.error());
     auto w = writePng(a.get("--out"), W, H, image.value().channels, image.value().pixels);
@@ -135,8 +139,8 @@ int runRender(const std::vector<std::string>& argv, const std::string&) {
 }
 
 int runReference(const std::vector<std::string>& argv, const std::string&) {
-    auto args = parseArgs(argv, {"--font", "--size", "--text", "--width", "--height", "--origin", "--face", "--samples",
-                                 "--out", "--set"});
+    auto args = parseArgs(argv, withTextOptions({"--font", "--size", "--text", "--width", "--height", "--origin", "--face",
+                                                 "--samples", "--out", "--set"}));
     if (!args.ok()) return fail(kExitUsage, args.error());
     const Args& a = args.value();
     for (const char* k : {"--font", "--out"})
@@ -158,24 +162,24 @@ int runReference(const std::vector<std::string>& argv, const std::string&) {
     }
     auto face = parseInt("--face", a.get("--face", "0"), 0, 1 << 16);
     if (!face.ok()) return fail(kExitUsage, face.error());
+    auto variations = readVariations(a);
+    if (!variations.ok()) return fail(kExitUsage, variations.error());
     auto font = Font::load(a.get("--font"), face.value(), st.font.cubicToleranceEm);
     if (!font.ok()) return fail(kExitRuntime, font.error());
     std::shared_ptr<const Font> f = font.value();
-    auto loaded = loadTextGlyphs(*f, text.value().text);
-    if (!loaded.ok()) return fail(kExitRuntime, loaded.error());
-    auto ts = makeTextScene(f, text.value().text, text.value().sizePx, text.value().width, text.value().height,
-                            text.value().hasOrigin ? &text.value().origin : nullptr);
-    if (!ts.ok()) return fail(kExitUsage, ts.error());
-    CoverageImage img(ts.value().width, ts.value().height);
+    if (int rc = selectInstance(f, variations.value())) return rc;
+    std::optional<TextScene> ts;
+    if (int rc = textScene(f, text.value(), false, ts)) return rc;
+    CoverageImage img(ts->width, ts->height);
     double size = text.value().sizePx;
     if (samples == 0) {
         std::vector<PlacedOutline> placed;
-        for (const auto& g : ts.value().scene.glyphs) placed.push_back({g.glyph, g.penPx});
+        for (const auto& g : ts->scene.glyphs) placed.push_back({g.glyph, g.penPx});
         rasterizeScene(*f, placed, size, [](Vec2 p) { return p; }, 1.0, img);
     } else {
         // Glyph by glyph, summed and clamped (glyphs of a line rarely overlap).
         CoverageImage one(img.width, img.height);
-        for (const auto& g : ts.value().scene.glyphs) {
+        for (const auto& g : ts->scene.glyphs) {
             rasterizeSupersampled(f->glyph(g.glyph).value()->outline, g.penPx, size, samples, one);
             for (std::size_t i = 0; i < img.coverage.size(); ++i)
                 img.coverage[i] = std::min(1.0, img.coverage[i] + one.coverage[i]);
@@ -188,7 +192,7 @@ int runReference(const std::vector<std::string>& argv, const std::string&) {
 }
 
 int runCompare(const std::vector<std::string>& argv, const std::string&) {
-    auto args = parseArgs(argv, {"--font", "--methods", "--text", "--size", "--out", "--set", "--face"});
+    auto args = parseArgs(argv, withTextOptions({"--font", "--methods", "--text", "--size", "--out", "--set", "--face"}));
     if (!args.ok()) return fail(kExitUsage, args.error());
     const Args& a = args.value();
     for (const char* k : {"--font", "--out"})
@@ -201,21 +205,21 @@ int runCompare(const std::vector<std::string>& argv, const std::string&) {
     if (!settings.ok()) return fail(kExitUsage, settings.error());
     auto face = parseInt("--face", a.get("--face", "0"), 0, 1 << 16);
     if (!face.ok()) return fail(kExitUsage, face.error());
-    auto session = Session::open(a.get("--font"), face.value(), settings.value().font);
-    if (!session.ok()) return fail(kExitRuntime, session.error());
-    Session& s = *session.value();
-    auto loaded = loadTextGlyphs(*s.font, text.value().text);
-    if (!loaded.ok()) return fail(kExitRuntime, loaded.error());
-    auto ts = makeTextScene(s.font, text.value().text, text.value().sizePx, 0, 0, nullptr);
-    if (!ts.ok()) return fail(kExitUsage, ts.error());
+    auto variations = readVariations(a);
+    if (!variations.ok()) return fail(kExitUsage, variations.error());
+    std::unique_ptr<Session> session;
+    if (int rc = Session::open(a.get("--font"), face.value(), settings.value().font, variations.value(), session)) return rc;
+    Session& s = *session;
+    std::optional<TextScene> ts;
+    if (int rc = textScene(s.font, text.value(), true, ts)) return rc;
     // Rows: a label (drawn by our own reference rasterizer) above each method's render,
     // the exact reference first.
     std::vector<std::pair<std::string, GreyImage>> rows;
-    int W = ts.value().width, H = ts.value().height;
+    int W = ts->width, H = ts->height;
     {
         CoverageImage ref(W, H);
         std::vector<PlacedOutline> placed;
-        for (const auto& g : ts.value().scene.glyphs) placed.push_back({g.glyph, g.penPx});
+        for (const auto& g : ts->scene.glyphs) placed.push_back({g.glyph, g.penPx});
         rasterizeScene(*s.font, placed, text.value().sizePx, [](Vec2 p) { return p; }, 1.0, ref);
         rows.emplace_back("Exact reference (area coverage)", toGrey(ref));
     }
@@ -223,9 +227,9 @@ int runCompare(const std::vector<std::string>& argv, const std::string&) {
     for (const auto& m : methods.value()) {
         auto r = createRenderer(m, settings.value());
         if (!r.ok()) return fail(kExitRuntime, r.error());
-        auto fits = checkAtlasLimit(m, settings.value(), *s.font, sceneGlyphs(ts.value().scene), text.value().sizePx);
+        auto fits = checkAtlasLimit(m, settings.value(), *s.font, sceneGlyphs(ts->scene), text.value().sizePx);
         if (!fits.ok()) return fail(kExitRuntime, fits.error());
-        auto built = r.value()->setScene(ts.value().scene);
+        auto built = r.value()->setScene(ts->scene);
         if (!built.ok()) return fail(kExitRuntime, built.error());
         RenderRequest req;
         req.width = W;

@@ -72,6 +72,15 @@ int runInspectorWindow(const std::vector<std::string>& argv, const std::string& 
     if (!run.reset) loadState(state, loadNote);
     auto applied = applyInspectorArgs(args.value(), state, run);
     if (!applied.ok()) return fail(kExitUsage, applied.error());
+    if (args.value().has("--variations")) {
+        // An axis the font lacks or a value past its range is a usage error, as for the commands.
+        std::string path = state.doc.fontPath.empty() ? std::string(GS_SOURCE_DIR) + "/fonts/OpenSans-Regular.ttf"
+                                                      : state.doc.fontPath;
+        auto font = Font::load(path, state.doc.face);
+        if (!font.ok()) return fail(kExitRuntime, font.error());
+        auto ok = checkVariations(*font.value(), state.doc.variations);
+        if (!ok.ok()) return fail(kExitUsage, ok.error());
+    }
     std::optional<UiScript> script;
     if (!run.script.empty()) {
         auto s = UiScript::parse(run.script);

@@ -22,6 +22,7 @@
 #include "panel_stats.h"
 #include "panel_text.h"
 #include "panel_view.h"
+#include "text_shaper.h"
 #include "view_canvas.h"
 
 namespace gs::inspector {
@@ -74,23 +75,41 @@ void InspectorApp::note(const std::string& line) {
     status_.message = line;
 }
 
-Result<std::shared_ptr<const Font>> InspectorApp::loadFont(const std::string& path, int face, double tol) {
+Result<std::shared_ptr<const Font>> InspectorApp::loadFont(const std::string& path, int face, double tol,
+                                                         const std::vector<AxisValue>& variations) {
+    // Each instance of a variable font is its own Font, so the renderers' caches (keyed by the
+    // font) never mix two instances' glyphs.
     char key[64];
-    std::snprintf(key, sizeof key, "|%d|%.9g", face, tol);
-    auto it = fonts_.find(path + key);
+    std::snprintf(key, sizeof key, "|%d|%.9g|", face, tol);
+    std::string k = path + key + formatVariations(variations);
+    auto it = fonts_.find(k);
     if (it != fonts_.end()) return it->second;
-    auto f = Font::load(path, face, tol);
+    auto f = Font::load(path, face, tol, variations);
     if (!f.ok()) return makeError(f.error());
     std::shared_ptr<const Font> font = f.value();
-    fonts_[path + key] = font;
+    fonts_[k] = font;
     return font;
 }
 
 std::shared_ptr<const Font> InspectorApp::paneFont(int pane) {
-    auto f = loadFont(state_.doc.fontPath, state_.doc.face, state_.panes[pane].settings.font.cubicToleranceEm);
+    const double tol = state_.panes[pane].settings.font.cubicToleranceEm;
+    auto f = loadFont(state_.doc.fontPath, state_.doc.face, tol, state_.doc.variations);
     if (f.ok()) return f.value();
+    // Settings this font cannot take (a saved instance of another font): its default instance.
+    auto base = loadFont(state_.doc.fontPath, state_.doc.face, tol);
     status_.fontError = f.error();
+    if (base.ok() && !state_.doc.variations.empty()) {
+        state_.doc.variations.clear();
+        return base.value();
+    }
     return nullptr;
+}
+
+const ShapingOptions& InspectorApp::shaping() {
+    auto ok = validateShaping(state_.doc.shaping);
+    status_.shapingError = ok.ok() ? "" : ok.error() + " Drawn with the last valid options.";
+    if (ok.ok()) shaping_ = state_.doc.shaping;
+    return shaping_;
 }
 
 void InspectorApp::openFont(const std::string& path) {
@@ -107,6 +126,7 @@ void InspectorApp::openFont(const std::string& path) {
     status_.fontError.clear();
     state_.doc.fontPath = abs;
     state_.doc.face = 0;
+    state_.doc.variations.clear();  // another font's axes
 }
 
 bool InspectorApp::building() const {
@@ -195,7 +215,7 @@ void InspectorApp::updatePanes() {
         const ui::PaneState& want = state_.panes[i];
         std::shared_ptr<const Font> font = paneFont(i);
         if (!font) continue;
-        pv.update(want, font, state_.doc.text, state_.doc.sizePx);
+        pv.update(want, font, state_.doc.text, state_.doc.sizePx, shaping());
         pv.render(paneFrame(i, font));
     }
     for (int i = state_.paneCount; i < ui::kMaxPanes; ++i) panes_[i].cancelBuild();
@@ -233,6 +253,16 @@ void InspectorApp::refreshStatus() {
         for (char32_t c : ts->layout.missing) status_.missing.push_back(encodeUtf8(c));
     int a = state_.activePane;
     std::shared_ptr<const Font> font = paneFont(a);
+    status_.axes.clear();
+    status_.instances.clear();
+    status_.coords.clear();
+    status_.unusedFeatures.clear();
+    if (font) {
+        status_.axes = font->axes();
+        status_.instances = font->namedInstances();
+        status_.coords = font->designCoords();
+        status_.unusedFeatures = featuresMissingFrom(*font, shaping().features);
+    }
     if (font)
         status_.command = renderCommand(state_, a, *font, panes_[a].status.width, panes_[a].status.height,
                                         panes_[a].status.supports);
@@ -299,6 +329,16 @@ nlohmann::json InspectorApp::screenshotJson(const std::string& image) const {
     j["device"] = {{"vendor", device_.vendor}, {"renderer", device_.renderer}, {"version", device_.version}};
     j["timer"] = device_.software ? "cpu-finish" : "gl-timer-query";
     j["font_error"] = status_.fontError;
+    j["shaping_error"] = status_.shapingError;
+    nlohmann::json axes = nlohmann::json::array(), instances = nlohmann::json::array();
+    for (std::size_t i = 0; i < status_.axes.size(); ++i) {
+        const VariationAxis& a = status_.axes[i];
+        axes.push_back({{"tag", a.tag}, {"name", a.name}, {"min", a.minValue}, {"default", a.defaultValue},
+                        {"max", a.maxValue}, {"value", i < status_.coords.size() ? status_.coords[i] : a.defaultValue}});
+    }
+    for (const auto& inst : status_.instances) instances.push_back({{"name", inst.name}, {"coords", inst.coords}});
+    j["font_axes"] = axes;
+    j["font_instances"] = instances;
     j["render_command"] = status_.command;
     j["message"] = status_.message;
     j["last_screenshot"] = status_.lastScreenshot;
@@ -338,7 +378,8 @@ nlohmann::json InspectorApp::screenshotJson(const std::string& image) const {
         int n = 2 * l.radius + 1;
         const ui::LoupePixel& c = l.pixels[static_cast<std::size_t>(l.radius) * n + l.radius];
         j["loupe_sample"] = {{"pane", l.pane},           {"x", l.centreX},           {"y", l.centreY},
-                             {"rendered", c.rendered},   {"reference", c.reference}, {"method_value", l.methodValue}};
+                             {"rendered", c.rendered},   {"reference", c.reference}, {"method_value", l.methodValue},
+                             {"glyph", l.glyphInfo}};
     }
     j["panel"] = {{"width", std::lround(state_.panelWidth * fbScale_)}};
     const ui::ChartStatus& c = status_.chart;

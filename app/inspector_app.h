@@ -51,7 +51,8 @@ public:
     float viewY() const { return rects_[0].y0; }
 
 private:
-    Result<std::shared_ptr<const Font>> loadFont(const std::string& path, int face, double toleranceEm);
+    Result<std::shared_ptr<const Font>> loadFont(const std::string& path, int face, double toleranceEm,
+                                                 const std::vector<AxisValue>& variations = {});
     std::shared_ptr<const Font> paneFont(int pane);
     void openFont(const std::string& path);
     void drawSidePanel(ui::UiRequests& req);
@@ -72,7 +73,10 @@ private:
     std::string commandLine_;
     std::array<PaneView, ui::kMaxPanes> panes_;
     std::array<ui::PaneRect, ui::kMaxPanes> rects_{};
-    std::map<std::string, std::shared_ptr<const Font>> fonts_;  // by path|face|tolerance
+    /// The document's shaping options if they validate, else the last that did (the reason shown).
+    const ShapingOptions& shaping();
+    std::map<std::string, std::shared_ptr<const Font>> fonts_;  // by path|face|tolerance|instance
+    ShapingOptions shaping_;                                    // the last valid document options
     std::string pendingFont_;
     bool fitPending_ = false;
     std::string shotsDir_ = std::string(GS_SOURCE_DIR) + "/screenshots";

@@ -48,6 +48,12 @@ std::string renderCommand(const ui::InspectorState& s, int pane, const Font& fon
     std::string c = "glyphscope render --font " + shellQuote(font.path()) + " --method " + p.method;
     if (s.doc.face != 0) c += " --face " + std::to_string(s.doc.face);
     c += " --size " + num(size) + " --text " + shellQuote(s.doc.text);
+    const ShapingOptions& sh = s.doc.shaping;
+    if (!sh.features.empty()) c += " --features " + shellQuote(sh.features);
+    if (!sh.script.empty()) c += " --script " + shellQuote(sh.script);
+    if (!sh.language.empty()) c += " --language " + shellQuote(sh.language);
+    if (sh.direction != TextDirection::Auto) c += " --direction " + directionName(sh.direction);
+    if (!s.doc.variations.empty()) c += " --variations " + shellQuote(formatVariations(s.doc.variations));
     c += " --width " + std::to_string(width) + " --height " + std::to_string(height);
     c += " --origin " + num(origin.x) + "," + num(origin.y);
     for (const auto& [key, value] : ui::paneParams(p)) {

@@ -3,6 +3,8 @@
 #include <cmath>
 #include <filesystem>
 
+#include "text_scene.h"
+
 namespace gs::inspector {
 
 namespace {
@@ -10,7 +12,8 @@ namespace {
 const std::set<std::string> kValued = {"--font",   "--face",   "--method", "--compare", "--set",       "--text",
                                        "--size",   "--fg",     "--bg",     "--camera",  "--rotate",    "--overlay",
                                        "--zoom",   "--pan",    "--window", "--screenshot", "--frames", "--ui-script",
-                                       "--loupe",  "--panel-width", "--shots-dir"};
+                                       "--loupe",  "--panel-width", "--shots-dir", "--features", "--script",
+                                       "--language", "--direction", "--variations"};
 const std::set<std::string> kFlags = {"--reset", "--no-save", "--fit"};
 
 }  // namespace
@@ -18,6 +21,7 @@ const std::set<std::string> kFlags = {"--reset", "--no-save", "--fit"};
 const char* inspectorHelp() {
     return R"(glyphscope [options]   the inspector (a window; without a display: the headless comparison)
   --font F --face N --text S --size PX --fg RGB --bg RGB
+  --features LIST --script TAG --language TAG --direction auto|ltr|rtl --variations wght=700,...
   --method M | --compare M1,M2[,M3,M4]       one pane, or 2 or 4 panes with a locked camera
   --set [PANE:]key=value ...                 a parameter (every pane, or pane 1-4)
   --zoom Z --pan X,Y | --fit --rotate DEG | --camera YAW,PITCH,DIST
@@ -52,6 +56,25 @@ Result<void> applyInspectorArgs(const cli::Args& a, ui::InspectorState& s, RunOp
         s.doc.face = f.value();
     }
     if (a.has("--text")) s.doc.text = a.get("--text");
+    // Shaping options replace the saved ones only where given; the variations are checked
+    // against the font's axes by runInspector once the font is known.
+    for (const char* k : {"--features", "--script", "--language", "--direction"})
+        if (a.has(k)) {
+            auto o = cli::readShapingOptions(a);
+            if (!o.ok()) return makeError(o.error());
+            if (a.has("--features")) s.doc.shaping.features = o.value().features;
+            if (a.has("--script")) s.doc.shaping.script = o.value().script;
+            if (a.has("--language")) s.doc.shaping.language = o.value().language;
+            if (a.has("--direction")) s.doc.shaping.direction = o.value().direction;
+            break;
+        }
+    if (a.has("--variations")) {
+        auto v = parseVariations(a.get("--variations"));
+        if (!v.ok()) return makeError(v.error());
+        s.doc.variations = v.value();
+    } else if (a.has("--font")) {
+        s.doc.variations.clear();  // the saved instance was of the saved font
+    }
     if (a.has("--size")) {
         auto v = parseDouble("--size", a.get("--size"), 1, 2000);
         if (!v.ok()) return makeError(v.error());

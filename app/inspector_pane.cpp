@@ -35,7 +35,8 @@ std::string matrixKey(const glm::mat4& m) {
     return s;
 }
 
-Result<cli::TextScene> layout(const std::shared_ptr<const Font>& font, const std::string& text, double sizePx) {
+Result<cli::TextScene> layout(const std::shared_ptr<const Font>& font, const std::string& text, double sizePx,
+                              const ShapingOptions& shaping) {
     if (text.empty()) {
         cli::TextScene ts;
         ts.scene.font = font;
@@ -43,7 +44,35 @@ Result<cli::TextScene> layout(const std::shared_ptr<const Font>& font, const std
         return ts;
     }
     // Width and height are the pane's business; 1 × 1 skips makeTextScene's fitting.
-    return cli::makeTextScene(font, text, sizePx, 1, 1, nullptr);
+    return cli::makeTextScene(font, text, sizePx, 1, 1, nullptr, shaping);
+}
+
+/// "glyph 'f_f_i' (2649): 'ffi' U+0066 U+0066 U+0069" for the glyph whose outline box, mapped
+/// to the image, holds `p` (the smallest such box), or "" between glyphs.
+std::string glyphAt(const Font& font, const TextLayout& layout, const std::function<Vec2(Vec2)>& toImage, Vec2 p) {
+    const PlacedGlyph* best = nullptr;
+    double bestArea = 1e300;
+    const double s = layout.sizePx;
+    for (const auto& g : layout.glyphs) {
+        auto glyph = font.glyph(g.glyph);
+        if (!glyph.ok()) continue;
+        Box em = glyph.value()->outline.bounds(), img;
+        for (Vec2 c : {em.lo, em.hi, Vec2(em.lo.x, em.hi.y), Vec2(em.hi.x, em.lo.y)})
+            img.add(toImage(Vec2(g.penPx.x + s * c.x, g.penPx.y - s * c.y)));
+        if (img.empty() || p.x < img.lo.x || p.x > img.hi.x || p.y < img.lo.y || p.y > img.hi.y) continue;
+        double area = img.size().x * img.size().y;
+        if (area < bestArea) best = &g, bestArea = area;
+    }
+    if (!best) return "";
+    std::string chars, codes;
+    for (char32_t c : clusterText(layout, best->cluster)) {
+        chars += encodeUtf8(c);
+        char b[16];
+        std::snprintf(b, sizeof b, " U+%04X", static_cast<unsigned>(c));
+        codes += b;
+    }
+    return "glyph '" + font.glyph(best->glyph).value()->name + "' (" + std::to_string(best->glyph) + "): '" + chars + "'" +
+           codes + ", character " + std::to_string(best->cluster) + " of the text";
 }
 
 }  // namespace
@@ -72,10 +101,11 @@ std::string PaneView::buildKey(const ui::PaneState& want, const Font* font) cons
 
 namespace {
 
-std::string sceneKeyOf(const Font* font, double sizePx, const std::string& text) {
+std::string sceneKeyOf(const Font* font, double sizePx, const std::string& text, const ShapingOptions& o) {
     char ptr[32];
     std::snprintf(ptr, sizeof ptr, "%p", static_cast<const void*>(font));
-    return std::string(ptr) + "|" + std::to_string(sizePx) + "|" + text;
+    return std::string(ptr) + "|" + std::to_string(sizePx) + "|" + o.features + "|" + o.script + "|" + o.language + "|" +
+           directionName(o.direction) + "|" + text;
 }
 
 }  // namespace
@@ -86,22 +116,24 @@ void PaneView::failBuild(const std::string& key, const std::string& why) {
 }
 
 void PaneView::startRendererJob(const ui::PaneState& want, const std::shared_ptr<const Font>& font,
-                                const std::string& text, double sizePx, const std::string& key) {
+                                const std::string& text, double sizePx, const ShapingOptions& shaping,
+                                const std::string& key) {
     jobWant_ = want;
     jobFont_ = font;
-    jobSceneKey_ = sceneKeyOf(font.get(), sizePx, text);
+    jobSceneKey_ = sceneKeyOf(font.get(), sizePx, text, shaping);
     status.label = methodLabel(want.method, want.settings);
     // Shaders compile here, on the GL thread; the CPU stage goes to the worker.
     auto made = createRenderer(want.method, want.settings);
     if (!made.ok()) return failBuild(key, made.error());
-    auto ts = layout(font, text, sizePx);
+    auto ts = layout(font, text, sizePx, shaping);
     if (!ts.ok()) return failBuild(key, ts.error());
     MethodRenderer* r = made.value().get();
     job_ = std::make_unique<BuildJob>(BuildJob::Kind::Renderer, key, std::move(made.value()), r, std::move(ts.value()));
 }
 
-void PaneView::startSceneJob(const std::string& text, double sizePx, const std::string& key) {
-    auto ts = layout(builtFont_, text, sizePx);
+void PaneView::startSceneJob(const std::string& text, double sizePx, const ShapingOptions& shaping,
+                             const std::string& key) {
+    auto ts = layout(builtFont_, text, sizePx, shaping);
     if (!ts.ok()) {
         status.error = ts.error();
         failedSceneKey_ = key;
@@ -167,10 +199,10 @@ void PaneView::finishJob(bool wanted) {
 }
 
 void PaneView::update(const ui::PaneState& want, const std::shared_ptr<const Font>& font, const std::string& text,
-                      double sizePx) {
+                      double sizePx, const ShapingOptions& shaping) {
     const std::string key = buildKey(want, font.get());
     const bool rebuild = key != builtKey_ && key != failedKey_;
-    auto wantedScene = [&] { return sceneKeyOf(builtFont_.get(), sizePx, text); };
+    auto wantedScene = [&] { return sceneKeyOf(builtFont_.get(), sizePx, text, shaping); };
     if (job_) {
         ++job_->frames;
         bool wanted = job_->kind() == BuildJob::Kind::Renderer ? job_->key() == key
@@ -180,10 +212,10 @@ void PaneView::update(const ui::PaneState& want, const std::shared_ptr<const Fon
     }
     if (!job_) {
         if (key != builtKey_ && key != failedKey_) {
-            startRendererJob(want, font, text, sizePx, key);
+            startRendererJob(want, font, text, sizePx, shaping, key);
         } else if (renderer_) {
             std::string sk = wantedScene();
-            if (sk != sceneKey_ && sk != failedSceneKey_) startSceneJob(text, sizePx, sk);
+            if (sk != sceneKey_ && sk != failedSceneKey_) startSceneJob(text, sizePx, shaping, sk);
         }
     }
     status.building = job_ != nullptr;
@@ -356,6 +388,7 @@ ui::LoupeData PaneView::sampleLoupe(const PaneFrame& f, int cx, int cy, int r) {
             }
         }
     d.methodValue = methodValueAt(*renderer_, scene_->scene, f.transform, f.width, f.height, Vec2(cx + 0.5, cy + 0.5));
+    d.glyphInfo = glyphAt(*builtFont_, scene_->layout, toImage, Vec2(cx + 0.5, cy + 0.5));
     loupeKey_ = lkey;
     loupe_ = d;
     return d;

@@ -35,7 +35,7 @@ public:
     /// The CPU stage runs on a worker (BuildJob) while the last good state stays drawn; one
     /// build at a time, a superseded one is cancelled. A failure keeps the last good state.
     void update(const ui::PaneState& want, const std::shared_ptr<const Font>& font, const std::string& text,
-                double sizePx);
+                double sizePx, const ShapingOptions& shaping);
     /// Asks a running build to stop (the pane is hidden); update() drops it when it has.
     void cancelBuild() {
         if (job_) job_->cancel();
@@ -53,8 +53,8 @@ public:
 private:
     std::string buildKey(const ui::PaneState& want, const Font* font) const;
     void startRendererJob(const ui::PaneState& want, const std::shared_ptr<const Font>& font, const std::string& text,
-                          double sizePx, const std::string& key);
-    void startSceneJob(const std::string& text, double sizePx, const std::string& key);
+                          double sizePx, const ShapingOptions& shaping, const std::string& key);
+    void startSceneJob(const std::string& text, double sizePx, const ShapingOptions& shaping, const std::string& key);
     void finishJob(bool wanted);
     void failBuild(const std::string& key, const std::string& why);
     void drawDirect(const PaneFrame& f);

@@ -33,7 +33,10 @@ json stateToJson(const ui::InspectorState& s) {
     json j;
     j["version"] = 1;
     j["doc"] = {{"font", s.doc.fontPath}, {"face", s.doc.face},   {"text", s.doc.text},
-                {"size_px", s.doc.sizePx}, {"fg", s.doc.fg},      {"bg", s.doc.bg}};
+                {"size_px", s.doc.sizePx}, {"fg", s.doc.fg},      {"bg", s.doc.bg},
+                {"features", s.doc.shaping.features}, {"script", s.doc.shaping.script},
+                {"language", s.doc.shaping.language}, {"direction", directionName(s.doc.shaping.direction)},
+                {"variations", formatVariations(s.doc.variations)}};
     const ui::ViewState& v = s.view;
     j["view"] = {{"zoom", v.zoom},         {"pan", {v.panX, v.panY}}, {"rotate_deg", v.rotateDeg}, {"world", v.world},
                  {"yaw_deg", v.yawDeg},    {"pitch_deg", v.pitchDeg}, {"distance", v.distance}};
@@ -75,6 +78,16 @@ void stateFromJson(const json& j, ui::InspectorState& s, std::vector<std::string
         get(d, "size_px", s.doc.sizePx);
         get(d, "fg", s.doc.fg);
         get(d, "bg", s.doc.bg);
+        get(d, "features", s.doc.shaping.features);
+        get(d, "script", s.doc.shaping.script);
+        get(d, "language", s.doc.shaping.language);
+        std::string direction = directionName(s.doc.shaping.direction), variations;
+        get(d, "direction", direction);
+        if (auto dir = parseDirection(direction); dir.ok()) s.doc.shaping.direction = dir.value();
+        else warnings.push_back("saved state: " + dir.error() + " Kept auto.");
+        get(d, "variations", variations);
+        if (auto v = parseVariations(variations); v.ok()) s.doc.variations = v.value();
+        else warnings.push_back("saved state: " + v.error() + " Kept the default instance.");
     }
     if (j.contains("view")) {
         const json& v = j["view"];

@@ -31,6 +31,14 @@ const char* kHelp = R"(glyphscope — inspect and measure GPU font rendering met
   glyphscope methods   [--json]                      the methods and the parameter registry
   glyphscope --help | --version
 
+Text (render, reference, compare, bench, stability and the inspector; quality takes --variations):
+  --features "kern=0,liga=0,smcp"   OpenType features, HarfBuzz's syntax (default: the font's)
+  --script Arab                     ISO 15924 script of every run (default: detected per run)
+  --language ar                     BCP 47 language (default: none)
+  --direction auto|ltr|rtl          auto: bidirectional runs in visual order (FriBidi); ltr/rtl:
+                                    the whole text shaped in that direction
+  --variations wght=700,wdth=80     a variable font's instance (axes: the inspector lists them)
+
 Exit codes: 0 success, 1 runtime error (bad font, no GL context, GPU failure), 2 usage error.
 )";
 

@@ -10,6 +10,7 @@
 #include <filesystem>
 
 #include "curve_math.h"
+#include "text_shaper.h"
 
 namespace gs {
 
@@ -111,7 +112,8 @@ Outline decomposeOutline(const FT_Outline& ft, double scale, double tolerance) {
 
 }  // namespace
 
-Result<std::shared_ptr<Font>> Font::load(const std::string& path, int face, double cubicToleranceEm) {
+Result<std::shared_ptr<Font>> Font::load(const std::string& path, int face, double cubicToleranceEm,
+                                         const std::vector<AxisValue>& variations) {
     std::error_code ec;
     if (!std::filesystem::exists(path, ec)) return makeError(path + ": no such file.");
     if (std::filesystem::is_directory(path, ec)) return makeError(path + ": is a directory, not a font file.");
@@ -133,6 +135,7 @@ Result<std::shared_ptr<Font>> Font::load(const std::string& path, int face, doub
     font->isCff_ = format && (std::strcmp(format, "CFF") == 0 || std::strcmp(format, "Type 1") == 0 ||
                               std::strcmp(format, "CID Type 1") == 0);
     impl.unitsPerEm = f->units_per_EM;
+    font->unitsPerEm_ = f->units_per_EM;
     font->ascenderEm_ = f->ascender / impl.unitsPerEm;
     font->descenderEm_ = f->descender / impl.unitsPerEm;
     font->lineHeightEm_ = f->height / impl.unitsPerEm;
@@ -140,6 +143,14 @@ Result<std::shared_ptr<Font>> Font::load(const std::string& path, int face, doub
     font->cubicToleranceEm_ = cubicToleranceEm;
     font->glyphCount_ = static_cast<int>(f->num_glyphs);
     FT_Select_Charmap(f, FT_ENCODING_UNICODE);
+    auto instance = applyVariations(f, font->fileName_, variations);
+    if (!instance.ok()) return makeError(instance.error());
+    font->variations_ = instance.value();
+    font->requested_ = variations;
+    std::vector<float> coords;
+    if (!variations.empty())
+        for (double c : font->variations_.coords) coords.push_back(static_cast<float>(c));
+    font->harfBuzz_ = createHarfBuzzFont(path, face, coords, font->glyphCount_);
     // Load .notdef once now, so a truncated or corrupt glyph table fails at load time.
     auto probe = font->glyph(0);
     if (!probe.ok()) return makeError(probe.error());

@@ -9,8 +9,11 @@
 #include <string>
 #include <vector>
 
+#include "font_variations.h"
 #include "outline.h"
 #include "result.h"
+
+struct hb_font_t;  // HarfBuzz's font (text_shaper)
 
 namespace gs {
 
@@ -31,8 +34,12 @@ struct FreeTypeBitmap {
 class Font {
 public:
     /// Opens face `face` of `path`; cubics are split into quadratics within `cubicToleranceEm`.
+    /// `variations` picks an instance of a variable font (checkVariations' rules): its outlines,
+    /// advances and shaping; each instance is its own Font, so caches keyed by the font are
+    /// keyed by the instance.
     static Result<std::shared_ptr<Font>> load(const std::string& path, int face = 0,
-                                              double cubicToleranceEm = 0.001);
+                                              double cubicToleranceEm = 0.001,
+                                              const std::vector<AxisValue>& variations = {});
     /// A font of given outlines (tests, torture shapes): glyph i answers code point `codepoints[i]`.
     /// Each outline is validated here; glyph() returns the error for one that fails.
     static std::shared_ptr<Font> synthetic(const std::string& name, std::vector<Glyph> glyphs,
@@ -51,6 +58,7 @@ public:
     double lineHeightEm() const { return lineHeightEm_; }
     double cubicToleranceEm() const { return cubicToleranceEm_; }
     int glyphCount() const { return glyphCount_; }
+    double unitsPerEm() const { return unitsPerEm_; }  // 1 for a synthetic font
 
     /// Glyph index of a Unicode code point, 0 (.notdef) when the font lacks it.
     uint32_t glyphIndex(uint32_t codepoint) const;
@@ -60,6 +68,15 @@ public:
     double kerningEm(uint32_t left, uint32_t right) const;
     /// FreeType's anti-aliased rendering of a glyph at `sizePx` per em, pen at sub-pixel `phase`.
     Result<FreeTypeBitmap> renderFreeType(uint32_t index, double sizePx, bool hinted, Vec2 phase) const;
+    /// A variable font's axes and named instances (empty for a static font), the design
+    /// coordinates in use (one per axis) and the settings that asked for them.
+    const std::vector<VariationAxis>& axes() const { return variations_.axes; }
+    const std::vector<NamedInstance>& namedInstances() const { return variations_.instances; }
+    const std::vector<double>& designCoords() const { return variations_.coords; }
+    const std::vector<AxisValue>& variations() const { return requested_; }
+    /// HarfBuzz's font of the same face (and instance), for text_shaper; null for a synthetic
+    /// font or a format without OpenType tables. Immutable, so shaping may run on any thread.
+    hb_font_t* harfBuzzFont() const { return harfBuzz_.get(); }
 
 private:
     Font() = default;
@@ -70,6 +87,10 @@ private:
     bool isCff_ = false;
     double ascenderEm_ = 0, descenderEm_ = 0, lineHeightEm_ = 0, cubicToleranceEm_ = 0.001;
     int glyphCount_ = 0;
+    double unitsPerEm_ = 1;
+    FaceVariations variations_;
+    std::vector<AxisValue> requested_;
+    std::shared_ptr<hb_font_t> harfBuzz_;
     mutable std::mutex mutex_;
     mutable std::map<uint32_t, std::unique_ptr<Glyph>> glyphs_;
     std::map<uint32_t, uint32_t> syntheticCmap_;  // code point → glyph, synthetic fonts only

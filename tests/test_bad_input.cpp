@@ -611,3 +611,71 @@ TEST(BadInputCli, NoGlContextIsARuntimeErrorForEveryCommand) {
         expectError(r, 1, "OpenGL", cmd);
     }
 }
+
+// [SECTION] Shaping and variations (issue 16)
+
+namespace {
+
+std::string variableFont() { return gs::test::fontPath("GlyphscopeStrokes-VF.ttf"); }
+
+// Shaping options and variation settings that every command refuses, each with what its one
+// line must name; `font` is the file they are given with.
+struct TextCase {
+    std::string options, mention, font;
+};
+std::vector<TextCase> badTextOptions() {
+    std::string vf = variableFont(), os = openSans();
+    return {
+        {"--features 'kern=0,smpc'", "'smpc'", os},       // not in the OpenType feature registry
+        {"--features 'kern=='", "'kern=='", os},          // not HarfBuzz syntax
+        {"--script Xyzw", "Xyzw", os},                    // no such ISO 15924 script
+        {"--language 'not a tag'", "--language", os},
+        {"--direction ttb", "ttb", os},                   // vertical text is not supported
+        {"--direction sideways", "sideways", os},
+        {"--variations wght=700", "OpenSans-Regular.ttf", os},  // a font without axes
+        {"--variations opsz=12", "'opsz'", vf},                 // an axis the font lacks
+        {"--variations wght=950", "wght=950", vf},              // out of the axis's range
+        {"--variations wght=50,wdth=80", "wght=50", vf},
+        {"--variations wght=bold", "'bold'", vf},
+        {"--variations wght", "'wght'", vf},
+    };
+}
+
+}  // namespace
+
+TEST(BadInputBench, ShapingAndVariationsAreUsageErrorsNamingThem) {
+    std::string json = " --json " + scratch("out.json");
+    for (const auto& c : badTextOptions()) {
+        std::string f = " --font " + quote(c.font) + " --methods sdf --sizes 24 ";
+        for (const std::string& cmd : {"bench" + f + "--frames 1 --warmup 0 --repeats 1", "stability" + f + "--quick --tests shimmer"}) {
+            std::string args = cmd + " " + c.options + json;
+            expectError(run("glyphscope-bench", args), 2, c.mention, args);
+        }
+    }
+    // quality lays out no text (one glyph per character), but takes --variations like every command with --font.
+    for (const auto& c : badTextOptions()) {
+        if (c.options.rfind("--variations", 0) != 0) continue;
+        std::string args = "quality --font " + quote(c.font) + " --methods sdf --sizes 24 " + c.options + json;
+        expectError(run("glyphscope-bench", args), 2, c.mention, args);
+    }
+    expectError(run("glyphscope-bench", "quality --font " + quote(openSans()) + " --methods sdf --features smcp" + json), 2,
+                "--features", "quality has no layout");
+}
+
+TEST(BadInputCli, ShapingAndVariationsAreUsageErrorsNamingThem) {
+    std::string png = " --out " + scratch("x.png");
+    for (const auto& c : badTextOptions())
+        for (const std::string cmd : {"render --method sdf", "reference", "compare --methods sdf"}) {
+            std::string args = cmd + " --font " + quote(c.font) + " " + c.options + png;
+            expectError(run("glyphscope", args), 2, c.mention, args);
+        }
+}
+
+TEST(BadInputCli, AFeatureTheFontLacksIsAWarningNotAnError) {
+    // smcp is registered but Open Sans has no small capitals: drawn, with one warning naming it.
+    Exec r = run("glyphscope", "render --font " + quote(openSans()) + " --method sdf --text Hamburg --features smcp --out " +
+                                   scratch("smcp.png"));
+    EXPECT_EQ(r.code, 0) << r.err;
+    EXPECT_EQ(lines(r.err), 1) << r.err;
+    EXPECT_NE(r.err.find("'smcp'"), std::string::npos) << r.err;
+}

@@ -554,6 +554,82 @@ TEST_F(InspectorWindow, LoupeShowsRenderedAndReferenceCoverage) {
 TEST_F(InspectorWindow, UsageErrorsExitWithTwo) {
     EXPECT_EQ(inspector("--method nosuch --screenshot " + path("x.png")), 2);
     EXPECT_EQ(inspector("--ui-script 'fly away' --screenshot " + path("x.png")), 2);
+    EXPECT_EQ(inspector("--features smpc --screenshot " + path("x.png")), 2);
+    EXPECT_EQ(inspector("--direction ttb --screenshot " + path("x.png")), 2);
+    EXPECT_EQ(inspector("--variations wght=700 --screenshot " + path("x.png")), 2) << "Open Sans has no axes";
+    EXPECT_EQ(inspector("--font " + std::string(GS_SOURCE_DIR) + "/fonts/GlyphscopeStrokes-VF.ttf --variations wght=1 " +
+                        "--screenshot " + path("x.png")),
+              2);
+}
+
+TEST_F(InspectorWindow, ShapingAndInstancesReproduceWithTheCommand) {
+    const std::string fonts = std::string(GS_SOURCE_DIR) + "/fonts/";
+    // Arabic, shaped (joined, right to left) with a feature turned off; the variable font at an
+    // instance given on the command line; and one picked from the instance menu.
+    std::string arabic = path("arabic.png"), given = path("given.png"), picked = path("picked.png");
+    std::vector<int> rcs = runAll(
+        {inspectorLine(std::string(kWindow) + " --method slug --font " + fonts + "NotoNaskhArabic-Regular.ttf " +
+                           "--text 'سلام عليكم' --features kern=0 --size 40 --screenshot " + arabic,
+                       "arabic.log"),
+         inspectorLine(std::string(kWindow) + " --method sdf --font " + fonts + "GlyphscopeStrokes-VF.ttf " +
+                           "--text HOX --variations wght=800,wdth=90 --screenshot " + given,
+                       "given.log"),
+         inspectorLine(std::string(kWindow) + " --method slug --font " + fonts + "GlyphscopeStrokes-VF.ttf --text HOX " +
+                           "--ui-script 'click instance; click instance=Bold; idle; wait 2' --screenshot " + picked,
+                       "picked.log")});
+    ASSERT_EQ(rcs[0], 0) << log("arabic.log");
+    ASSERT_EQ(rcs[1], 0) << log("given.log");
+    ASSERT_EQ(rcs[2], 0) << log("picked.log");
+    json a = loadJson(arabic + ".json"), g = loadJson(given + ".json"), p = loadJson(picked + ".json");
+    EXPECT_EQ(a["doc"]["features"], "kern=0");
+    EXPECT_EQ(a["shaping_error"], "");
+    EXPECT_NE(a["panes_status"][0]["render_command"].get<std::string>().find("--features kern=0"), std::string::npos);
+    EXPECT_EQ(g["doc"]["variations"], "wght=800,wdth=90");
+    ASSERT_EQ(g["font_axes"].size(), 2u);
+    EXPECT_EQ(g["font_axes"][0]["value"], 800);
+    EXPECT_EQ(g["font_instances"].size(), 7u);
+    EXPECT_NE(g["panes_status"][0]["render_command"].get<std::string>().find("--variations wght=800,wdth=90"),
+              std::string::npos);
+    EXPECT_EQ(p["doc"]["variations"], "wght=700,wdth=100");
+    EXPECT_EQ(p["font_axes"][0]["value"], 700);
+    std::vector<std::string> shots = {arabic, given, picked};
+    std::vector<json> js = {a, g, p};
+    std::vector<std::string> renders;
+    for (std::size_t i = 0; i < shots.size(); ++i)
+        renders.push_back(renderLine(js[i]["panes_status"][0]["render_command"], shots[i] + ".render.png"));
+    std::vector<int> renderRcs = runAll(renders);
+    for (std::size_t i = 0; i < shots.size(); ++i) {
+        SCOPED_TRACE(shots[i]);
+        expectPaneMatchesRender(loadPng(shots[i]), js[i]["panes_status"][0], shots[i] + ".render.png", renderRcs[i]);
+    }
+}
+
+TEST_F(InspectorWindow, ShapingAndInstancePersistBetweenRuns) {
+    const std::string vf = std::string(GS_SOURCE_DIR) + "/fonts/GlyphscopeStrokes-VF.ttf";
+    ASSERT_EQ(inspector("--method sdf --font " + vf + " --variations wght=300 --features liga=0 --direction rtl " +
+                        "--window 900x400 --screenshot " + path("a.png")),
+              0)
+        << log();
+    ASSERT_EQ(inspector("--screenshot " + path("b.png")), 0) << log();
+    json j = loadJson(path("b.png") + ".json");
+    EXPECT_EQ(j["doc"]["variations"], "wght=300");
+    EXPECT_EQ(j["doc"]["features"], "liga=0");
+    EXPECT_EQ(j["doc"]["direction"], "rtl");
+    EXPECT_EQ(j["font_axes"][0]["value"], 300);
+}
+
+TEST_F(InspectorWindow, LoupeNamesTheGlyphAndItsCharacters) {
+    // Linux Libertine's ffi ligature at 48 px: the loupe over it names one glyph for three characters.
+    std::string shot = path("ffi.png");
+    ASSERT_EQ(inspector(std::string(kWindow) + " --method sdf --font " + std::string(GS_SOURCE_DIR) +
+                        "/fonts/LinLibertine_R.otf --text ffi --loupe 30,40 --screenshot " + shot),
+              0)
+        << log();
+    json j = loadJson(shot + ".json");
+    ASSERT_TRUE(j.contains("loupe_sample")) << j.dump();
+    std::string glyph = j["loupe_sample"]["glyph"];
+    EXPECT_NE(glyph.find("'f_f_i'"), std::string::npos) << glyph;
+    EXPECT_NE(glyph.find("'ffi' U+0066 U+0066 U+0069"), std::string::npos) << glyph;
 }
 
 }  // namespace

@@ -7,8 +7,10 @@
 #include <string>
 #include <vector>
 
+#include "font_variations.h"
 #include "method_renderer.h"
 #include "settings.h"
+#include "shaping_options.h"
 
 namespace gs::ui {
 
@@ -22,6 +24,8 @@ struct DocumentState {
     double sizePx = 48;              // layout size, px per em (the scene's intended size), 1–2000
     std::array<float, 3> fg{0, 0, 0};  // text colour, linear 0–1
     std::array<float, 3> bg{1, 1, 1};  // background
+    ShapingOptions shaping;          // features, script, language, direction (text_shaper)
+    std::vector<AxisValue> variations;  // a variable font's instance; empty = its default
 };
 
 /// How the layout is mapped onto a pane: view px = layout px · zoom + pan, then either the
@@ -128,6 +132,7 @@ struct LoupeData {
     int radius = 0;
     std::vector<LoupePixel> pixels;  // (2r+1)², row-major, top row first
     std::string methodValue;         // the method's own value at the centre (distance, winding)
+    std::string glyphInfo;           // the glyph under the centre and the characters of its cluster
 };
 
 /// What the app tells the chart panel about its run.
@@ -148,6 +153,11 @@ struct InspectorStatus {
     std::string fontError;           // the last font failure ("" = none)
     std::string fontName;            // the font drawn now
     std::vector<std::string> missing;  // characters the font lacks
+    std::string shapingError;        // why the typed shaping options are refused ("" = in use)
+    std::vector<std::string> unusedFeatures;  // features the font has in neither GSUB nor GPOS
+    std::vector<VariationAxis> axes;   // the font's, for the sliders
+    std::vector<NamedInstance> instances;
+    std::vector<double> coords;        // the instance drawn, one per axis
     std::string timerLabel;          // "GPU time (timer query)" or "CPU time (software renderer)"
     std::string device;
     std::string lastScreenshot;      // path of the last saved screenshot

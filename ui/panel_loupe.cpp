@@ -87,6 +87,7 @@ void drawLoupeWindow(InspectorState& s, const InspectorStatus& status, UiContext
     ImGui::Text("(%d, %d)  rendered %.4f  reference %.4f  error %+.1f grey", px, py, p.rendered, p.reference,
                 255.0 * (p.reference - p.rendered));
     if (hoverIndex < 0 && !d.methodValue.empty()) ImGui::TextUnformatted(d.methodValue.c_str());
+    if (!d.glyphInfo.empty()) ImGui::TextUnformatted(d.glyphInfo.c_str());
     ImGui::End();
 }
 

@@ -5,6 +5,8 @@
 
 #include <filesystem>
 
+#include "panel_shaping.h"
+
 namespace gs::ui {
 
 bool drawTextPanel(InspectorState& s, const InspectorStatus& status, UiRequests& req, UiContext& ui) {
@@ -49,6 +51,7 @@ bool drawTextPanel(InspectorState& s, const InspectorStatus& status, UiRequests&
         changed = true;
     }
     ui.mark("size");
+    changed |= drawShapingControls(s, status, ui);
     changed |= ImGui::ColorEdit3("text colour", d.fg.data(), ImGuiColorEditFlags_NoInputs);
     ui.mark("fg");
     ImGui::SameLine();

@@ -11,13 +11,14 @@
 #include "offscreen_render.h"
 #include "report.h"
 #include "session.h"
+#include "text_scene.h"
 
 namespace gs::cli {
 
 
 int runBench(const std::vector<std::string>& argv, const std::string& commandLine) {
-    auto args = parseArgs(argv, {"--font", "--face", "--methods", "--sizes", "--frames", "--warmup", "--repeats", "--set",
-                                 "--json", "--width", "--height", "--budget"});
+    auto args = parseArgs(argv, withTextOptions({"--font", "--face", "--methods", "--sizes", "--frames", "--warmup",
+                                                 "--repeats", "--set", "--json", "--width", "--height", "--budget"}));
     if (!args.ok()) return fail(kExitUsage, args.error());
     const Args& a = args.value();
     if (!a.has("--font")) return fail(kExitUsage, "bench: --font is required.");
@@ -37,25 +38,31 @@ int runBench(const std::vector<std::string>& argv, const std::string& commandLin
     if (!budget.ok()) return fail(kExitUsage, budget.error());
     auto variants = expandVariants(methods.value(), a.sets);
     if (!variants.ok()) return fail(kExitUsage, variants.error());
+    auto shaping = readShapingOptions(a);
+    if (!shaping.ok()) return fail(kExitUsage, shaping.error());
+    auto variations = readVariations(a);
+    if (!variations.ok()) return fail(kExitUsage, variations.error());
     // The atlas baseline is always measured, so every row has its ratio from the same run.
     std::vector<Variant> runs = variants.value();
     bool haveBaseline = false;
     for (const auto& v : runs) haveBaseline = haveBaseline || (v.method == "atlas" && v.settings.atlas.px == 0 && v.swept.empty());
     if (!haveBaseline) runs.insert(runs.begin(), Variant{"atlas", Settings{}, {}});
 
-    auto session = Session::open(a.get("--font"), 0, runs.front().settings.font);
-    if (!session.ok()) return fail(kExitRuntime, session.error());
-    Session& s = *session.value();
+    std::unique_ptr<Session> session;
+    if (int rc = Session::open(a.get("--font"), 0, runs.front().settings.font, variations.value(), session)) return rc;
+    Session& s = *session;
     const DeviceInfo& dev = s.context->device();
     if (dev.software) warn("software renderer (" + dev.renderer + "): timing with the CPU clock around glFinish, not GPU time.");
     auto report = reportEnvelope("bench", commandLine, s.font->fileName(), 0, dev);
     report["target"] = {{"width", width.value()}, {"height", height.value()}, {"format", "RGBA8"}};
+    report["shaping"] = shapingJson(shaping.value(), *s.font);
+    report["variations"] = variationsJson(*s.font);
     OffscreenTarget target;
     auto ok = target.resize(width.value(), height.value());
     if (!ok.ok()) return fail(kExitRuntime, ok.error());
     std::map<double, double> atlasMedian;
     for (double size : sizes.value()) {
-        auto scene = benchScene(s.font, size, width.value(), height.value());
+        auto scene = benchScene(s.font, size, width.value(), height.value(), shaping.value());
         if (!scene.ok()) return fail(kExitRuntime, scene.error());
         for (const auto& v : runs) {
             auto renderer = createRenderer(v.method, v.settings);

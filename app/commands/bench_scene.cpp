@@ -12,7 +12,8 @@ const char* kParagraph =
     "vexing daft Jim; THE FIVE BOXING WIZARDS JUMP QUICKLY. 0123456789 (x+y)*z = 42; \"quoted\" & [bracketed]! ";
 }
 
-Result<Scene> benchScene(const std::shared_ptr<const Font>& font, double sizePx, int width, int height) {
+Result<Scene> benchScene(const std::shared_ptr<const Font>& font, double sizePx, int width, int height,
+                         const ShapingOptions& shaping) {
     std::u32string text;
     for (char32_t c : decodeUtf8(kParagraph))
         if (c == U' ' || font->glyphIndex(c) != 0) text.push_back(c);
@@ -22,7 +23,7 @@ Result<Scene> benchScene(const std::shared_ptr<const Font>& font, double sizePx,
     double lines = (height - 8) / (font->lineHeightEm() * sizePx) + 2;
     double charsPerLine = (width - 16) / (0.45 * sizePx) + 4;
     while (static_cast<double>(page.size()) < lines * charsPerLine * 1.5) page += text;
-    auto layout = layoutText(*font, page, sizePx, origin, width - 16.0);
+    auto layout = layoutText(*font, page, sizePx, origin, width - 16.0, shaping);
     if (!layout.ok()) return makeError(layout.error());
     Scene scene{font, {}, sizePx};
     for (const auto& g : layout.value().glyphs)

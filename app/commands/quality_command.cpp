@@ -13,7 +13,7 @@
 namespace gs::cli {
 
 int runQuality(const std::vector<std::string>& argv, const std::string& commandLine) {
-    auto args = parseArgs(argv, {"--font", "--face", "--methods", "--sizes", "--glyphs", "--set", "--json"});
+    auto args = parseArgs(argv, {"--font", "--face", "--methods", "--sizes", "--glyphs", "--set", "--json", "--variations"});
     if (!args.ok()) return fail(kExitUsage, args.error());
     const Args& a = args.value();
     if (!a.has("--font")) return fail(kExitUsage, "quality: --font is required.");
@@ -27,9 +27,13 @@ int runQuality(const std::vector<std::string>& argv, const std::string& commandL
     auto face = parseInt("--face", a.get("--face", "0"), 0, 1 << 16);
     if (!face.ok()) return fail(kExitUsage, face.error());
 
-    auto session = Session::open(a.get("--font"), face.value(), variants.value().front().settings.font);
-    if (!session.ok()) return fail(kExitRuntime, session.error());
-    Session& s = *session.value();
+    auto variations = readVariations(a);
+    if (!variations.ok()) return fail(kExitUsage, variations.error());
+    std::unique_ptr<Session> session;
+    if (int rc = Session::open(a.get("--font"), face.value(), variants.value().front().settings.font, variations.value(),
+                               session))
+        return rc;
+    Session& s = *session;
     GlyphSet set = protocolGlyphs(*s.font, a.get("--glyphs"));
     // Skipped means missing from the font (or blank); a glyph the font has that does not load is a
     // bad font, a runtime error naming it (DESIGN.md), never a skip.
@@ -46,6 +50,9 @@ int runQuality(const std::vector<std::string>& argv, const std::string& commandL
     if (set.glyphs.empty()) return fail(kExitRuntime, s.font->fileName() + ": has none of the requested glyphs.");
 
     auto report = reportEnvelope("quality", commandLine, s.font->fileName(), face.value(), s.context->device());
+    // The protocol measures glyphs one per character, unshaped (DESIGN.md): nothing is laid out.
+    report["shaping"] = nullptr;
+    report["variations"] = variationsJson(*s.font);
     ReferenceCache refs;
     OffscreenTarget target;
     for (const auto& v : variants.value()) {

@@ -28,6 +28,20 @@ nlohmann::json reportEnvelope(const std::string& kind, const std::string& comman
     return j;
 }
 
+nlohmann::json shapingJson(const ShapingOptions& o, const Font& font) {
+    return {{"features", o.features},
+            {"script", o.script},
+            {"language", o.language},
+            {"direction", directionName(o.direction)},
+            {"harfbuzz", font.harfBuzzFont() != nullptr}};
+}
+
+nlohmann::json variationsJson(const Font& font) {
+    nlohmann::json coords = nlohmann::json::object();
+    for (std::size_t i = 0; i < font.axes().size(); ++i) coords[font.axes()[i].tag] = font.designCoords()[i];
+    return {{"settings", formatVariations(font.variations())}, {"coords", coords}};
+}
+
 nlohmann::json paramsJson(const std::string& method, const Settings& s) {
     nlohmann::json p = nlohmann::json::object();
     for (const auto& key : paramsOf(method)) {

@@ -4,13 +4,21 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
+#include "font_loader.h"
 #include "gl_context.h"
 #include "settings.h"
+#include "shaping_options.h"
 
 namespace gs::cli {
 
 nlohmann::json reportEnvelope(const std::string& kind, const std::string& commandLine, const std::string& fontFile,
                               int face, const DeviceInfo& device);
+/// The shaping a command's text was laid out with: features, script, language, direction as
+/// given ("" = the font's defaults, detected) and whether HarfBuzz shaped it.
+nlohmann::json shapingJson(const ShapingOptions& o, const Font& font);
+/// The instance measured: the --variations settings and every axis's coordinate in use
+/// (empty objects for a static font).
+nlohmann::json variationsJson(const Font& font);
 /// Every key the method uses → its value, numbers as numbers.
 nlohmann::json paramsJson(const std::string& method, const Settings& s);
 /// Writes `j` to `path`; the error names the file.

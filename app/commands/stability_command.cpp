@@ -10,6 +10,7 @@
 #include "report.h"
 #include "session.h"
 #include "stability_tests.h"
+#include "text_scene.h"
 
 namespace gs::cli {
 
@@ -101,8 +102,8 @@ void appendSummaries(const std::vector<MethodUnderTest>& methods, nlohmann::json
 }  // namespace
 
 int runStability(const std::vector<std::string>& argv, const std::string& commandLine) {
-    auto args = parseArgs(argv, {"--font", "--face", "--methods", "--sizes", "--set", "--json", "--tests", "--target",
-                                 "--magnify-em"},
+    auto args = parseArgs(argv, withTextOptions({"--font", "--face", "--methods", "--sizes", "--set", "--json", "--tests",
+                                                 "--target", "--magnify-em"}),
                           {"--quick"});
     if (!args.ok()) return fail(kExitUsage, args.error());
     const Args& a = args.value();
@@ -132,10 +133,17 @@ int runStability(const std::vector<std::string>& argv, const std::string& comman
         return fail(kExitUsage, "--target: expected rgba32f or rgba8, not '" + target + "'.");
     auto variants = expandVariants(methods.value(), a.sets);
     if (!variants.ok()) return fail(kExitUsage, variants.error());
+    auto shaping = readShapingOptions(a);
+    if (!shaping.ok()) return fail(kExitUsage, shaping.error());
+    opt.shaping = shaping.value();
+    auto variations = readVariations(a);
+    if (!variations.ok()) return fail(kExitUsage, variations.error());
 
-    auto session = Session::open(a.get("--font"), face.value(), variants.value().front().settings.font);
-    if (!session.ok()) return fail(kExitRuntime, session.error());
-    Session& s = *session.value();
+    std::unique_ptr<Session> session;
+    if (int rc = Session::open(a.get("--font"), face.value(), variants.value().front().settings.font, variations.value(),
+                               session))
+        return rc;
+    Session& s = *session;
     // GL objects from here on: declared after the session, so they go before its context does.
     StabilityTargets targets;
     if (target == "rgba8") targets.format = TargetFormat::Rgba8;
@@ -148,6 +156,8 @@ int runStability(const std::vector<std::string>& argv, const std::string& comman
 
     auto report = reportEnvelope("stability", commandLine, s.font->fileName(), face.value(), s.context->device());
     report["target_format"] = target;
+    report["shaping"] = shapingJson(opt.shaping, *s.font);  // the motion tests' text
+    report["variations"] = variationsJson(*s.font);
     report["quick"] = opt.quick;
     report["tests"] = tests;
     report["sizes_px"] = opt.sizesPx;

@@ -69,8 +69,8 @@ std::string utf8(const std::u32string& s) {
 /// diagonal (rotation) or its longer side (tilt) plus margins; otherwise the ink starts at the margin.
 /// Pens are shifted by whole pixels only, so the text keeps its integer origin.
 Result<Framed> frameText(const std::shared_ptr<const Font>& font, const std::u32string& text, double sizePx,
-                         bool square, bool diagonal) {
-    auto layout = layoutText(*font, text, sizePx, Vec2(0.0, 0.0));
+                         bool square, bool diagonal, const ShapingOptions& shaping) {
+    auto layout = layoutText(*font, text, sizePx, Vec2(0.0, 0.0), 0, shaping);
     if (!layout.ok()) return makeError(layout.error());
     Box ink = layout.value().inkPx;
     if (ink.empty()) return makeError(font->fileName() + ": the stability text has no ink.");
@@ -134,7 +134,7 @@ std::string sizeText(double sizePx) {
 }  // namespace
 
 Result<void> testShimmer(StabilityRun& run, double sizePx) {
-    auto framed = frameText(run.font, motionText(*run.font, sizePx), sizePx, false, false);
+    auto framed = frameText(run.font, motionText(*run.font, sizePx), sizePx, false, false, run.options.shaping);
     if (!framed.ok()) return makeError(framed.error());
     const Framed& f = framed.value();
     ShotSet set;
@@ -158,7 +158,7 @@ Result<void> testShimmer(StabilityRun& run, double sizePx) {
 }
 
 Result<void> testRotation(StabilityRun& run, double sizePx) {
-    auto framed = frameText(run.font, motionText(*run.font, sizePx), sizePx, true, true);
+    auto framed = frameText(run.font, motionText(*run.font, sizePx), sizePx, true, true, run.options.shaping);
     if (!framed.ok()) return makeError(framed.error());
     const Framed& f = framed.value();
     ShotSet set;
@@ -181,13 +181,13 @@ Result<void> testRotation(StabilityRun& run, double sizePx) {
 Result<void> testTilt(StabilityRun& run, double sizePx) {
     // A block of lines about as tall as it is wide, so the tilted plane keeps filling the square.
     std::u32string line = motionText(*run.font, sizePx);
-    auto one = layoutText(*run.font, line, sizePx, Vec2(0.0));
+    auto one = layoutText(*run.font, line, sizePx, Vec2(0.0), 0, run.options.shaping);
     if (!one.ok()) return makeError(one.error());
     double lineH = run.font->lineHeightEm() * sizePx;
     int lines = std::clamp(static_cast<int>(std::round(one.value().inkPx.size().x / lineH)), 1, 6);
     std::u32string block = line;
     for (int i = 1; i < lines; ++i) block += U"\n" + line;
-    auto framed = frameText(run.font, block, sizePx, true, false);
+    auto framed = frameText(run.font, block, sizePx, true, false, run.options.shaping);
     if (!framed.ok()) return makeError(framed.error());
     const Framed& f = framed.value();
     ShotSet set;

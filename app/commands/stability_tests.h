@@ -5,6 +5,7 @@
 #include <nlohmann/json.hpp>
 #include <vector>
 
+#include "shaping_options.h"
 #include "stability_shots.h"
 
 namespace gs::cli {
@@ -16,6 +17,7 @@ struct StabilityOptions {
     double magnifyBasePx = 64;                            // the scene's (intended display) size there
     int magnifyViewportPx = 256;
     double tiltDistance = 1.5;                            // camera distance, image heights
+    ShapingOptions shaping;                               // how the motion tests' text is laid out
 };
 
 struct StabilityRun {

@@ -5,12 +5,17 @@
 namespace gs::cli {
 
 Result<TextScene> makeTextScene(const std::shared_ptr<const Font>& font, const std::string& text, double sizePx,
-                                int width, int height, const Vec2* origin) {
+                                int width, int height, const Vec2* origin, const ShapingOptions& shaping,
+                                bool* layoutFailed) {
+    if (layoutFailed) *layoutFailed = false;
     if (text.empty()) return makeError("--text is empty: there is nothing to draw.");
     TextScene ts;
     Vec2 o = origin ? *origin : defaultOrigin(*font, sizePx);
-    auto layout = layoutText(*font, decodeUtf8(text), sizePx, o);
-    if (!layout.ok()) return makeError(layout.error());
+    auto layout = layoutText(*font, decodeUtf8(text), sizePx, o, 0, shaping);
+    if (!layout.ok()) {
+        if (layoutFailed) *layoutFailed = true;
+        return makeError(layout.error());
+    }
     ts.layout = layout.value();
     ts.scene.font = font;
     ts.scene.sizePx = sizePx;
@@ -26,8 +31,35 @@ Result<TextScene> makeTextScene(const std::shared_ptr<const Font>& font, const s
     return ts;
 }
 
+const std::set<std::string>& shapingOptionNames() {
+    static const std::set<std::string> names = {"--features", "--script", "--language", "--direction"};
+    return names;
+}
+
+std::set<std::string> withTextOptions(std::set<std::string> names) {
+    names.insert(shapingOptionNames().begin(), shapingOptionNames().end());
+    names.insert("--variations");
+    return names;
+}
+
+Result<ShapingOptions> readShapingOptions(const Args& a) {
+    ShapingOptions o;
+    o.features = a.get("--features");
+    o.script = a.get("--script");
+    o.language = a.get("--language");
+    auto d = parseDirection(a.get("--direction", "auto"));
+    if (!d.ok()) return makeError(d.error());
+    o.direction = d.value();
+    auto ok = validateShaping(o);
+    if (!ok.ok()) return makeError(ok.error());
+    return o;
+}
+
 Result<TextOptions> readTextOptions(const Args& a) {
     TextOptions t;
+    auto shaping = readShapingOptions(a);
+    if (!shaping.ok()) return makeError(shaping.error());
+    t.shaping = shaping.value();
     if (a.has("--size")) {
         auto s = parseDouble("--size", a.get("--size"), 1, 100000);
         if (!s.ok()) return makeError(s.error());

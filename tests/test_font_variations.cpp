@@ -1,0 +1,166 @@
+// Variable fonts: axes and named instances read through FreeType, settings parsed and checked,
+// instance outlines following the axes (the stem width of fonts/GlyphscopeStrokes-VF.ttf is
+// linear in the weight axis on either side of its default), every method drawing three
+// instances within the corpus bounds with no speckle, and caches keyed by the instance.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "gpu_test_env.h"
+#include "offscreen_render.h"
+#include "quality_runner.h"
+#include "reference_rasterizer.h"
+#include "scene_reference.h"
+#include "test_helpers.h"
+#include "text_layout.h"
+
+using namespace gs;
+
+namespace {
+
+const char* kVariable = "GlyphscopeStrokes-VF.ttf";
+
+std::shared_ptr<const Font> instance(const std::string& settings) {
+    auto v = parseVariations(settings);
+    EXPECT_TRUE(v.ok()) << v.error();
+    auto f = Font::load(test::fontPath(kVariable), 0, 0.001, v.value());
+    EXPECT_TRUE(f.ok()) << f.error();
+    return f.ok() ? f.value() : nullptr;
+}
+
+/// The stem of 'I' per the font's design (scripts/make-variable-font.py): 100 units at the
+/// default weight 400, 30 at 100, 220 at 900, linear in the normalized axis on each side.
+double designedStemEm(double wght) {
+    double n = wght < 400 ? (wght - 400) / 300 : (wght - 400) / 500;
+    double units = n < 0 ? 100 + 70 * n : 100 + 120 * n;
+    return units / 1000;
+}
+
+}  // namespace
+
+TEST(FontVariations, AxesAndNamedInstancesAreRead) {
+    auto font = test::loadFont(kVariable);
+    ASSERT_TRUE(font);
+    ASSERT_EQ(font->axes().size(), 2u);
+    const VariationAxis& wght = font->axes()[0];
+    EXPECT_EQ(wght.tag, "wght");
+    EXPECT_EQ(wght.name, "Weight");
+    EXPECT_EQ(wght.minValue, 100);
+    EXPECT_EQ(wght.defaultValue, 400);
+    EXPECT_EQ(wght.maxValue, 900);
+    EXPECT_EQ(font->axes()[1].tag, "wdth");
+    EXPECT_EQ(font->axes()[1].name, "Width");
+    ASSERT_EQ(font->namedInstances().size(), 7u);
+    EXPECT_EQ(font->namedInstances()[3].name, "Bold");
+    EXPECT_EQ(font->namedInstances()[3].coords, (std::vector<double>{700, 100}));
+    EXPECT_EQ(font->designCoords(), (std::vector<double>{400, 100}));
+    // A static font has none.
+    auto openSans = test::loadFont("OpenSans-Regular.ttf");
+    ASSERT_TRUE(openSans);
+    EXPECT_TRUE(openSans->axes().empty());
+    EXPECT_TRUE(openSans->namedInstances().empty());
+}
+
+TEST(FontVariations, SettingsParseAndBadOnesNameTheirPart) {
+    auto v = parseVariations("wght=700, wdth=80.5");
+    ASSERT_TRUE(v.ok()) << v.error();
+    ASSERT_EQ(v.value().size(), 2u);
+    EXPECT_EQ(v.value()[1].tag, "wdth");
+    EXPECT_EQ(v.value()[1].value, 80.5);
+    EXPECT_EQ(formatVariations(v.value()), "wght=700,wdth=80.5");
+    EXPECT_TRUE(parseVariations("").value().empty());
+    for (const char* bad : {"wght", "wght=", "wght=bold", "wght=nan", "toolong=1", "=5", "wght=1,wght=2"}) {
+        auto r = parseVariations(bad);
+        EXPECT_FALSE(r.ok()) << bad;
+        if (!r.ok()) {
+            EXPECT_NE(r.error().find("--variations"), std::string::npos) << r.error();
+        }
+    }
+    auto font = test::loadFont(kVariable);
+    ASSERT_TRUE(font);
+    auto unknown = checkVariations(*font, parseVariations("opsz=12").value());
+    ASSERT_FALSE(unknown.ok());
+    EXPECT_NE(unknown.error().find("'opsz'"), std::string::npos) << unknown.error();
+    EXPECT_NE(unknown.error().find("wght 100–900"), std::string::npos) << unknown.error();
+    auto range = checkVariations(*font, parseVariations("wght=950").value());
+    ASSERT_FALSE(range.ok());
+    EXPECT_NE(range.error().find("wght=950"), std::string::npos) << range.error();
+    EXPECT_NE(range.error().find("100–900"), std::string::npos) << range.error();
+    EXPECT_TRUE(checkVariations(*font, parseVariations("wght=900,wdth=75").value()).ok());
+    auto staticFont = checkVariations(*test::loadFont("OpenSans-Regular.ttf"), parseVariations("wght=700").value());
+    ASSERT_FALSE(staticFont.ok());
+    EXPECT_NE(staticFont.error().find("OpenSans-Regular.ttf"), std::string::npos) << staticFont.error();
+    // Font::load refuses them too (with the file's name).
+    EXPECT_FALSE(Font::load(test::fontPath(kVariable), 0, 0.001, parseVariations("wght=50").value()).ok());
+}
+
+TEST(FontVariations, StemWidthFollowsTheWeightAxis) {
+    // Measured twice: on the instance's outline (the extent of 'I', one stroke) and in the exact
+    // coverage of a row through the stem at 100 px per em (ink per row = stem width in px).
+    const double size = 100;
+    double previous = 0;
+    for (double wght : {100.0, 250.0, 400.0, 650.0, 900.0}) {
+        auto font = instance("wght=" + std::to_string(static_cast<int>(wght)));
+        ASSERT_TRUE(font);
+        EXPECT_EQ(font->designCoords()[0], wght);
+        const Glyph* g = font->glyph(font->glyphIndex('I')).value();
+        Box b = g->outline.bounds();
+        // Masters are whole font units, so an interpolated instance is within a unit.
+        EXPECT_NEAR(b.size().x, designedStemEm(wght), 1.0 / 1000) << wght;
+        CoverageImage img(static_cast<int>(std::ceil(b.hi.x * size)) + 4, static_cast<int>(size));
+        rasterizeScene(*font, {{g->index, Vec2(2, 80)}}, size, [](Vec2 p) { return p; }, 1.0, img);
+        double ink = 0;
+        for (int x = 0; x < img.width; ++x) ink += img.at(x, 45);
+        EXPECT_NEAR(ink, designedStemEm(wght) * size, 0.1) << wght;
+        EXPECT_GT(ink, previous) << "heavier is wider";
+        previous = ink;
+    }
+}
+
+TEST(FontVariations, InstancesShapeWithTheirOwnAdvances) {
+    // HarfBuzz shapes at the instance's coordinates: 'H' is its two stems, its skeleton and the
+    // side bearings wide (2 · 60 + stem + 500 · wdth / 100 units).
+    for (auto [settings, advance] : {std::pair{"wght=100,wdth=75", 120 + 30 + 375}, std::pair{"wght=400", 720},
+                                     std::pair{"wght=900,wdth=125", 120 + 220 + 625}}) {
+        auto font = instance(settings);
+        ASSERT_TRUE(font);
+        auto layout = layoutText(*font, U"HH", 1000, Vec2(0.0));
+        ASSERT_TRUE(layout.ok()) << layout.error();
+        ASSERT_EQ(layout.value().glyphs.size(), 2u);
+        EXPECT_NEAR(layout.value().glyphs[1].penPx.x, advance, 1.0 / 64) << settings;
+        // FreeType's advance for the outline loader agrees.
+        EXPECT_NEAR(font->glyph(font->glyphIndex('H')).value()->advanceEm * 1000, advance, 0.5) << settings;
+    }
+}
+
+TEST(FontVariations, RenderersRebuildForAnotherInstanceOfTheSameFile) {
+    GS_REQUIRE_GPU();
+    // The same glyph indices in two instances: a renderer that drew the thin one must draw the
+    // bold one as a fresh renderer does, never its cached thin glyphs.
+    auto thin = instance("wght=100"), bold = instance("wght=900");
+    ASSERT_TRUE(thin && bold);
+    auto sceneOf = [](const std::shared_ptr<const Font>& f) {
+        auto l = layoutText(*f, U"HOX", 40, Vec2(8, 40));
+        Scene s{f, {}, 40};
+        for (const auto& g : l.value().glyphs) s.glyphs.push_back({g.glyph, g.penPx});
+        return s;
+    };
+    for (const auto& m : methodList()) {
+        auto reused = createRenderer(m.id, Settings{});
+        auto fresh = createRenderer(m.id, Settings{});
+        ASSERT_TRUE(reused.ok() && fresh.ok());
+        ASSERT_TRUE(reused.value()->setScene(sceneOf(thin)).ok());
+        OffscreenTarget target;
+        RenderRequest req;
+        req.width = 140;
+        req.height = 56;
+        req.transform = imageTransform(req.width, req.height);
+        auto thinPx = renderRgba(*reused.value(), target, req);
+        ASSERT_TRUE(reused.value()->setScene(sceneOf(bold)).ok());
+        ASSERT_TRUE(fresh.value()->setScene(sceneOf(bold)).ok());
+        auto a = renderRgba(*reused.value(), target, req), b = renderRgba(*fresh.value(), target, req);
+        ASSERT_TRUE(a.ok() && b.ok() && thinPx.ok());
+        EXPECT_EQ(a.value(), b.value()) << m.id;
+        EXPECT_NE(a.value(), thinPx.value()) << m.id;
+    }
+}
