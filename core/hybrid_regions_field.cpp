@@ -4,7 +4,7 @@
 #include <chrono>
 #include <cmath>
 
-#include "curve_math.h"
+#include "msdf_boundary.h"
 #include "sdf_generator.h"
 #include "stopwatch.h"
 
@@ -15,23 +15,9 @@ HybridField generateHybridSdf(const Outline& outline, double res, double spreadT
     HybridField f;
     f.grid = fieldGridFor(outline, res, spreadTexels, 1);
     const FieldGrid& g = f.grid;
-    const double spreadEm = spreadTexels / g.res;
-    // As generateSdf: distances clamp at the spread, so a curve only visits texels within the
-    // spread of its bounding box.
-    std::vector<double> dist(static_cast<std::size_t>(g.width) * g.height, spreadEm * 1.0001);
-    for (const auto& contour : outline.contours)
-        for (const auto& c : contour.curves) {
-            Box b = curveBounds(c);
-            auto lo = [&](double em, double origin) { return static_cast<int>(std::floor((em - spreadEm - origin) * g.res - 0.5)); };
-            auto hi = [&](double em, double origin) { return static_cast<int>(std::ceil((em + spreadEm - origin) * g.res - 0.5)); };
-            int u0 = std::max(0, lo(b.lo.x, g.originEm.x)), u1 = std::min(g.width - 1, hi(b.hi.x, g.originEm.x));
-            int v0 = std::max(0, lo(b.lo.y, g.originEm.y)), v1 = std::min(g.height - 1, hi(b.hi.y, g.originEm.y));
-            for (int v = v0; v <= v1; ++v)
-                for (int u = u0; u <= u1; ++u) {
-                    double& d = dist[static_cast<std::size_t>(v) * g.width + u];
-                    d = std::min(d, distanceToCurve(c, g.texelCenterEm(u, v)).distance);
-                }
-        }
+    // As generateSdf: the distance to the filled region's boundary (overlapping contours leave
+    // no edge inside the ink), clamped at the spread.
+    std::vector<double> dist = boundaryDistances(filledBoundary(outline), g, spreadTexels / g.res);
     std::vector<int8_t> sign = insideMask(outline, g);
     f.texels.resize(dist.size());
     for (std::size_t i = 0; i < dist.size(); ++i) {

@@ -1,5 +1,5 @@
-// The hybrids' distance field: the SDF of thesis 3 (true distance to the nearest quadratic,
-// sign from the winding number) at hybrid.sdf_res, stored in 16 bits instead of 8, plus the
+// The hybrids' distance field: the SDF of thesis 3 (true distance to the nearest quadratic of
+// the filled region's boundary, sign from the winding number) at hybrid.sdf_res, stored in 16 bits instead of 8, plus the
 // selector channels of combined shading and the error-driven hybrid. It draws nothing.
 //
 // Why 16 bits: where the hybrids keep the SDF (away from corners) at large sizes, the 8-bit

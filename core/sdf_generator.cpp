@@ -6,15 +6,35 @@
 #include <cmath>
 
 #include "curve_math.h"
+#include "msdf_boundary.h"
 #include "stopwatch.h"
 
 namespace gs {
 
 double signedDistance(const Outline& outline, Vec2 p) {
     double best = 1e300;
-    for (const auto& contour : outline.contours)
-        for (const auto& c : contour.curves) best = std::min(best, distanceToCurve(c, p).distance);
+    for (const auto& contour : filledBoundary(outline))
+        for (const auto& c : contour) best = std::min(best, distanceToCurve(c, p).distance);
     return windingNumber(outline, p) != 0 ? best : -best;
+}
+
+std::vector<double> boundaryDistances(const std::vector<std::vector<QuadCurve>>& boundary, const FieldGrid& g,
+                                      double clampEm) {
+    std::vector<double> dist(static_cast<std::size_t>(g.width) * g.height, clampEm * 1.0001);
+    auto lo = [&](double em, double origin) { return static_cast<int>(std::floor((em - clampEm - origin) * g.res - 0.5)); };
+    auto hi = [&](double em, double origin) { return static_cast<int>(std::ceil((em + clampEm - origin) * g.res - 0.5)); };
+    for (const auto& contour : boundary)
+        for (const auto& c : contour) {
+            Box b = curveBounds(c);
+            int u0 = std::max(0, lo(b.lo.x, g.originEm.x)), u1 = std::min(g.width - 1, hi(b.hi.x, g.originEm.x));
+            int v0 = std::max(0, lo(b.lo.y, g.originEm.y)), v1 = std::min(g.height - 1, hi(b.hi.y, g.originEm.y));
+            for (int v = v0; v <= v1; ++v)
+                for (int u = u0; u <= u1; ++u) {
+                    double& d = dist[static_cast<std::size_t>(v) * g.width + u];
+                    d = std::min(d, distanceToCurve(c, g.texelCenterEm(u, v)).distance);
+                }
+        }
+    return dist;
 }
 
 std::vector<int8_t> insideMask(const Outline& outline, const FieldGrid& grid) {
@@ -61,24 +81,10 @@ DistanceField generateSdf(const Outline& outline, const SdfSettings& settings) {
     DistanceField field;
     field.grid = fieldGridFor(outline, settings.res, settings.spreadTexels, 1);
     const FieldGrid& g = field.grid;
-    const double spreadEm = settings.spreadTexels / g.res;
-    // Distances past the spread clamp to it, so each curve only visits texels within the
-    // spread of its bounding box.
-    std::vector<double> dist(static_cast<std::size_t>(g.width) * g.height, spreadEm * 1.0001);
-    for (const auto& contour : outline.contours)
-        for (const auto& c : contour.curves) {
-            Box b = curveBounds(c);
-            int u0 = std::max(0, static_cast<int>(std::floor((b.lo.x - spreadEm - g.originEm.x) * g.res - 0.5)));
-            int u1 = std::min(g.width - 1, static_cast<int>(std::ceil((b.hi.x + spreadEm - g.originEm.x) * g.res - 0.5)));
-            int v0 = std::max(0, static_cast<int>(std::floor((b.lo.y - spreadEm - g.originEm.y) * g.res - 0.5)));
-            int v1 = std::min(g.height - 1, static_cast<int>(std::ceil((b.hi.y + spreadEm - g.originEm.y) * g.res - 0.5)));
-            for (int v = v0; v <= v1; ++v)
-                for (int u = u0; u <= u1; ++u) {
-                    double& d = dist[static_cast<std::size_t>(v) * g.width + u];
-                    double cd = distanceToCurve(c, g.texelCenterEm(u, v)).distance;
-                    if (cd < d) d = cd;
-                }
-        }
+    // Distances past the spread clamp to it. Measured to the filled region's boundary: where
+    // contours overlap, an edge inside the ink would otherwise read as an outline (a light
+    // streak through the fill).
+    std::vector<double> dist = boundaryDistances(filledBoundary(outline), g, settings.spreadTexels / g.res);
     std::vector<int8_t> sign = insideMask(outline, g);
     field.texels.resize(dist.size());
     for (std::size_t i = 0; i < dist.size(); ++i)

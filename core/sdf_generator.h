@@ -1,6 +1,7 @@
 // Single-channel signed distance fields (thesis 3.1, 3.3): true distance to the nearest
-// quadratic (roots of the cubic plus end points), sign from the winding number of the whole
-// outline so overlapping contours are right. It does not pack atlases (glyph_atlas does).
+// quadratic (roots of the cubic plus end points) of the glyph's visible edge — the boundary of
+// its filled region (msdf_boundary), so a contour buried in another's ink is no edge — and the
+// sign from the nonzero winding number. It does not pack atlases (glyph_atlas does).
 #pragma once
 #include "distance_field.h"
 #include "settings.h"
@@ -8,8 +9,13 @@
 namespace gs {
 
 
-/// Exact signed distance in em from p to the outline (inside positive).
+/// Exact signed distance in em from p to the outline's filled region (inside positive).
 double signedDistance(const Outline& outline, Vec2 p);
+
+/// Distance in em from each texel centre of `grid` to the nearest curve of `boundary`, clamped
+/// at `clampEm` (each curve visits only the texels within that of its bounds); row v = 0 first.
+std::vector<double> boundaryDistances(const std::vector<std::vector<QuadCurve>>& boundary, const FieldGrid& grid,
+                                      double clampEm);
 
 /// The 8-bit SDF of one glyph.
 DistanceField generateSdf(const Outline& outline, const SdfSettings& settings);

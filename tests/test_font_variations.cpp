@@ -133,6 +133,38 @@ TEST(FontVariations, InstancesShapeWithTheirOwnAdvances) {
     }
 }
 
+TEST(FontVariations, EveryMethodDrawsThreeInstancesWithinTheCorpusBounds) {
+    GS_REQUIRE_GPU();
+    // FontCorpus's bounds at 16 px (mean below 15 grey levels, each glyph below 40), at the
+    // weight axis's minimum, default and maximum; and at 48 px Slug and hybrid-error leave no
+    // speckle on the strokes' overlapping joints.
+    OffscreenTarget target;
+    for (const char* settings : {"wght=100", "wght=400", "wght=900"}) {
+        auto font = instance(settings);
+        ASSERT_TRUE(font);
+        GlyphSet set = protocolGlyphs(*font, "AEHKMNOQRWXZ48");
+        ASSERT_EQ(set.glyphs.size(), 14u);
+        ReferenceCache refs;
+        for (const auto& m : methodList()) {
+            auto renderer = createRenderer(m.id, Settings{});
+            ASSERT_TRUE(renderer.ok()) << renderer.error();
+            auto run = runQuality(*renderer.value(), font, set, 16, refs, target);
+            ASSERT_TRUE(run.ok()) << run.error();
+            EXPECT_LT(run.value().rmse.mean, 15) << m.id << " " << settings;
+            for (const auto& g : run.value().glyphs) EXPECT_LT(g.error.rmse, 40) << m.id << " " << settings;
+            std::printf("  %-10s %-16s 16 px mean %6.3f  max %6.3f\n", settings, m.id.c_str(), run.value().rmse.mean,
+                        run.value().rmse.max);
+            if (m.id == "slug" || m.id == "hybrid-error") {
+                auto big = runQuality(*renderer.value(), font, set, 48, refs, target);
+                ASSERT_TRUE(big.ok()) << big.error();
+                int speckles = 0;
+                for (const auto& g : big.value().glyphs) speckles += g.error.speckles;
+                EXPECT_EQ(speckles, 0) << m.id << " " << settings;
+            }
+        }
+    }
+}
+
 TEST(FontVariations, RenderersRebuildForAnotherInstanceOfTheSameFile) {
     GS_REQUIRE_GPU();
     // The same glyph indices in two instances: a renderer that drew the thin one must draw the

@@ -171,3 +171,39 @@ TEST_F(HybridGpu, ErrorRuleDrawsLessSlugThanCornerRule) {
     ASSERT_TRUE(rc.ok() && re.ok());
     EXPECT_LE(re.value().rmse.mean, rc.value().rmse.mean * 1.05);
 }
+
+TEST_F(HybridGpu, OverlappingContoursDrawAsTheirUnion) {
+    // Issue 16: two overlapping squares at 50 px. A distance field that measured to every curve
+    // took the edges buried in the other square's ink for outline, and hybrid-error drew a streak
+    // about 11% too light along them (its error mask missed it at that phase). Each contour pair
+    // must draw as the single contour of their union does (the nonzero rule), within a few
+    // grey levels, for every method with a field.
+    auto square = [](double x0, double y0, double side) { return test::square(x0, y0, side).contours[0]; };
+    Outline crossing, nested, unionShape;
+    crossing.contours = {square(0.05, 0.05, 0.5), square(0.25, 0.25, 0.5)};
+    nested.contours = {square(0.05, 0.05, 0.7), square(0.2, 0.2, 0.4)};  // the inner one filled twice
+    unionShape.contours.push_back(test::polygon(
+        {{0.05, 0.05}, {0.55, 0.05}, {0.55, 0.25}, {0.75, 0.25}, {0.75, 0.75}, {0.25, 0.75}, {0.25, 0.55}, {0.05, 0.55}}));
+    Outline big = test::square(0.05, 0.05, 0.7);
+    auto font = Font::synthetic("overlaps.ttf",
+                                {{0, "crossing", crossing, 0.8}, {0, "nested", nested, 0.8},
+                                 {0, "union", unionShape, 0.8}, {0, "big", big, 0.8}},
+                                {'a', 'b', 'c', 'd'});
+    GlyphSet set = protocolGlyphs(*font, "abcd");
+    ASSERT_EQ(set.glyphs.size(), 4u);
+    ReferenceCache refs;
+    OffscreenTarget target;
+    for (const char* id : {"sdf", "msdf", "hybrid-stencil", "hybrid-tiles", "hybrid-combined", "hybrid-error"}) {
+        auto r = make(id);
+        ASSERT_TRUE(r);
+        auto run = runQuality(*r, font, set, 50, refs, target);
+        ASSERT_TRUE(run.ok()) << run.error();
+        const auto& g = run.value().glyphs;
+        std::printf("%-16s max |error| crossing %.1f, nested %.1f, union %.1f, square %.1f grey\n", id, g[0].error.maxAbs,
+                    g[1].error.maxAbs, g[2].error.maxAbs, g[3].error.maxAbs);
+        EXPECT_LT(g[0].error.maxAbs, g[2].error.maxAbs + 6) << id << ": crossing squares vs their union";
+        EXPECT_LT(g[1].error.maxAbs, g[3].error.maxAbs + 6) << id << ": nested squares vs the outer one";
+        EXPECT_LT(g[0].error.rmse, g[2].error.rmse + 0.5) << id;
+        EXPECT_LT(g[1].error.rmse, g[3].error.rmse + 0.5) << id;
+    }
+}

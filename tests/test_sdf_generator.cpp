@@ -31,17 +31,23 @@ TEST(SdfGenerator, CircleOfQuadraticsMatchesRadius) {
     EXPECT_NEAR(signedDistance(c, {0.5, 0.5 + 0.6}), -0.2, 2e-3);
 }
 
-TEST(SdfGenerator, OverlappingSquaresSignFromWinding) {
-    // Inside the overlap the nearest edge belongs to the other square: a nearest-edge sign
-    // would say "outside"; the winding number says inside.
+TEST(SdfGenerator, OverlappingSquaresMeasureToTheirUnion) {
+    // Inside the overlap the nearest curve is the other square's edge, buried in ink: the
+    // distance is to the union's boundary (its edge would read as an outline, a light streak),
+    // and the sign comes from the winding number (a nearest-edge sign would say "outside").
     Outline o = test::square(0, 0, 1);
     o.contours.push_back(test::square(0.5, 0, 1).contours[0]);
     EXPECT_GT(signedDistance(o, {0.75, 0.5}), 0);
-    EXPECT_NEAR(signedDistance(o, {0.75, 0.5}), 0.25, 1e-12);  // to the left square's right edge
+    EXPECT_NEAR(signedDistance(o, {0.75, 0.5}), 0.5, 1e-12);  // to the union's top and bottom
+    EXPECT_NEAR(signedDistance(o, {0.95, 0.9}), 0.1, 1e-12);  // not 0.05, to the buried x = 1
     EXPECT_NEAR(signedDistance(o, {1.6, 0.5}), -0.1, 1e-12);
+    Outline u;
+    u.contours.push_back(test::polygon({{0, 0}, {1.5, 0}, {1.5, 1}, {0, 1}}));
     SdfSettings s;
     s.res = 32;
-    DistanceField f = generateSdf(o, s);
+    DistanceField f = generateSdf(o, s), fu = generateSdf(u, s);
+    ASSERT_EQ(f.grid.width, fu.grid.width);
+    ASSERT_EQ(f.grid.height, fu.grid.height);
     std::vector<int8_t> mask = insideMask(o, f.grid);
     for (int v = 0; v < f.grid.height; ++v)
         for (int u = 0; u < f.grid.width; ++u) {
@@ -49,6 +55,8 @@ TEST(SdfGenerator, OverlappingSquaresSignFromWinding) {
             bool inside = windingNumber(o, p) != 0;
             EXPECT_EQ(mask[static_cast<std::size_t>(v) * f.grid.width + u] > 0, inside);
             EXPECT_EQ(f.at(u, v) > 127, inside) << p.x << "," << p.y;
+            // The field of the two squares is the field of their union.
+            EXPECT_EQ(f.at(u, v), fu.at(u, v)) << p.x << "," << p.y;
         }
 }
 
