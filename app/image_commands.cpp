@@ -70,17 +70,18 @@ int runRender(const std::vector<std::string>& argv, const std::string&) {
     const Args& a = args.value();
     for (const char* k : {"--font", "--method", "--out"})
         if (!a.has(k)) return fail(kExitUsage, std::string("render: ") + k + " is required.");
-    std::string method = a.get("--method");
-    if (!isMethod(method)) return fail(kExitUsage, parseMethods(method).error());
+    auto parsedMethod = parseMethod(a.get("--method"), "--method");
+    if (!parsedMethod.ok()) return fail(kExitUsage, parsedMethod.error());
+    const std::string method = parsedMethod.value();
     auto settings = singleSettings(method, a.sets);
     if (!settings.ok()) return fail(kExitUsage, settings.error());
     auto text = readTextOptions(a);
     if (!text.ok()) return fail(kExitUsage, text.error());
-    auto face = parseInt("--face", a.get("--face", "0"), 0, 1 << 16);
+    auto face = parseInteger("--face", a.get("--face", "0"), 0, 1 << 16);
     if (!face.ok()) return fail(kExitUsage, face.error());
     double rotate = 0;
     if (a.has("--rotate")) {
-        auto r = parseDouble("--rotate", a.get("--rotate"), -3600, 3600);
+        auto r = parseNumber("--rotate", a.get("--rotate"), -3600, 3600);
         if (!r.ok()) return fail(kExitUsage, r.error());
         rotate = r.value();
     }
@@ -150,7 +151,7 @@ int runReference(const std::vector<std::string>& argv, const std::string&) {
     int samples = 0;
     std::string sm = a.get("--samples", "exact");
     if (sm != "exact") {
-        auto n = parseInt("--samples", sm, 1, 256);
+        auto n = parseInteger("--samples", sm, 1, 256);
         if (!n.ok()) return fail(kExitUsage, "--samples: '" + sm + "' must be exact or a whole number in [1, 256].");
         samples = n.value();
     }
@@ -160,7 +161,7 @@ int runReference(const std::vector<std::string>& argv, const std::string&) {
         auto r = applySetting(st, set);
         if (!r.ok()) return fail(kExitUsage, r.error());
     }
-    auto face = parseInt("--face", a.get("--face", "0"), 0, 1 << 16);
+    auto face = parseInteger("--face", a.get("--face", "0"), 0, 1 << 16);
     if (!face.ok()) return fail(kExitUsage, face.error());
     auto variations = readVariations(a);
     if (!variations.ok()) return fail(kExitUsage, variations.error());
@@ -203,7 +204,7 @@ int runCompare(const std::vector<std::string>& argv, const std::string&) {
     if (!text.ok()) return fail(kExitUsage, text.error());
     auto settings = settingsForMethods(methods.value(), a.sets);
     if (!settings.ok()) return fail(kExitUsage, settings.error());
-    auto face = parseInt("--face", a.get("--face", "0"), 0, 1 << 16);
+    auto face = parseInteger("--face", a.get("--face", "0"), 0, 1 << 16);
     if (!face.ok()) return fail(kExitUsage, face.error());
     auto variations = readVariations(a);
     if (!variations.ok()) return fail(kExitUsage, variations.error());

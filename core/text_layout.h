@@ -44,7 +44,7 @@ Result<TextLayout> layoutText(const Font& font, const std::u32string& text, doub
 /// The characters of the cluster that begins at `cluster` (up to the next glyph's cluster).
 std::u32string clusterText(const TextLayout& layout, uint32_t cluster);
 
-/// DESIGN.md's default origin: 8 px margin left, baseline at 8 px + the ascender.
+/// docs/cli.md's default origin: 8 px margin left, baseline at 8 px + the ascender.
 Vec2 defaultOrigin(const Font& font, double sizePx);
 
 }  // namespace gs

@@ -1,4 +1,4 @@
-// `quality`: the RMSE protocol of DESIGN.md over methods, parameter sweeps and sizes.
+// `quality`: the RMSE protocol of docs/protocols.md over methods, parameter sweeps and sizes.
 #include <cstdio>
 #include <iostream>
 
@@ -20,11 +20,11 @@ int runQuality(const std::vector<std::string>& argv, const std::string& commandL
     if (!a.has("--json")) return fail(kExitUsage, "quality: --json OUT.json is required.");
     auto methods = parseMethods(a.get("--methods", "all"));
     if (!methods.ok()) return fail(kExitUsage, methods.error());
-    auto sizes = parseDoubleList("--sizes", a.get("--sizes", "12,24,48,96,192"), 1, 4096);
+    auto sizes = parseNumberList("--sizes", a.get("--sizes", "12,24,48,96,192"), 1, 4096);
     if (!sizes.ok()) return fail(kExitUsage, sizes.error());
     auto variants = expandVariants(methods.value(), a.sets);
     if (!variants.ok()) return fail(kExitUsage, variants.error());
-    auto face = parseInt("--face", a.get("--face", "0"), 0, 1 << 16);
+    auto face = parseInteger("--face", a.get("--face", "0"), 0, 1 << 16);
     if (!face.ok()) return fail(kExitUsage, face.error());
 
     auto variations = readVariations(a);
@@ -36,7 +36,7 @@ int runQuality(const std::vector<std::string>& argv, const std::string& commandL
     Session& s = *session;
     GlyphSet set = protocolGlyphs(*s.font, a.get("--glyphs"));
     // Skipped means missing from the font (or blank); a glyph the font has that does not load is a
-    // bad font, a runtime error naming it (DESIGN.md), never a skip.
+    // bad font, a runtime error naming it (docs/cli.md), never a skip.
     for (char32_t c : set.skipped)
         if (uint32_t g = s.font->glyphIndex(c)) {
             auto glyph = s.font->glyph(g);

@@ -1,6 +1,7 @@
 // What every GPU command opens first: the font (with its cubic tolerance and, for a variable
-// font, the instance of --variations) and a headless context. A bad font or no context is a
-// runtime error (exit 1), an axis the font lacks or a value out of its range a usage error (2).
+// font, the instance of --variations) and a headless context. In docs/cli.md's contract a bad
+// font or no context is a runtime error (exit 1), an axis the font lacks or a value out of its
+// range a usage error (2).
 #pragma once
 #include <memory>
 
