@@ -180,11 +180,13 @@ TEST_F(HybridGpu, OverlappingContoursDrawAsTheirUnion) {
     // grey levels, for every method with a field.
     auto square = [](double x0, double y0, double side) { return test::square(x0, y0, side).contours[0]; };
     Outline crossing, nested, unionShape;
-    crossing.contours = {square(0.05, 0.05, 0.5), square(0.25, 0.25, 0.5)};
-    nested.contours = {square(0.05, 0.05, 0.7), square(0.2, 0.2, 0.4)};  // the inner one filled twice
-    unionShape.contours.push_back(test::polygon(
-        {{0.05, 0.05}, {0.55, 0.05}, {0.55, 0.25}, {0.75, 0.25}, {0.75, 0.75}, {0.25, 0.75}, {0.25, 0.55}, {0.05, 0.55}}));
-    Outline big = test::square(0.05, 0.05, 0.7);
+    // Edges 0.1 px off pixel centres at 50 px, so no method's trouble with edges on sample rows
+    // hides the streak.
+    crossing.contours = {square(0.062, 0.062, 0.5), square(0.262, 0.262, 0.5)};
+    nested.contours = {square(0.062, 0.062, 0.7), square(0.212, 0.212, 0.4)};  // the inner one filled twice
+    unionShape.contours.push_back(test::polygon({{0.062, 0.062}, {0.562, 0.062}, {0.562, 0.262}, {0.762, 0.262},
+                                                 {0.762, 0.762}, {0.262, 0.762}, {0.262, 0.562}, {0.062, 0.562}}));
+    Outline big = test::square(0.062, 0.062, 0.7);
     auto font = Font::synthetic("overlaps.ttf",
                                 {{0, "crossing", crossing, 0.8}, {0, "nested", nested, 0.8},
                                  {0, "union", unionShape, 0.8}, {0, "big", big, 0.8}},
