@@ -85,8 +85,12 @@ if(BUILD_TESTING)
   target_compile_definitions(gs_tests PRIVATE GS_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
                              GS_BINARY_DIR="${CMAKE_BINARY_DIR}")
   gtest_discover_tests(gs_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+  # The standalone loader of `glyphscope export` folders: EGL, epoxy, stb and nlohmann-json, no Glyphscope code.
+  file(GLOB GS_LOADER_SOURCES CONFIGURE_DEPENDS tests/export_loader/*.cpp)
+  add_executable(gs_export_loader ${GS_LOADER_SOURCES})
+  target_link_libraries(gs_export_loader PRIVATE PkgConfig::EPOXY PkgConfig::EGL nlohmann_json::nlohmann_json)
   if(GLYPHSCOPE_INSPECTOR)
-    add_dependencies(gs_tests glyphscope glyphscope-bench)
+    add_dependencies(gs_tests glyphscope glyphscope-bench gs_export_loader)
   endif()
   find_package(benchmark QUIET)
   if(benchmark_FOUND)

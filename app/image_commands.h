@@ -1,4 +1,4 @@
-// The subcommands that write image files (render, reference, compare) and the inspector entry.
+// The subcommands that write image files (render, reference, compare, export) and the inspector entry.
 #pragma once
 #include <string>
 #include <vector>
@@ -8,6 +8,8 @@ namespace gs::cli {
 int runRender(const std::vector<std::string>& args, const std::string& commandLine);
 int runReference(const std::vector<std::string>& args, const std::string& commandLine);
 int runCompare(const std::vector<std::string>& args, const std::string& commandLine);
+/// `export`: a method's textures, layout, shaders and manifest as files (app/scene_export.h).
+int runExport(const std::vector<std::string>& args, const std::string& commandLine);
 /// The inspector window; with no display, renders the default comparison headless.
 int runInspector(const std::vector<std::string>& args, const std::string& commandLine);
 

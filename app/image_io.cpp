@@ -4,15 +4,32 @@
 
 namespace gs {
 
-Result<void> writePng(const std::string& path, int width, int height, int channels, const std::vector<uint8_t>& pixels) {
+namespace {
+
+Result<void> writeImage(const std::string& path, int width, int height, int channels, OIIO::TypeDesc type,
+                        const void* pixels) {
     auto out = OIIO::ImageOutput::create(path);
     if (!out) return makeError(path + ": cannot create an image file of this type.");
-    OIIO::ImageSpec spec(width, height, channels, OIIO::TypeDesc::UINT8);
+    OIIO::ImageSpec spec(width, height, channels, type);
+    // The pixels are data (distance fields, selectors), not colour over alpha: stored as given,
+    // never un-premultiplied by the alpha channel on the way.
+    spec.attribute("oiio:UnassociatedAlpha", 1);
     if (!out->open(path, spec)) return makeError(path + ": cannot be written (" + out->geterror() + ").");
-    bool ok = out->write_image(OIIO::TypeDesc::UINT8, pixels.data());
+    bool ok = out->write_image(type, pixels);
     ok = out->close() && ok;
     if (!ok) return makeError(path + ": write failed (" + out->geterror() + ").");
     return {};
+}
+
+}  // namespace
+
+Result<void> writePng(const std::string& path, int width, int height, int channels, const std::vector<uint8_t>& pixels) {
+    return writeImage(path, width, height, channels, OIIO::TypeDesc::UINT8, pixels.data());
+}
+
+Result<void> writePng16(const std::string& path, int width, int height, int channels,
+                        const std::vector<uint16_t>& pixels) {
+    return writeImage(path, width, height, channels, OIIO::TypeDesc::UINT16, pixels.data());
 }
 
 Result<LoadedImage> readImage(const std::string& path) {

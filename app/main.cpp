@@ -25,6 +25,10 @@ const char* kHelp = R"(glyphscope — inspect and measure GPU font rendering met
   glyphscope stability --font F [--methods LIST|all] [--sizes 12,24,48,96,192] [--set key=value]...
                        [--tests shimmer,rotation,tilt,scale,magnify,torture] [--quick]
                        [--target rgba32f|rgba8] [--magnify-em PX] --json OUT.json
+  glyphscope export    --font F --method M [--face N] [--set key=value]... [--size PX]
+                       [--charset ascii|latin1|FILE|STRING | --text S] --out DIR
+                       (or --manifest DIR/manifest.json [--font F] --out DIR2)
+                                                   a method's textures, layout, shaders and manifest for an engine
   glyphscope chart     IN.json... --out OUT.png    one font's bench (+ quality, stability): time vs error
   glyphscope table     IN.json... [--format md|csv] [--tables perf,ratio,rmse,stability]
                        [--thesis PATH] [--out FILE]  the thesis-style tables, ours beside the thesis's
@@ -57,6 +61,7 @@ int main(int argc, char** argv) {
     if (cmd == "bench") return runBench(rest, line);
     if (cmd == "stability") return runStability(rest, line);
     if (cmd == "methods") return runMethods(rest);
+    if (cmd == "export") return runExport(rest, line);
     if (cmd == "chart") return runChart(rest, line);
     if (cmd == "table") return runTable(rest, line);
     return fail(kExitUsage, "unknown command '" + cmd + "' (see glyphscope --help).");

@@ -137,6 +137,10 @@ Result<std::shared_ptr<Font>> Font::load(const std::string& path, int face, doub
     font->descenderEm_ = f->descender / impl.unitsPerEm;
     font->lineHeightEm_ = f->height / impl.unitsPerEm;
     if (font->lineHeightEm_ <= 0) font->lineHeightEm_ = font->ascenderEm_ - font->descenderEm_;
+    font->underlineYEm_ = f->underline_position / impl.unitsPerEm;
+    font->underlineThicknessEm_ = f->underline_thickness / impl.unitsPerEm;
+    font->familyName_ = f->family_name ? f->family_name : font->fileName_;
+    if (f->family_name && f->style_name) font->familyName_ += std::string(" ") + f->style_name;
     font->cubicToleranceEm_ = cubicToleranceEm;
     font->glyphCount_ = static_cast<int>(f->num_glyphs);
     FT_Select_Charmap(f, FT_ENCODING_UNICODE);
@@ -149,7 +153,7 @@ Result<std::shared_ptr<Font>> Font::load(const std::string& path, int face, doub
 std::shared_ptr<Font> Font::synthetic(const std::string& name, std::vector<Glyph> glyphs,
                                       std::vector<uint32_t> codepoints, double ascenderEm, double descenderEm) {
     std::shared_ptr<Font> font(new Font());
-    font->path_ = font->fileName_ = name;
+    font->path_ = font->fileName_ = font->familyName_ = name;
     font->ascenderEm_ = ascenderEm;
     font->descenderEm_ = descenderEm;
     font->lineHeightEm_ = ascenderEm - descenderEm;

@@ -49,6 +49,10 @@ public:
     double ascenderEm() const { return ascenderEm_; }
     double descenderEm() const { return descenderEm_; }  // negative below the baseline
     double lineHeightEm() const { return lineHeightEm_; }
+    double underlineYEm() const { return underlineYEm_; }  // the underline's centre, negative below the baseline
+    double underlineThicknessEm() const { return underlineThicknessEm_; }
+    /// The family and style names ("Open Sans Regular"), or the file name when the font has none.
+    const std::string& familyName() const { return familyName_; }
     double cubicToleranceEm() const { return cubicToleranceEm_; }
     int glyphCount() const { return glyphCount_; }
 
@@ -69,6 +73,8 @@ private:
     int faceIndex_ = 0;
     bool isCff_ = false;
     double ascenderEm_ = 0, descenderEm_ = 0, lineHeightEm_ = 0, cubicToleranceEm_ = 0.001;
+    double underlineYEm_ = 0, underlineThicknessEm_ = 0;
+    std::string familyName_;
     int glyphCount_ = 0;
     mutable std::mutex mutex_;
     mutable std::map<uint32_t, std::unique_ptr<Glyph>> glyphs_;

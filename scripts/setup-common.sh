@@ -1,7 +1,7 @@
 # Shared by start.sh and test.sh: Debian packages and the CMake build.
 GS_PACKAGES="build-essential cmake pkg-config libfreetype-dev libglfw3-dev libglm-dev libopenimageio-dev
   libegl-dev libegl-mesa0 libgl1-mesa-dri libepoxy-dev libimgui-dev libgtest-dev libgmock-dev googletest
-  libbenchmark-dev nlohmann-json3-dev xvfb xauth
+  libbenchmark-dev nlohmann-json3-dev libstb-dev xvfb xauth
   fonts-dejavu-core fonts-liberation2 fonts-freefont-ttf fonts-urw-base35 fonts-cantarell
   clang libclang-rt-14-dev"
 

@@ -127,7 +127,8 @@ Result<void> AtlasRenderer::upload(const Scene& scene, std::shared_ptr<PreparedS
         return makeError("atlas: the glyph atlas needs " + std::to_string(pack.width) + "×" +
                          std::to_string(pack.height) + " texels, past this GPU's limit of " + std::to_string(maxTex) + ".");
     std::vector<uint8_t> pixels(static_cast<std::size_t>(pack.width) * pack.height, 0);
-    std::map<uint32_t, AtlasRect> where;
+    std::map<uint32_t, AtlasRect>& where = rects_;
+    where.clear();
     for (std::size_t i = 0; i < order.size(); ++i) {
         const Bitmap& bm = bitmaps_[order[i]];
         const AtlasRect& r = pack.rects[i];
@@ -136,6 +137,8 @@ Result<void> AtlasRenderer::upload(const Scene& scene, std::shared_ptr<PreparedS
             std::copy_n(&bm.coverage[static_cast<std::size_t>(y) * bm.w], bm.w,
                         &pixels[static_cast<std::size_t>(r.y + y) * pack.width + r.x]);
     }
+    atlasW_ = pack.width;
+    atlasH_ = pack.height;
     int levels = 1;
     if (settings_.mipmaps)
         while ((std::max(pack.width, pack.height) >> levels) > 0) ++levels;
@@ -169,6 +172,12 @@ Result<void> AtlasRenderer::upload(const Scene& scene, std::shared_ptr<PreparedS
     // The build's CPU and GL stages, not the time the result waited between them.
     stats_.buildMs = p->cpuMs + msSince(start);
     return {};
+}
+
+std::optional<AtlasRect> AtlasRenderer::bitmapBox(uint32_t glyph) const {
+    auto it = bitmaps_.find(glyph);
+    if (it == bitmaps_.end() || it->second.w == 0) return std::nullopt;
+    return AtlasRect{it->second.x0, it->second.y0, it->second.w, it->second.h};
 }
 
 void AtlasRenderer::draw(const DrawParams& p) {

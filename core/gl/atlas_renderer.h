@@ -2,7 +2,9 @@
 // (thesis 1.4.1). atlas.px=auto rasterizes at the display size, like a glyph cache.
 #pragma once
 #include <map>
+#include <optional>
 
+#include "atlas_texture.h"
 #include "gl_objects.h"
 #include "method_renderer.h"
 #include "quad_batch.h"
@@ -19,6 +21,13 @@ public:
     Result<void> upload(const Scene& scene, std::shared_ptr<PreparedScene> prepared) override;
     void draw(const DrawParams& params) override;
     MethodStats stats() const override { return stats_; }
+    std::vector<ProgramSource> programs() const override { return {{"main", "atlas.vert", "atlas.frag", {}}}; }
+    /// The last scene's atlas (GL_R8, rows top-down: a bitmap's row 0 is its top).
+    AtlasTexture atlasTexture() const { return {texture_.get(), GL_R8, atlasW_, atlasH_, rects_}; }
+    /// A glyph's bitmap of the last scene: x, y of its top-left pixel relative to the pen (y
+    /// down) and its size, at bitmapSizePx(); none for an empty glyph.
+    std::optional<AtlasRect> bitmapBox(uint32_t glyph) const;
+    double bitmapSizePx() const { return bitmapSizePx_; }
 
 private:
     struct Bitmap {
@@ -31,6 +40,8 @@ private:
     Texture texture_;
     QuadBatch quads_;
     std::map<uint32_t, Bitmap> bitmaps_;
+    std::map<uint32_t, AtlasRect> rects_;      // the last scene's glyphs in texture_
+    int atlasW_ = 0, atlasH_ = 0;
     std::shared_ptr<const Font> bitmapsFont_;  // the font bitmaps_ belongs to (glyph indices are per font)
     double bitmapSizePx_ = -1;
     int maxTexture_ = 0;  // GL_MAX_TEXTURE_SIZE, read at create() (prepare() makes no GL call)

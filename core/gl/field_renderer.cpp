@@ -109,7 +109,8 @@ Result<void> FieldRenderer::upload(const Scene& scene, std::shared_ptr<PreparedS
     // One or four bytes a texel: MSDF's three channels travel in RGBA8 (alpha = MTSDF or unused).
     int texelBytes = channels == 1 ? 1 : 4;
     std::vector<uint8_t> pixels(static_cast<std::size_t>(pack.width) * pack.height * texelBytes, 0);
-    std::map<uint32_t, AtlasRect> where;
+    std::map<uint32_t, AtlasRect>& where = rects_;
+    where.clear();
     for (std::size_t i = 0; i < order.size(); ++i) {
         const DistanceField& f = fields_[order[i]];
         const AtlasRect& r = pack.rects[i];
@@ -123,6 +124,7 @@ Result<void> FieldRenderer::upload(const Scene& scene, std::shared_ptr<PreparedS
     }
     atlasW_ = pack.width;
     atlasH_ = pack.height;
+    channels_ = channels;
     texture_ = makeTexture(GL_TEXTURE_2D);
     glTextureStorage2D(texture_.get(), 1, texelBytes == 1 ? GL_R8 : GL_RGBA8, pack.width, pack.height);
     glPixelStorei(GL_UNPACK_ALIGNMENT, 1);

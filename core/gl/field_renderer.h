@@ -5,6 +5,7 @@
 #include <functional>
 #include <map>
 
+#include "atlas_texture.h"
 #include "distance_field.h"
 #include "gl_objects.h"
 #include "method_renderer.h"
@@ -30,6 +31,14 @@ public:
     Result<void> upload(const Scene& scene, std::shared_ptr<PreparedScene> prepared) override;
     void draw(const DrawParams& params) override;
     MethodStats stats() const override { return stats_; }
+    std::vector<ProgramSource> programs() const override {
+        return {{"main", "sdf.vert", method_.fragShader, method_.defines}};
+    }
+    /// The last scene's atlas (GL_R8 for one channel, GL_RGBA8 for more; rows bottom-up: a
+    /// field's row v = 0 is its bottom).
+    AtlasTexture atlasTexture() const {
+        return {texture_.get(), static_cast<GLenum>(channels_ == 1 ? GL_R8 : GL_RGBA8), atlasW_, atlasH_, rects_};
+    }
     /// The field of a glyph of the current scene (for overlays and the loupe), or null.
     const DistanceField* field(uint32_t glyph) const;
     /// Mean generation time per glyph of the fields built so far, ms.
@@ -42,7 +51,8 @@ private:
     QuadBatch quads_;
     std::map<uint32_t, DistanceField> fields_;
     std::shared_ptr<const Font> fieldsFont_;  // the font fields_ belongs to (glyph indices are per font)
-    int atlasW_ = 0, atlasH_ = 0;
+    int atlasW_ = 0, atlasH_ = 0, channels_ = 1;
+    std::map<uint32_t, AtlasRect> rects_;  // the last scene's glyphs in texture_
     float spread_ = 4;
     MethodStats stats_;
 };

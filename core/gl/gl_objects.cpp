@@ -4,6 +4,8 @@
 #include <cstdio>
 #include <sstream>
 
+#include "shader_source.h"
+
 namespace gs {
 
 void deleteTexture(GLuint n) { glDeleteTextures(1, &n); }
@@ -32,30 +34,8 @@ VertexArray makeVertexArray() {
 
 namespace {
 
-// Replaces `#include "name"` lines with the embedded file, recursively (depth-limited).
-Result<std::string> resolveIncludes(const std::string& name, int depth) {
-    const auto& files = embeddedShaders();
-    auto it = files.find(name);
-    if (it == files.end()) return makeError("Shader file '" + name + "' is not embedded in this build.");
-    if (depth > 8) return makeError("Shader '" + name + "': includes nest too deeply.");
-    std::istringstream in(it->second);
-    std::string line, out;
-    while (std::getline(in, line)) {
-        auto pos = line.find("#include \"");
-        if (pos != std::string::npos && line.find_first_not_of(" \t") == pos) {
-            auto end = line.find('"', pos + 10);
-            auto inc = resolveIncludes(line.substr(pos + 10, end - pos - 10), depth + 1);
-            if (!inc.ok()) return inc;
-            out += inc.value();
-        } else {
-            out += line + "\n";
-        }
-    }
-    return out;
-}
-
 Result<GLuint> compile(GLenum stage, const std::string& file, const std::vector<std::string>& defines) {
-    auto src = resolveIncludes(file, 0);
+    auto src = shaderWithIncludes(file);
     if (!src.ok()) return makeError(src.error());
     std::string text = "#version 450 core\n";
     for (const auto& d : defines) text += "#define " + d + "\n";

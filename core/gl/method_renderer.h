@@ -48,6 +48,14 @@ struct MethodStats {
     int drawCalls = 1;
 };
 
+/// A program draw() uses (debug views aside): its shaders/ files and the defines it was built
+/// with, for `glyphscope export` (core/gl/shader_source.h turns them into standalone text).
+struct ProgramSource {
+    std::string role;                  // "main"; the hybrids: "slug" (Slug or selecting pass), "sdf"
+    std::string vertFile, fragFile;
+    std::vector<std::string> defines;
+};
+
 /// What a renderer's CPU stage made for one scene (fields, bands, regions, vertices); opaque.
 struct PreparedScene {
     virtual ~PreparedScene() = default;
@@ -83,6 +91,8 @@ public:
     virtual MethodStats stats() const = 0;
     /// Whether draw() honours this debug view (regions: hybrids; cost and bands: Slug-based).
     virtual bool supports(DebugView view) const { return view == DebugView::None; }
+    /// The programs draw() uses without a debug view, in the order it draws with them.
+    virtual std::vector<ProgramSource> programs() const { return {}; }
 };
 
 /// setScene() for a renderer with both stages: prepare() then upload() on this thread.

@@ -117,6 +117,7 @@ Result<std::unique_ptr<MethodRenderer>> SlugRenderer::create(const Settings& s, 
     auto prog = buildProgram("slug.vert", "slug.frag", defines);
     if (!prog.ok()) return makeError(prog.error());
     r->program_ = std::move(prog.value());
+    r->defines_ = defines;
     defines.push_back("SLUG_DEBUG");
     auto debug = buildProgram("slug.vert", "slug.frag", defines);
     if (!debug.ok()) return makeError(debug.error());

@@ -45,6 +45,7 @@ public:
     bool supports(DebugView view) const override {
         return view == DebugView::None || view == DebugView::Cost || view == DebugView::Bands;
     }
+    std::vector<ProgramSource> programs() const override { return {{"main", "slug.vert", "slug.frag", defines_}}; }
     /// The data of the last scene (glyph order: ascending glyph index), for overlays and reports.
     const SlugData& data() const { return data_; }
     /// Tests: draw() writes (raw coverage, 1 where a root was NaN or infinite, curves evaluated, 1)
@@ -53,6 +54,7 @@ public:
 
 private:
     SlugSettings settings_;
+    std::vector<std::string> defines_;  // program_'s
     Program program_, debugProgram_;
     SlugTextures textures_;
     SlugData data_;

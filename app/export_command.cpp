@@ -1,0 +1,120 @@
+// `glyphscope export`: the command line of app/scene_export.h, and its replay from a manifest.
+#include <cstdio>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <optional>
+
+#include "commands.h"
+#include "image_commands.h"
+#include "scene_export.h"
+#include "session.h"
+#include "text_layout.h"
+#include "text_scene.h"
+
+namespace gs::cli {
+
+namespace {
+
+/// What a manifest fixes besides the options it sets in `a` (font, face, method, size, --set).
+struct Replay {
+    std::string charset, text;          // as the first export was asked
+    std::vector<char32_t> codepoints;   // its characters: a charset file may have changed since
+};
+
+std::string exactNumber(double v) {
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%.17g", v);
+    return buf;
+}
+
+Result<Replay> readManifest(const std::string& path, Args& a) {
+    std::ifstream in(path);
+    if (!in) return makeError("--manifest: " + path + " cannot be read.");
+    auto m = nlohmann::json::parse(in, nullptr, false);
+    if (!m.is_object() || m.value("kind", "") != "glyphscope-export")
+        return makeError("--manifest: " + path + " is not the manifest.json of a glyphscope export.");
+    Replay r;
+    try {
+        if (!a.has("--font")) a.values["--font"] = m.at("font_path").get<std::string>();
+        a.values["--face"] = std::to_string(m.at("face").get<int>());
+        a.values["--method"] = m.at("method").get<std::string>();
+        a.values["--size"] = exactNumber(m.at("size_px").get<double>());
+        r.charset = m.at("charset").get<std::string>();
+        r.text = m.at("text").get<std::string>();
+        for (const auto& cp : m.at("codepoints")) r.codepoints.push_back(cp.get<uint32_t>());
+        for (const auto& [key, value] : m.at("params").items())
+            a.sets.push_back(key + "=" + (value.is_number() ? exactNumber(value.get<double>()) : value.get<std::string>()));
+    } catch (const nlohmann::json::exception& e) {
+        return makeError("--manifest: " + path + " lacks a field or has one of the wrong type (" + e.what() + ").");
+    }
+    if (r.codepoints.empty()) return makeError("--manifest: " + path + " lists no code point.");
+    return r;
+}
+
+}  // namespace
+
+int runExport(const std::vector<std::string>& argv, const std::string& commandLine) {
+    auto args = parseArgs(argv, {"--font", "--face", "--method", "--set", "--charset", "--text", "--size", "--out",
+                                 "--manifest"});
+    if (!args.ok()) return fail(kExitUsage, args.error());
+    Args a = args.value();
+    if (!a.has("--out")) return fail(kExitUsage, "export: --out DIR is required.");
+    std::optional<Replay> replay;
+    if (a.has("--manifest")) {
+        for (const char* k : {"--face", "--method", "--charset", "--text", "--size"})
+            if (a.has(k))
+                return fail(kExitUsage, std::string("export: ") + k +
+                                            " comes from the manifest; only --font may override it (the font's path).");
+        if (!a.sets.empty()) return fail(kExitUsage, "export: --set comes from the manifest.");
+        auto m = readManifest(a.get("--manifest"), a);
+        if (!m.ok()) return fail(kExitUsage, m.error());
+        replay = m.value();
+    }
+    for (const char* k : {"--font", "--method"})
+        if (!a.has(k)) return fail(kExitUsage, std::string("export: ") + k + " is required.");
+    if (a.has("--charset") && a.has("--text"))
+        return fail(kExitUsage, "export: give --charset or --text, not both (--text exports the characters of a text).");
+    ExportRequest r;
+    r.method = a.get("--method");
+    if (!isMethod(r.method)) return fail(kExitUsage, parseMethods(r.method).error());
+    auto v = expandVariants({r.method}, a.sets);
+    if (!v.ok()) return fail(kExitUsage, v.error());
+    if (v.value().size() != 1) return fail(kExitUsage, "--set: export writes one variant; give one value per key.");
+    r.settings = exportSettings(r.method, v.value().front().settings);
+    auto face = parseInt("--face", a.get("--face", "0"), 0, 1 << 16);
+    if (!face.ok()) return fail(kExitUsage, face.error());
+    r.face = face.value();
+    auto size = parseDouble("--size", a.get("--size", "48"), 1, 100000);
+    if (!size.ok()) return fail(kExitUsage, size.error());
+    r.sizePx = size.value();
+    if (replay) {
+        r.charset = replay->charset;
+        r.text = replay->text;
+        r.codepoints = replay->codepoints;
+    } else {
+        r.charset = a.get("--charset");
+        r.text = r.charset.empty() ? a.get("--text", kDefaultText) : "";
+        auto cps = exportCharset(r.charset, r.text);
+        if (!cps.ok()) return fail(kExitUsage, cps.error());
+        r.codepoints = cps.value();
+    }
+    r.fontPath = a.get("--font");
+    r.outDir = a.get("--out");
+    r.commandLine = commandLine;
+
+    auto session = Session::open(r.fontPath, r.face, r.settings.font);
+    if (!session.ok()) return fail(kExitRuntime, session.error());
+    auto summary = exportMethod(r, session.value()->font);
+    if (!summary.ok()) return fail(kExitRuntime, summary.error());
+    for (char32_t c : summary.value().missing) {
+        char cp[16];
+        std::snprintf(cp, sizeof cp, "%04X", static_cast<unsigned>(c));
+        warn(session.value()->font->fileName() + " has no glyph for U+" + cp + " '" + encodeUtf8(c) +
+             "'; exported as .notdef.");
+    }
+    std::printf("%s: %s of %d glyphs, %zu files\n", r.outDir.c_str(), r.method.c_str(), summary.value().glyphs,
+                summary.value().files.size());
+    return kExitOk;
+}
+
+}  // namespace gs::cli

@@ -1,0 +1,197 @@
+// The export of the atlas methods — `atlas` (coverage bitmaps), `sdf` and `msdf` (MSDF, MTSDF):
+// the atlas as PNG, its layout in msdf-atlas-gen's JSON (atlas.json) and as a BMFont text file
+// (atlas.fnt), and the shaders. README "Export" says where the layout differs from msdf-atlas-gen's.
+#include <cmath>
+#include <cstdio>
+
+#include "atlas_renderer.h"
+#include "export_parts.h"
+#include "field_renderer.h"
+#include "image_io.h"
+
+namespace gs::cli {
+
+namespace {
+
+/// One glyph's quad: em bounds (y up) and atlas bounds (texels, y as the JSON's yOrigin says).
+struct Placed {
+    bool drawn = false;
+    double left = 0, bottom = 0, right = 0, top = 0;        // planeBounds, em
+    int atlasLeft = 0, atlasBottom = 0, atlasRight = 0, atlasTop = 0;
+};
+
+Json bounds(double l, double b, double r, double t) {
+    return {{"left", l}, {"bottom", b}, {"right", r}, {"top", t}};
+}
+
+Json texelBounds(int l, int b, int r, int t) { return {{"left", l}, {"bottom", b}, {"right", r}, {"top", t}}; }
+
+std::string fmtNumber(double v) {
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%g", v);
+    return buf;
+}
+
+// The BMFont text format (AngelCode): integer pixels of the atlas at its size, y down from the
+// image's top; `distanceField` is the line msdf-bmfont-xml added for distance fields.
+std::string bmfont(const ExportContext& c, const std::map<uint32_t, Placed>& placed, double size, int width,
+                   int height, bool topOrigin, const std::string& fieldType, double distanceRange) {
+    const Font& f = c.font;
+    const long base = std::lround(f.ascenderEm() * size);
+    std::string s;
+    s += "info face=\"" + f.familyName() + "\" size=" + std::to_string(std::lround(size)) +
+         " bold=0 italic=0 charset=\"\" unicode=1 stretchH=100 smooth=1 aa=1 padding=0,0,0,0 spacing=1,1\n";
+    s += "common lineHeight=" + std::to_string(std::lround(f.lineHeightEm() * size)) + " base=" + std::to_string(base) +
+         " scaleW=" + std::to_string(width) + " scaleH=" + std::to_string(height) +
+         " pages=1 packed=0 alphaChnl=0 redChnl=0 greenChnl=0 blueChnl=0\n";
+    s += "page id=0 file=\"atlas.png\"\n";
+    if (!fieldType.empty()) s += "distanceField fieldType=" + fieldType + " distanceRange=" + fmtNumber(distanceRange) + "\n";
+    s += "chars count=" + std::to_string(c.chars.size()) + "\n";
+    for (const ExportChar& ch : c.chars) {
+        const Placed& p = placed.at(ch.glyph);
+        long x = 0, y = 0, w = 0, h = 0, xoff = 0, yoff = 0;
+        if (p.drawn) {
+            x = p.atlasLeft;
+            w = p.atlasRight - p.atlasLeft;
+            h = std::abs(p.atlasTop - p.atlasBottom);
+            y = topOrigin ? p.atlasTop : height - p.atlasTop;
+            // The box's corners lie on whole atlas pixels from the pen (fields are snapped to their texel lattice).
+            xoff = std::lround(p.left * size);
+            yoff = base - std::lround(p.top * size);
+        }
+        s += "char id=" + std::to_string(static_cast<uint32_t>(ch.codepoint)) + " x=" + std::to_string(x) +
+             " y=" + std::to_string(y) + " width=" + std::to_string(w) + " height=" + std::to_string(h) +
+             " xoffset=" + std::to_string(xoff) + " yoffset=" + std::to_string(yoff) +
+             " xadvance=" + std::to_string(std::lround(advanceEm(f, ch.glyph) * size)) + " page=0 chnl=15\n";
+    }
+    Json kerning = kerningJson(c);
+    s += "kernings count=" + std::to_string(kerning.size()) + "\n";
+    for (const auto& k : kerning)
+        s += "kerning first=" + std::to_string(k["unicode1"].get<uint32_t>()) +
+             " second=" + std::to_string(k["unicode2"].get<uint32_t>()) +
+             " amount=" + std::to_string(std::lround(k["advance"].get<double>() * size)) + "\n";
+    return s;
+}
+
+ShaderNotes fieldNotes(bool coverageAtlas, bool mipmaps) {
+    ShaderNotes n;
+    n.vertexLayout =
+        "8 floats a vertex, interleaved (32 bytes), GL_TRIANGLES, six vertices a glyph that has planeBounds: the quad's "
+        "corners top-left, top-right, bottom-right, top-left, bottom-right, bottom-left. aPos = (pen.x + left · size, "
+        "pen.y − top · size) and so on, in layout px with y down, where size is the px per em the text is laid out at "
+        "and pen the glyph's pen position (advance and kerning in atlas.json, both em). " +
+        std::string(coverageAtlas
+                        ? "aUv = atlasBounds ÷ (atlas.width, atlas.height): normalised, y from the top (yOrigin top), "
+                          "so the PNG's rows go up in their order, top row first."
+                        : "aUv = atlasBounds in texels, y from the bottom (yOrigin bottom): upload the PNG's rows "
+                          "bottom row first, as glTexImage2D expects.") +
+        " aExtra = 0.";
+    n.uniforms["uTransform"] = "layout px → clip space; for a W × H target with y down: x' = 2x/W − 1, y' = 1 − 2y/H.";
+    n.uniforms["uColor"] = "the text colour, straight alpha; the output is premultiplied.";
+    n.uniforms["uAtlasSize"] = "(atlas.width, atlas.height), texels.";
+    n.uniforms["uSpread"] = "atlas.distanceRange / 2: the texels the encoded distance spans each side of the edge.";
+    n.uniforms["uAtlas"] = std::string("unit 0: atlas.png as GL_R8, GL_CLAMP_TO_EDGE, ") +
+                           (mipmaps ? "mipmapped (glGenerateMipmap), GL_LINEAR_MIPMAP_LINEAR minification, GL_LINEAR "
+                                      "magnification."
+                                    : "GL_LINEAR filtering, no mipmaps.");
+    n.uniforms["uField"] = "unit 0: atlas.png as GL_R8 (one channel) or GL_RGBA8 (MSDF: alpha 255; MTSDF: the true "
+                           "distance in alpha), GL_LINEAR, GL_CLAMP_TO_EDGE, no mipmaps.";
+    n.drawing = "glEnable(GL_BLEND), glBlendFunc(GL_ONE, GL_ONE_MINUS_SRC_ALPHA), every glyph's quad in one "
+                "glDrawArrays(GL_TRIANGLES), in text order.";
+    return n;
+}
+
+}  // namespace
+
+Result<void> exportFieldMethod(ExportContext& c) {
+    const std::string& method = c.request.method;
+    const bool coverage = method == "atlas";
+    AtlasTexture tex;
+    double size = 0;
+    const FieldRenderer* field = nullptr;
+    const AtlasRenderer* atlas = nullptr;
+    if (coverage) {
+        atlas = dynamic_cast<const AtlasRenderer*>(&c.renderer);
+        if (!atlas) return makeError("export: the atlas renderer is not the one this export reads.");
+        tex = atlas->atlasTexture();
+        size = atlas->bitmapSizePx();
+    } else {
+        field = dynamic_cast<const FieldRenderer*>(&c.renderer);
+        if (!field) return makeError("export: the " + method + " renderer is not the one this export reads.");
+        tex = field->atlasTexture();
+        size = method == "sdf" ? c.request.settings.sdf.res : c.request.settings.msdf.res;
+    }
+    const bool mtsdf = method == "msdf" && c.request.settings.msdf.mtsdf;
+    const double spread = method == "sdf" ? c.request.settings.sdf.spreadTexels : c.request.settings.msdf.spreadTexels;
+
+    // The image, upright: a coverage atlas holds rows top-down already, a field atlas bottom-up.
+    auto texels = readTexture(tex);
+    if (!texels.ok()) return makeError(texels.error());
+    const int inChannels = tex.internalFormat == GL_R8 ? 1 : 4;
+    const int outChannels = inChannels == 1 ? 1 : (mtsdf ? 4 : 3);
+    std::vector<uint8_t> png(static_cast<std::size_t>(tex.width) * tex.height * outChannels);
+    for (int y = 0; y < tex.height; ++y) {
+        const int row = coverage ? y : tex.height - 1 - y;
+        for (int x = 0; x < tex.width; ++x)
+            for (int ch = 0; ch < outChannels; ++ch)
+                png[(static_cast<std::size_t>(y) * tex.width + x) * outChannels + ch] =
+                    texels.value()[(static_cast<std::size_t>(row) * tex.width + x) * inChannels + ch];
+    }
+    auto w = writePng(c.folder.path("atlas.png"), tex.width, tex.height, outChannels, png);
+    if (!w.ok()) return makeError("export: " + w.error());
+
+    std::map<uint32_t, Placed> placed;
+    for (uint32_t g : c.glyphs) {
+        Placed p;
+        auto r = tex.rects.find(g);
+        if (coverage) {
+            auto box = atlas->bitmapBox(g);
+            if (box && r != tex.rects.end()) {
+                // The bitmap's pixel box, y down from the pen at `size` px per em → em, y up.
+                p = {true, box->x / size, -(box->y + box->h) / size, (box->x + box->w) / size, -box->y / size,
+                     r->second.x, r->second.y + r->second.h, r->second.x + r->second.w, r->second.y};
+            }
+        } else if (const DistanceField* f = field->field(g); f && f->grid.width > 0 && r != tex.rects.end()) {
+            const FieldGrid& fg = f->grid;
+            Vec2 lo = fg.originEm, hi = fg.originEm + Vec2(fg.width, fg.height) / fg.res;
+            p = {true, lo.x, lo.y, hi.x, hi.y, r->second.x, r->second.y, r->second.x + r->second.w, r->second.y + r->second.h};
+        }
+        placed[g] = p;
+    }
+
+    Json j;
+    j["atlas"] = {{"type", coverage ? "softmask" : method == "sdf" ? "sdf" : mtsdf ? "mtsdf" : "msdf"}};
+    if (!coverage) j["atlas"]["distanceRange"] = number(2 * spread), j["atlas"]["distanceRangeMiddle"] = 0;
+    j["atlas"]["size"] = number(size);
+    j["atlas"]["width"] = tex.width;
+    j["atlas"]["height"] = tex.height;
+    j["atlas"]["yOrigin"] = coverage ? "top" : "bottom";
+    j["name"] = c.font.familyName();
+    j["metrics"] = metricsJson(c.font);
+    j["glyphs"] = Json::array();
+    for (const ExportChar& ch : c.chars) {
+        Json g = {{"unicode", static_cast<uint32_t>(ch.codepoint)}, {"index", ch.glyph},
+                            {"advance", advanceEm(c.font, ch.glyph)}};
+        const Placed& p = placed[ch.glyph];
+        if (p.drawn) {
+            g["planeBounds"] = bounds(p.left, p.bottom, p.right, p.top);
+            g["atlasBounds"] = texelBounds(p.atlasLeft, p.atlasBottom, p.atlasRight, p.atlasTop);
+        }
+        j["glyphs"].push_back(g);
+    }
+    j["kerning"] = kerningJson(c);
+    auto wj = c.folder.writeText("atlas.json", j.dump(2) + "\n");
+    if (!wj.ok()) return wj;
+    std::string fieldType = coverage ? "" : j["atlas"]["type"].get<std::string>();
+    auto wf = c.folder.writeText("atlas.fnt", bmfont(c, placed, size, tex.width, tex.height, coverage, fieldType, 2 * spread));
+    if (!wf.ok()) return wf;
+    const bool mipmaps = coverage && c.request.settings.atlas.mipmaps;
+    c.manifestExtra["texture"] = {{"file", "atlas.png"},
+                                  {"format", inChannels == 1 ? "GL_R8" : "GL_RGBA8"},
+                                  {"filter", "GL_LINEAR"},
+                                  {"mipmaps", mipmaps},
+                                  {"upload_rows", coverage ? "the PNG's top row first" : "the PNG's bottom row first"}};
+    return writeShaders(c, fieldNotes(coverage, mipmaps));
+}
+
+}  // namespace gs::cli

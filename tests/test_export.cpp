@@ -1,0 +1,428 @@
+// `glyphscope export` end to end: for every method, the standalone loader (tests/export_loader,
+// no Glyphscope code) draws "Hamburgefonstiv 0123" from the exported files alone and must match
+// `glyphscope render` of the same text and parameters within 1 grey level per pixel (llvmpipe);
+// the msdf-atlas-gen JSON against FreeType's metrics and the atlas image; the BMFont file; the
+// manifest's replay; bad input. Needs the full glyphscope binary (skipped without it).
+#include <gtest/gtest.h>
+
+#include <ft2build.h>
+#include FT_FREETYPE_H
+#include FT_OUTLINE_H
+#include FT_BBOX_H
+
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <future>
+#include <map>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#define STB_IMAGE_STATIC
+#define STB_IMAGE_IMPLEMENTATION
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wunused-function"
+#pragma GCC diagnostic ignored "-Wmissing-field-initializers"
+#pragma GCC diagnostic ignored "-Wshadow"
+#include <stb/stb_image.h>
+#pragma GCC diagnostic pop
+
+#include "settings.h"
+#include "test_helpers.h"
+
+namespace {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+// The loader and `render` draw the same texels with the same shaders on the same rasterizer;
+// only float rounding of positions computed in a different order may differ.
+constexpr int kMaxGreyDiff = 1;
+const char* kFont = "OpenSans-Regular.ttf";
+// One frame for both: explicit, so the loader need not know how `render` fits its image.
+const char* kFrame = "--size 48 --origin 8,60 --width 500 --height 84";
+
+struct Grey {
+    int width = 0, height = 0;
+    std::vector<uint8_t> px;
+};
+
+Grey loadGrey(const std::string& path) {
+    Grey g;
+    int n = 0;
+    unsigned char* p = stbi_load(path.c_str(), &g.width, &g.height, &n, 1);
+    if (!p) return g;
+    g.px.assign(p, p + static_cast<std::size_t>(g.width) * g.height);
+    stbi_image_free(p);
+    return g;
+}
+
+json loadJson(const std::string& path) {
+    std::ifstream in(path);
+    if (!in) return json();
+    return json::parse(in, nullptr, false);
+}
+
+std::string slurp(const std::string& path) {
+    std::ifstream in(path, std::ios::binary);
+    std::stringstream ss;
+    ss << in.rdbuf();
+    return ss.str();
+}
+
+int lines(const std::string& s) { return static_cast<int>(std::count(s.begin(), s.end(), '\n')); }
+
+class Export : public ::testing::Test {
+protected:
+    void SetUp() override {
+        if (!fs::exists(std::string(GS_BINARY_DIR) + "/glyphscope"))
+            GTEST_SKIP() << "this build has no glyphscope binary (GLYPHSCOPE_INSPECTOR=OFF).";
+        dir_ = fs::temp_directory_path() / ("gs_export_" + std::to_string(::getpid()) + "_" +
+                                            ::testing::UnitTest::GetInstance()->current_test_info()->name());
+        fs::remove_all(dir_);
+        fs::create_directories(dir_);
+    }
+    void TearDown() override {
+        if (!HasFailure() && !dir_.empty()) fs::remove_all(dir_);
+    }
+    std::string path(const std::string& name) const { return (dir_ / name).string(); }
+
+    struct Run {
+        int code = -1;
+        std::string out, err;
+    };
+    /// A shell line with stdout and stderr kept in files named after `tag`.
+    std::string line(const std::string& binary, const std::string& args, const std::string& tag) const {
+        return std::string(GS_BINARY_DIR) + "/" + binary + " " + args + " > " + path(tag + ".out") + " 2> " +
+               path(tag + ".err");
+    }
+    Run result(int status, const std::string& tag) const {
+        return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, slurp(path(tag + ".out")), slurp(path(tag + ".err"))};
+    }
+    Run run(const std::string& binary, const std::string& args, const std::string& tag = "cmd") const {
+        return result(std::system(line(binary, args, tag).c_str()), tag);
+    }
+    std::string font(const std::string& name = kFont) const { return gs::test::fontPath(name); }
+
+    fs::path dir_;
+};
+
+// [SECTION] round trips
+
+struct Case {
+    std::string name, method, sets;
+};
+
+TEST_F(Export, EveryMethodsLoaderImageMatchesRender) {
+    const std::vector<Case> cases = {
+        {"atlas", "atlas", ""},
+        {"atlas_freetype", "atlas", "--set atlas.source=freetype --set atlas.px=40"},
+        {"sdf", "sdf", ""},
+        {"sdf_smooth", "sdf", "--set sdf.step=smooth --set sdf.res=32 --set sdf.spread=3"},
+        {"msdf", "msdf", ""},
+        {"mtsdf", "msdf", "--set msdf.mode=mtsdf --set msdf.res=40"},
+    };
+    // Every case in parallel: most of the time is starting the binaries and building.
+    std::vector<std::future<int>> jobs;
+    for (const Case& c : cases) {
+        std::string out = path(c.name);
+        std::string chain = line("glyphscope", "export --font " + font() + " --method " + c.method + " " + c.sets +
+                                                   " --size 48 --out " + out,
+                                 c.name + "_export") +
+                            " && " + line("gs_export_loader", out + " " + kFrame + " --out " + out + "_loader.png", c.name + "_loader") +
+                            " && " + line("glyphscope", "render --font " + font() + " --method " + c.method + " " + c.sets + " " +
+                                                            kFrame + " --out " + out + "_render.png",
+                                          c.name + "_render");
+        jobs.push_back(std::async(std::launch::async, [chain] { return std::system(chain.c_str()); }));
+    }
+    for (std::size_t i = 0; i < cases.size(); ++i) {
+        const Case& c = cases[i];
+        SCOPED_TRACE(c.name);
+        int status = jobs[i].get();
+        ASSERT_EQ(WIFEXITED(status) ? WEXITSTATUS(status) : -1, 0)
+            << slurp(path(c.name + "_export.err")) << slurp(path(c.name + "_loader.err")) << slurp(path(c.name + "_render.err"));
+        Grey a = loadGrey(path(c.name) + "_loader.png"), b = loadGrey(path(c.name) + "_render.png");
+        ASSERT_EQ(a.width, 500);
+        ASSERT_EQ(a.height, 84);
+        ASSERT_EQ(b.width, a.width);
+        ASSERT_EQ(b.height, a.height);
+        int worst = 0, ink = 0;
+        for (std::size_t k = 0; k < a.px.size(); ++k) {
+            worst = std::max(worst, std::abs(a.px[k] - b.px[k]));
+            ink += b.px[k] < 128;
+        }
+        EXPECT_LE(worst, kMaxGreyDiff) << "loader vs render, worst pixel";
+        EXPECT_GT(ink, 2000) << "the text is drawn";
+    }
+}
+
+// [SECTION] the msdf-atlas-gen layout and the BMFont file
+
+/// FreeType's unscaled metrics of a glyph in em: advance and the exact outline bounds.
+struct FtGlyph {
+    double advance = 0, left = 0, bottom = 0, right = 0, top = 0;
+    bool ink = false;
+};
+
+std::map<uint32_t, FtGlyph> freetypeMetrics(const std::string& fontPath, const json& glyphs) {
+    std::map<uint32_t, FtGlyph> out;
+    FT_Library lib = nullptr;
+    FT_Face face = nullptr;
+    if (FT_Init_FreeType(&lib) || FT_New_Face(lib, fontPath.c_str(), 0, &face)) return out;
+    const double upem = face->units_per_EM;
+    for (const auto& g : glyphs) {
+        uint32_t index = g["index"];
+        if (FT_Load_Glyph(face, index, FT_LOAD_NO_SCALE | FT_LOAD_NO_HINTING)) continue;
+        FtGlyph m;
+        m.advance = face->glyph->advance.x / upem;
+        FT_BBox box;
+        FT_Outline_Get_BBox(&face->glyph->outline, &box);
+        m.ink = face->glyph->outline.n_points > 0;
+        m.left = box.xMin / upem, m.bottom = box.yMin / upem, m.right = box.xMax / upem, m.top = box.yMax / upem;
+        out[index] = m;
+    }
+    FT_Done_Face(face);
+    FT_Done_FreeType(lib);
+    return out;
+}
+
+struct FntChar {
+    int x = 0, y = 0, width = 0, height = 0, xadvance = 0;
+};
+
+/// The `char` lines of a BMFont text file by id, and its `common` and `distanceField` values.
+std::map<uint32_t, FntChar> parseFnt(const std::string& text, std::map<std::string, std::string>& header) {
+    std::map<uint32_t, FntChar> chars;
+    std::istringstream in(text);
+    std::string row;
+    while (std::getline(in, row)) {
+        std::istringstream words(row);
+        std::string tag, kv;
+        words >> tag;
+        std::map<std::string, std::string> v;
+        while (words >> kv)
+            if (auto eq = kv.find('='); eq != std::string::npos) v[kv.substr(0, eq)] = kv.substr(eq + 1);
+        if (tag == "char") {
+            FntChar c{std::stoi(v["x"]), std::stoi(v["y"]), std::stoi(v["width"]), std::stoi(v["height"]), std::stoi(v["xadvance"])};
+            chars[static_cast<uint32_t>(std::stoul(v["id"]))] = c;
+        } else if (tag == "common" || tag == "distanceField") {
+            for (const auto& [k, val] : v) header[tag + "." + k] = val;
+        }
+    }
+    return chars;
+}
+
+TEST_F(Export, AtlasJsonAgreesWithFreeTypeTheImageAndTheBmfontFile) {
+    struct Field {
+        std::string method, sets;
+        double marginEm;  // how far planeBounds may reach past the outline's bounds
+    };
+    // atlas: a pixel of padding beyond the rounded-out bounds at 40 px per em; sdf: spread + 1 texels, rounded out.
+    const std::vector<Field> fields = {{"atlas", "--set atlas.px=40", 2.0 / 40}, {"sdf", "--set sdf.res=32", 7.0 / 32}};
+    for (const Field& f : fields) {
+        SCOPED_TRACE(f.method);
+        std::string out = path(f.method);
+        Run r = run("glyphscope", "export --font " + font() + " --method " + f.method + " " + f.sets +
+                                      " --charset ascii --out " + out);
+        ASSERT_EQ(r.code, 0) << r.err;
+        json j = loadJson(out + "/atlas.json");
+        ASSERT_TRUE(j.is_object());
+        const json& atlas = j["atlas"];
+        const int W = atlas["width"], H = atlas["height"];
+        EXPECT_EQ(atlas["yOrigin"], f.method == "atlas" ? "top" : "bottom");
+        EXPECT_EQ(j["metrics"]["emSize"], 1);
+        ASSERT_EQ(j["glyphs"].size(), 95u);  // U+0020–U+007E
+        auto ft = freetypeMetrics(font(), j["glyphs"]);
+        int img = 0, h = 0, n = 0;
+        unsigned char* png = stbi_load((out + "/atlas.png").c_str(), &img, &h, &n, 1);
+        ASSERT_NE(png, nullptr);
+        ASSERT_EQ(img, W);
+        ASSERT_EQ(h, H);
+        // Texels that belong to a glyph's box (image rows, top-down).
+        std::vector<uint8_t> owned(static_cast<std::size_t>(W) * H, 0);
+        for (const auto& g : j["glyphs"]) {
+            SCOPED_TRACE(g["unicode"].get<uint32_t>());
+            const FtGlyph& m = ft.at(g["index"]);
+            EXPECT_NEAR(g["advance"].get<double>(), m.advance, 1e-12);
+            ASSERT_EQ(g.contains("planeBounds"), m.ink);
+            if (!m.ink) continue;
+            const json &pb = g["planeBounds"], &ab = g["atlasBounds"];
+            // planeBounds hold the outline and reach past it by at most the method's margin.
+            EXPECT_LE(pb["left"].get<double>(), m.left);
+            EXPECT_LE(pb["bottom"].get<double>(), m.bottom);
+            EXPECT_GE(pb["right"].get<double>(), m.right);
+            EXPECT_GE(pb["top"].get<double>(), m.top);
+            EXPECT_GE(pb["left"].get<double>(), m.left - f.marginEm);
+            EXPECT_GE(pb["bottom"].get<double>(), m.bottom - f.marginEm);
+            EXPECT_LE(pb["right"].get<double>(), m.right + f.marginEm);
+            EXPECT_LE(pb["top"].get<double>(), m.top + f.marginEm);
+            // atlasBounds lie in the image and are planeBounds at `size` texels per em.
+            const double size = atlas["size"];
+            int l = ab["left"], right = ab["right"], b = ab["bottom"], t = ab["top"];
+            int top = f.method == "atlas" ? t : H - t, bottom = f.method == "atlas" ? b : H - b;
+            EXPECT_GE(l, 0);
+            EXPECT_LE(right, W);
+            EXPECT_GE(top, 0);
+            EXPECT_LE(bottom, H);
+            EXPECT_NEAR(right - l, (pb["right"].get<double>() - pb["left"].get<double>()) * size, 1e-9);
+            EXPECT_NEAR(bottom - top, (pb["top"].get<double>() - pb["bottom"].get<double>()) * size, 1e-9);
+            // The box holds ink: coverage, or a texel inside the outline (above 127).
+            int inside = 0;
+            for (int y = top; y < bottom; ++y)
+                for (int x = l; x < right; ++x) {
+                    owned[static_cast<std::size_t>(y) * W + x] = 1;
+                    inside += png[static_cast<std::size_t>(y) * W + x] > (f.method == "atlas" ? 0 : 127);
+                }
+            EXPECT_GT(inside, 0);
+        }
+        // And no ink outside the boxes: zero coverage, or "far outside" (0) for the field.
+        int stray = 0;
+        for (std::size_t i = 0; i < owned.size(); ++i) stray += !owned[i] && png[i] != 0;
+        EXPECT_EQ(stray, 0) << "texels outside every glyph's atlasBounds";
+        stbi_image_free(png);
+
+        std::map<std::string, std::string> header;
+        auto chars = parseFnt(slurp(out + "/atlas.fnt"), header);
+        EXPECT_EQ(header["common.scaleW"], std::to_string(W));
+        EXPECT_EQ(header["common.scaleH"], std::to_string(H));
+        if (f.method == "sdf") {
+            EXPECT_EQ(header["distanceField.fieldType"], "sdf");
+            EXPECT_EQ(header["distanceField.distanceRange"], "8");
+        }
+        ASSERT_EQ(chars.size(), j["glyphs"].size());
+        for (const auto& g : j["glyphs"]) {
+            const FntChar& c = chars.at(g["unicode"].get<uint32_t>());
+            EXPECT_EQ(c.xadvance, std::lround(g["advance"].get<double>() * atlas["size"].get<double>()));
+            if (!g.contains("atlasBounds")) {
+                EXPECT_EQ(c.width, 0);
+                continue;
+            }
+            const json& ab = g["atlasBounds"];
+            int t = ab["top"], b = ab["bottom"];
+            EXPECT_EQ(c.x, ab["left"].get<int>());
+            EXPECT_EQ(c.width, ab["right"].get<int>() - ab["left"].get<int>());
+            EXPECT_EQ(c.y, f.method == "atlas" ? t : H - t);
+            EXPECT_EQ(c.height, std::abs(t - b));
+        }
+    }
+}
+
+// [SECTION] the manifest
+
+TEST_F(Export, TheManifestAloneReproducesTheExport) {
+    std::string a = path("first"), b = path("again");
+    Run r = run("glyphscope", "export --font " + font() + " --method msdf --set msdf.res=24 --set msdf.angle=150.25 "
+                                  "--charset 'Qualität' --size 30 --out " + a);
+    ASSERT_EQ(r.code, 0) << r.err;
+    json m = loadJson(a + "/manifest.json");
+    EXPECT_EQ(m["kind"], "glyphscope-export");
+    EXPECT_EQ(m["method"], "msdf");
+    EXPECT_EQ(m["params"]["msdf.res"], 24);
+    EXPECT_EQ(m["params"]["msdf.angle"], 150.25);
+    EXPECT_EQ(m["params"]["msdf.mode"], "msdf");
+    EXPECT_EQ(m["params"].size(), gs::paramsOf("msdf").size());
+    EXPECT_EQ(m["size_px"], 30);
+    EXPECT_EQ(m["charset"], "Qualität");
+    EXPECT_EQ(m["tool_version"], GLYPHSCOPE_VERSION);
+    // From another folder, with nothing but the manifest.
+    r = run("glyphscope", "export --manifest " + a + "/manifest.json --out " + b);
+    ASSERT_EQ(r.code, 0) << r.err;
+    json m2 = loadJson(b + "/manifest.json");
+    for (const char* k : {"font", "font_path", "face", "method", "params", "size_px", "charset", "codepoints", "files"})
+        EXPECT_EQ(m2[k], m[k]) << k;
+    for (const auto& f : m["files"]) {
+        std::string name = f;
+        if (name == "manifest.json") continue;
+        EXPECT_EQ(slurp(a + "/" + name), slurp(b + "/" + name)) << name << " differs in the replay";
+    }
+}
+
+// [SECTION] bad input
+
+TEST_F(Export, BadInputIsOneLineWithTheContractsExitCode) {
+    struct Bad {
+        std::string args, mention;
+        int code;
+    };
+    std::string f = font();
+    const std::vector<Bad> cases = {
+        {"export --font " + f + " --method sdf --set slug.hbands=4 --out " + path("x"), "slug.hbands", 2},
+        {"export --font " + f + " --method sdf --set sdf.res=8,16 --out " + path("x"), "one variant", 2},
+        {"export --font " + f + " --method nope --out " + path("x"), "nope", 2},
+        {"export --font " + f + " --method sdf", "--out", 2},
+        {"export --font " + f + " --method sdf --charset ascii --text Hi --out " + path("x"), "--charset", 2},
+        {"export --font " + f + " --method sdf --charset \"$(printf '\\t')\" --out " + path("x"), "--charset", 2},
+        {"export --manifest " + path("none.json") + " --out " + path("x"), "none.json", 2},
+        {"export --font " + path("missing.ttf") + " --method sdf --out " + path("x"), "missing.ttf", 1},
+        // An --out that cannot be made (even for root: /proc takes no new folders).
+        {"export --font " + f + " --method sdf --out /proc/gs-export-test", "/proc", 1},
+        // A bitmap atlas past any GPU's texture limit: refused before anything is rasterized.
+        {"export --font " + f + " --method atlas --size 100000 --out " + path("x"), "atlas", 1},
+    };
+    std::vector<std::future<int>> jobs;
+    for (std::size_t i = 0; i < cases.size(); ++i) {
+        std::string l = line("glyphscope", cases[i].args, "bad" + std::to_string(i));
+        jobs.push_back(std::async(std::launch::async, [l] { return std::system(l.c_str()); }));
+    }
+    for (std::size_t i = 0; i < cases.size(); ++i) {
+        const Bad& c = cases[i];
+        SCOPED_TRACE(c.args);
+        Run r = result(jobs[i].get(), "bad" + std::to_string(i));
+        EXPECT_EQ(r.code, c.code) << r.err;
+        EXPECT_EQ(lines(r.err), 1) << r.err;
+        EXPECT_NE(r.err.find(c.mention), std::string::npos) << r.err;
+        EXPECT_FALSE(fs::exists(path("x")));
+    }
+    // Nothing half-written: no temporary folder is left beside --out.
+    for (const auto& e : fs::directory_iterator(dir_))
+        EXPECT_EQ(e.path().filename().string().find(".tmp-"), std::string::npos) << e.path();
+}
+
+TEST_F(Export, AFolderThatIsNotAnExportIsLeftAlone) {
+    std::string out = path("precious");
+    fs::create_directories(out);
+    std::ofstream(out + "/notes.txt") << "keep me\n";
+    Run r = run("glyphscope", "export --font " + font() + " --method sdf --out " + out);
+    EXPECT_EQ(r.code, 1) << r.err;
+    EXPECT_EQ(lines(r.err), 1) << r.err;
+    EXPECT_NE(r.err.find("precious"), std::string::npos) << r.err;
+    EXPECT_EQ(slurp(out + "/notes.txt"), "keep me\n");
+    EXPECT_FALSE(fs::exists(out + "/manifest.json"));
+    // An earlier export is replaced whole.
+    std::string again = path("again");
+    ASSERT_EQ(run("glyphscope", "export --font " + font() + " --method sdf --charset AB --out " + again).code, 0);
+    Run second = run("glyphscope", "export --font " + font() + " --method atlas --charset C --out " + again);
+    ASSERT_EQ(second.code, 0) << second.err;
+    json m = loadJson(again + "/manifest.json");
+    EXPECT_EQ(m["method"], "atlas");
+    EXPECT_EQ(loadJson(again + "/atlas.json")["glyphs"].size(), 1u);
+}
+
+TEST_F(Export, CharactersTheFontLacksAreNotdefWithOneWarningEach) {
+    // The initials font has a dozen capitals: B and Z are not among them.
+    std::string out = path("initials");
+    Run r = run("glyphscope", "export --font " + font("EBGaramond-Initials.ttf") + " --method sdf --set sdf.res=16 "
+                                  "--charset ABZ --out " + out);
+    ASSERT_EQ(r.code, 0) << r.err;
+    EXPECT_EQ(lines(r.err), 2) << r.err;
+    EXPECT_NE(r.err.find("U+0042 'B'"), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find("U+005A 'Z'"), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find(".notdef"), std::string::npos) << r.err;
+    json j = loadJson(out + "/atlas.json");
+    ASSERT_EQ(j["glyphs"].size(), 3u);
+    const json &a = j["glyphs"][0], &b = j["glyphs"][1], &z = j["glyphs"][2];
+    EXPECT_EQ(a["unicode"], 65);
+    EXPECT_NE(a["index"], 0);
+    EXPECT_EQ(b["index"], 0);
+    EXPECT_EQ(z["index"], 0);
+    EXPECT_EQ(b["atlasBounds"], z["atlasBounds"]);  // both draw the one .notdef
+    json m = loadJson(out + "/manifest.json");
+    EXPECT_EQ(m["missing"], json::array({66, 90}));
+    EXPECT_EQ(m["glyph_count"], 2);
+}
+
+}  // namespace
