@@ -81,10 +81,10 @@ int runExport(const std::vector<std::string>& argv, const std::string& commandLi
     if (!v.ok()) return fail(kExitUsage, v.error());
     if (v.value().size() != 1) return fail(kExitUsage, "--set: export writes one variant; give one value per key.");
     r.settings = exportSettings(r.method, v.value().front().settings);
-    auto face = parseInt("--face", a.get("--face", "0"), 0, 1 << 16);
+    auto face = parseInteger("--face", a.get("--face", "0"), 0, 1 << 16);
     if (!face.ok()) return fail(kExitUsage, face.error());
     r.face = face.value();
-    auto size = parseDouble("--size", a.get("--size", "48"), 1, 100000);
+    auto size = parseNumber("--size", a.get("--size", "48"), 1, 100000);
     if (!size.ok()) return fail(kExitUsage, size.error());
     r.sizePx = size.value();
     if (replay) {
