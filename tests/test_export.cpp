@@ -31,6 +31,7 @@
 #include <stb/stb_image.h>
 #pragma GCC diagnostic pop
 
+#include "method_table.h"
 #include "settings.h"
 #include "test_helpers.h"
 
