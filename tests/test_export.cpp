@@ -126,6 +126,9 @@ TEST_F(Export, EveryMethodsLoaderImageMatchesRender) {
         {"sdf_smooth", "sdf", "--set sdf.step=smooth --set sdf.res=32 --set sdf.spread=3"},
         {"msdf", "msdf", ""},
         {"mtsdf", "msdf", "--set msdf.mode=mtsdf --set msdf.res=40"},
+        {"slug", "slug", ""},
+        {"slug_wa32", "slug", "--set slug.aa=wa --set slug.precision=32"},
+        {"slug_ss_auto", "slug", "--set slug.aa=ss --set slug.hbands=auto --set slug.vbands=5 --set slug.fill=evenodd"},
     };
     // Every case in parallel: most of the time is starting the binaries and building.
     std::vector<std::future<int>> jobs;
@@ -363,6 +366,10 @@ TEST_F(Export, BadInputIsOneLineWithTheContractsExitCode) {
         {"export --font " + f + " --method sdf --out /proc/gs-export-test", "/proc", 1},
         // A bitmap atlas past any GPU's texture limit: refused before anything is rasterized.
         {"export --font " + f + " --method atlas --size 100000 --out " + path("x"), "atlas", 1},
+        // Slug band data past its 16-bit offsets: refused by the build, after the folder was begun.
+        {"export --font " + std::string(GS_SOURCE_DIR) + "/tests/bad_input/many-curves.ttf --method slug --charset A --out " +
+             path("x"),
+         "many-curves.ttf", 1},
     };
     std::vector<std::future<int>> jobs;
     for (std::size_t i = 0; i < cases.size(); ++i) {

@@ -126,9 +126,10 @@ void drawSlug(const Job& job) {
             double ex = b(box, xs), ey = b(box, ys);
             v.insert(v.end(), {static_cast<float>(p.penX + ex * job.sizePx), static_cast<float>(p.penY - ey * job.sizePx),
                                static_cast<float>(ex), static_cast<float>(ey), glyphAttr[0], glyphAttr[1], glyphAttr[2],
-                               static_cast<float>(c), bandAttr[0], bandAttr[1], bandAttr[2], bandAttr[3]});
+                               static_cast<float>(1 + c), bandAttr[0], bandAttr[1], bandAttr[2], bandAttr[3]});
         };
-        // Corners: 0 bottom-left, 1 bottom-right, 2 top-left, 3 top-right; triangles tl tr br, tl br bl.
+        // Corners: 0 bottom-left, 1 bottom-right, 2 top-left, 3 top-right, dilated (1 + corner);
+        // triangles tl tr br, tl br bl.
         corner("left", "top", 2), corner("right", "top", 3), corner("right", "bottom", 1);
         corner("left", "top", 2), corner("right", "bottom", 1), corner("left", "bottom", 0);
     }
