@@ -7,16 +7,18 @@
 extern "C" {
 
 /// Bumped whenever a member changes; the loader refuses a module of another version.
-#define GS_IMAGEIO_ABI_VERSION 1
+#define GS_IMAGEIO_ABI_VERSION 2
 /// The module's one exported symbol: `const GsImageIoApi* gsImageIoApi(void)`.
 #define GS_IMAGEIO_ENTRY "gsImageIoApi"
 
 struct GsImageIoApi {
     int version;  // GS_IMAGEIO_ABI_VERSION
-    /// Writes 8-bit pixels (`channels` 1, 3 or 4, top row first) to `path`, format from its
-    /// extension. 0 on success; otherwise 1 and one sentence naming the file in `err`.
-    int (*writeImage)(const char* path, int width, int height, int channels, const unsigned char* pixels, char* err,
-                      size_t errSize);
+    /// Writes pixels of `bitsPerChannel` 8 (bytes) or 16 (host-order uint16), `channels` 1–4,
+    /// top row first, to `path`, format from its extension; the channels are stored as given (an
+    /// alpha channel is data, nothing is un-premultiplied). 0 on success; otherwise 1 and one
+    /// sentence naming the file in `err`.
+    int (*writeImage)(const char* path, int width, int height, int channels, int bitsPerChannel, const void* pixels,
+                      char* err, size_t errSize);
     /// Reads `path` as 8-bit pixels: sets the size, then calls `alloc(ctx, bytes)` once for the
     /// buffer to fill. 0 on success; otherwise 1 and one sentence in `err`.
     int (*readImage)(const char* path, int* width, int* height, int* channels,
