@@ -8,6 +8,7 @@
 #include <cstdio>
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <unistd.h>
 
 #include "test_helpers.h"
 #include "text_layout.h"
@@ -27,7 +28,9 @@ struct HbGlyph {
 /// hb-shape's glyphs of `text` at kSize, in its visual order, its pen starting at (0, 0). It
 /// shapes at 64 units per font unit (--font-size), as our shaper does, so nothing is rounded.
 std::vector<HbGlyph> hbShape(const Font& font, const std::string& text, const std::string& options) {
-    const std::string textFile = std::string(GS_BINARY_DIR) + "/hb-shape-input.txt";
+    // One file per process: ctest runs these tests in parallel processes.
+    const std::string textFile =
+        std::string(GS_BINARY_DIR) + "/hb-shape-input-" + std::to_string(getpid()) + ".txt";
     std::ofstream(textFile) << text;
     const double scale = 64 * font.unitsPerEm();
     std::string cmd = "LANG=C hb-shape --output-format=json --no-glyph-names --font-size=" +
@@ -38,6 +41,7 @@ std::vector<HbGlyph> hbShape(const Font& font, const std::string& text, const st
     char buf[4096];
     while (p && fgets(buf, sizeof buf, p)) out += buf;
     int rc = p ? pclose(p) : -1;
+    std::remove(textFile.c_str());
     EXPECT_EQ(rc, 0) << cmd << "\n" << out << "(hb-shape comes with libharfbuzz-bin)";
     std::vector<HbGlyph> glyphs;
     if (rc != 0) return glyphs;
