@@ -25,11 +25,23 @@ const char* kHelp = R"(glyphscope — inspect and measure GPU font rendering met
   glyphscope stability --font F [--methods LIST|all] [--sizes 12,24,48,96,192] [--set key=value]...
                        [--tests shimmer,rotation,tilt,scale,magnify,torture] [--quick]
                        [--target rgba32f|rgba8] [--magnify-em PX] --json OUT.json
+  glyphscope export    --font F --method M [--face N] [--set key=value]... [--size PX]
+                       [--charset ascii|latin1|FILE|STRING | --text S] --out DIR
+                       (or --manifest DIR/manifest.json [--font F] --out DIR2)
+                                                   a method's textures, layout, shaders and manifest for an engine
   glyphscope chart     IN.json... --out OUT.png    one font's bench (+ quality, stability): time vs error
   glyphscope table     IN.json... [--format md|csv] [--tables perf,ratio,rmse,stability]
                        [--thesis PATH] [--out FILE]  the thesis-style tables, ours beside the thesis's
   glyphscope methods   [--json]                      the methods and the parameter registry
   glyphscope --help | --version
+
+Text (render, reference, compare, bench, stability and the inspector; quality takes --variations):
+  --features "kern=0,liga=0,smcp"   OpenType features, HarfBuzz's syntax (default: the font's)
+  --script Arab                     ISO 15924 script of every run (default: detected per run)
+  --language ar                     BCP 47 language (default: none)
+  --direction auto|ltr|rtl          auto: bidirectional runs in visual order (FriBidi); ltr/rtl:
+                                    the whole text shaped in that direction
+  --variations wght=700,wdth=80     a variable font's instance (axes: the inspector lists them)
 
 Exit codes: 0 success, 1 runtime error (bad font, no GL context, GPU failure), 2 usage error.
 )";
@@ -57,6 +69,7 @@ int main(int argc, char** argv) {
     if (cmd == "bench") return runBench(rest, line);
     if (cmd == "stability") return runStability(rest, line);
     if (cmd == "methods") return runMethods(rest);
+    if (cmd == "export") return runExport(rest, line);
     if (cmd == "chart") return runChart(rest, line);
     if (cmd == "table") return runTable(rest, line);
     return fail(kExitUsage, "unknown command '" + cmd + "' (see glyphscope --help).");

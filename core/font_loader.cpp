@@ -10,6 +10,7 @@
 #include <filesystem>
 
 #include "curve_math.h"
+#include "text_shaper.h"
 
 namespace gs {
 
@@ -111,7 +112,8 @@ Outline decomposeOutline(const FT_Outline& ft, double scale, double tolerance) {
 
 }  // namespace
 
-Result<std::shared_ptr<Font>> Font::load(const std::string& path, int face, double cubicToleranceEm) {
+Result<std::shared_ptr<Font>> Font::load(const std::string& path, int face, double cubicToleranceEm,
+                                         const std::vector<AxisValue>& variations) {
     std::error_code ec;
     if (!std::filesystem::exists(path, ec)) return makeError(path + ": no such file.");
     if (std::filesystem::is_directory(path, ec)) return makeError(path + ": is a directory, not a font file.");
@@ -133,13 +135,26 @@ Result<std::shared_ptr<Font>> Font::load(const std::string& path, int face, doub
     font->isCff_ = format && (std::strcmp(format, "CFF") == 0 || std::strcmp(format, "Type 1") == 0 ||
                               std::strcmp(format, "CID Type 1") == 0);
     impl.unitsPerEm = f->units_per_EM;
+    font->unitsPerEm_ = f->units_per_EM;
     font->ascenderEm_ = f->ascender / impl.unitsPerEm;
     font->descenderEm_ = f->descender / impl.unitsPerEm;
     font->lineHeightEm_ = f->height / impl.unitsPerEm;
     if (font->lineHeightEm_ <= 0) font->lineHeightEm_ = font->ascenderEm_ - font->descenderEm_;
+    font->underlineYEm_ = f->underline_position / impl.unitsPerEm;
+    font->underlineThicknessEm_ = f->underline_thickness / impl.unitsPerEm;
+    font->familyName_ = f->family_name ? f->family_name : font->fileName_;
+    if (f->family_name && f->style_name) font->familyName_ += std::string(" ") + f->style_name;
     font->cubicToleranceEm_ = cubicToleranceEm;
     font->glyphCount_ = static_cast<int>(f->num_glyphs);
     FT_Select_Charmap(f, FT_ENCODING_UNICODE);
+    auto instance = applyVariations(f, font->fileName_, variations);
+    if (!instance.ok()) return makeError(instance.error());
+    font->variations_ = instance.value();
+    font->requested_ = variations;
+    std::vector<float> coords;
+    if (!variations.empty())
+        for (double c : font->variations_.coords) coords.push_back(static_cast<float>(c));
+    font->harfBuzz_ = createHarfBuzzFont(path, face, coords, font->glyphCount_);
     // Load .notdef once now, so a truncated or corrupt glyph table fails at load time.
     auto probe = font->glyph(0);
     if (!probe.ok()) return makeError(probe.error());
@@ -149,7 +164,7 @@ Result<std::shared_ptr<Font>> Font::load(const std::string& path, int face, doub
 std::shared_ptr<Font> Font::synthetic(const std::string& name, std::vector<Glyph> glyphs,
                                       std::vector<uint32_t> codepoints, double ascenderEm, double descenderEm) {
     std::shared_ptr<Font> font(new Font());
-    font->path_ = font->fileName_ = name;
+    font->path_ = font->fileName_ = font->familyName_ = name;
     font->ascenderEm_ = ascenderEm;
     font->descenderEm_ = descenderEm;
     font->lineHeightEm_ = ascenderEm - descenderEm;

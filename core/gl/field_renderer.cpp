@@ -127,7 +127,8 @@ Result<void> FieldRenderer::upload(const Scene& scene, std::shared_ptr<PreparedS
     const std::size_t count = static_cast<std::size_t>(pack.width) * pack.height * texelChannels;
     std::vector<uint8_t> pixels(wide ? 0 : count, 0);
     std::vector<uint16_t> pixels16(wide ? count : 0, 0);
-    std::map<uint32_t, AtlasRect> where;
+    std::map<uint32_t, AtlasRect>& where = rects_;
+    where.clear();
     for (std::size_t i = 0; i < order.size(); ++i) {
         const DistanceField& f = fields_[order[i]];
         const AtlasRect& r = pack.rects[i];
@@ -143,6 +144,8 @@ Result<void> FieldRenderer::upload(const Scene& scene, std::shared_ptr<PreparedS
     }
     atlasW_ = pack.width;
     atlasH_ = pack.height;
+    channels_ = channels;
+    wide_ = wide;
     texture_ = makeTexture(GL_TEXTURE_2D);
     const GLenum internal = texelChannels == 1 ? (wide ? GL_R16 : GL_R8) : (wide ? GL_RGBA16 : GL_RGBA8);
     glTextureStorage2D(texture_.get(), 1, internal, pack.width, pack.height);

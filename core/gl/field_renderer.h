@@ -6,6 +6,7 @@
 #include <functional>
 #include <map>
 
+#include "atlas_texture.h"
 #include "distance_field.h"
 #include "glyph_atlas.h"
 #include "gl_objects.h"
@@ -36,6 +37,17 @@ public:
     Result<void> upload(const Scene& scene, std::shared_ptr<PreparedScene> prepared) override;
     void draw(const DrawParams& params) override;
     MethodStats stats() const override { return stats_; }
+    std::vector<ProgramSource> programs() const override {
+        return {{"main", method_.boxQuads ? "field_dilate.vert" : "sdf.vert", method_.fragShader, method_.defines}};
+    }
+    /// The float uniforms the method's settings fix, set at every draw (e.g. uBlendFrom).
+    const std::vector<std::pair<std::string, float>>& fixedUniforms() const { return method_.uniforms; }
+    /// The last scene's atlas (GL_R8 or GL_R16 for one channel, GL_RGBA8 or GL_RGBA16 for more;
+    /// rows bottom-up: a field's row v = 0 is its bottom).
+    AtlasTexture atlasTexture() const {
+        const GLenum format = channels_ == 1 ? (wide_ ? GL_R16 : GL_R8) : (wide_ ? GL_RGBA16 : GL_RGBA8);
+        return {texture_.get(), format, atlasW_, atlasH_, rects_};
+    }
     /// The field of a glyph of the current scene (for overlays and the loupe), or null.
     const DistanceField* field(uint32_t glyph) const;
     FieldTexels fieldTexels(uint32_t glyph) const override;
@@ -51,7 +63,9 @@ private:
     QuadBatch quads_;
     std::map<uint32_t, DistanceField> fields_;
     std::shared_ptr<const Font> fieldsFont_;  // the font fields_ belongs to (glyph indices are per font)
-    int atlasW_ = 0, atlasH_ = 0;
+    int atlasW_ = 0, atlasH_ = 0, channels_ = 1;
+    bool wide_ = false;  // 16-bit texels
+    std::map<uint32_t, AtlasRect> rects_;  // the last scene's glyphs in texture_
     float spread_ = 4;
     float fieldRes_ = 64, sizePx_ = 1;  // texels per em, layout px per em: box quads' dilation
     MethodStats stats_;
