@@ -6,8 +6,10 @@
 #include <limits>
 
 #include "hybrid_regions.h"
+#include "overlap_removal.h"
 #include "reference_rasterizer.h"
 #include "slug_bands.h"
+#include "slug_exact.h"
 #include "stopwatch.h"
 
 namespace gs {
@@ -143,6 +145,7 @@ void SlugModel::castRay(Vec2 p, double ppe, double offsetEm, bool vertical, bool
 double SlugModel::coverage(Vec2 p, double pxPerEm, SlugAa aa) const {
     if (curves_.empty()) return 0;
     const double ppe = pxPerEm;
+    if (aa == SlugAa::Exact) return exactCoverage(p, ppe);
     if (aa == SlugAa::Ss) {
         double sum = 0;
         for (double off : {0.0, -0.25, 0.25}) {
@@ -163,6 +166,27 @@ double SlugModel::coverage(Vec2 p, double pxPerEm, SlugAa aa) const {
     double sum = s.x + s.y;
     double wx = sum > 0 ? s.y / sum : 0.5;
     return wx * fill(rx.w) + (1 - wx) * fill(ry.w);
+}
+
+double SlugModel::exactCoverage(Vec2 p, double ppe) const {
+    // The pixel's rows cut at the bins' boundaries, each bin integrating its own heights
+    // (slug_exact.glsl, step 6); the frame is the pixel's: (em − p) · ppe, the square [−½, ½]².
+    const double half = 0.5 / ppe, lo = box_.lo.y, len = std::max(box_.size().y, 1e-9);
+    auto bin = [&](double y) { return std::clamp(static_cast<int>(std::floor((y - lo) / len * bins_)), 0, bins_ - 1); };
+    const int b0 = bin(p.y - half), b1 = bin(p.y + half);
+    double sum = 0, y0 = -0.5;
+    for (int b = b0; b <= b1; ++b) {
+        double y1 = b == b1 ? 0.5 : (lo + (b + 1) * len / bins_ - p.y) * ppe;
+        const ExactSlab slab{y0, y1, 0, -0.5, 0, 0.5};
+        for (int i : rows_[b]) {
+            const QuadCurve& c = curves_[i];
+            QuadCurve q{(c.p0 - p) * ppe, (c.p1 - p) * ppe, (c.p2 - p) * ppe};
+            if (std::max({q.p0.x, q.p1.x, q.p2.x}) <= -0.5) continue;
+            sum += exactSlabArea(q, slab);
+        }
+        y0 = y1;
+    }
+    return exactFill(sum, false);
 }
 
 // [SECTION] Error mask
@@ -214,9 +238,11 @@ ErrorMask measureSdfError(const Outline& outline, const HybridField& field, cons
     const std::size_t texels = static_cast<std::size_t>(g.width) * g.height;
     mask.marked.assign(texels, 0);
     if (g.width == 0 || outline.empty()) return mask;
-    // Slug as the GPU sees it: control points rounded to the curve texture's precision.
+    // Slug as the GPU sees it: control points rounded to the curve texture's precision; exact
+    // draws the filled region's boundary (core/gl/slug_renderer.cpp, slugBandOptions).
     Outline quantised;
-    for (auto& k : quantiseOutline(outline, options.slugPrecision)) quantised.contours.push_back({std::move(k)});
+    const Outline drawn = options.slugAa == SlugAa::Exact ? removeOverlaps(outline, false).outline : outline;
+    for (auto& k : quantiseOutline(drawn, options.slugPrecision)) quantised.contours.push_back({std::move(k)});
     SlugModel slug(quantised);
     const Vec2 extentEm = Vec2(g.width, g.height) / g.res;
     std::vector<double> sdfSq(texels, 0.0), slugSq(texels, 0.0);

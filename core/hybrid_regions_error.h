@@ -16,10 +16,11 @@ namespace gs {
 /// (clamp to edge), decoded to texels, divided by texels per pixel, then the linear step (or smoothstep).
 double sdfModelCoverage(const HybridField& field, Vec2 p, double pxPerEm, bool smoothStep);
 
-/// slug_common.glsl's coverage on the CPU, in double precision on the unquantised curves: rays
+/// slug_common.glsl's coverage on the CPU, in double precision on the curves given: rays
 /// towards +x and +y, each crossing adding clamp(x · ppe + 1/2, 0, 1), combined by `aa`
-/// (average, three rays a direction, or weights from the slope at the nearest crossing), nonzero
-/// rule. The curves are binned by their control points' extent, standing in for Slug's bands.
+/// (average, three rays a direction, or weights from the slope at the nearest crossing), or for
+/// exact the pixel's area (core/slug_exact); nonzero rule. The curves are binned by their control
+/// points' extent, standing in for Slug's bands.
 class SlugModel {
 public:
     explicit SlugModel(const Outline& outline);
@@ -29,6 +30,7 @@ public:
 private:
     struct Ray;
     void castRay(Vec2 p, double ppe, double offsetEm, bool vertical, bool wa, Ray& r) const;
+    double exactCoverage(Vec2 p, double ppe) const;
     std::vector<QuadCurve> curves_;
     Box box_;
     int bins_ = 1;

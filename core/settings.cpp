@@ -183,7 +183,7 @@ std::vector<ParamSpec> buildRegistry() {
                        [](Settings& s, int v) { s.msdf.mtsdf = v == 1; }));
     r.push_back(bandCount("slug.hbands", "horizontal bands per glyph", [](Settings& s) -> int& { return s.slug.hbands; }));
     r.push_back(bandCount("slug.vbands", "vertical bands per glyph", [](Settings& s) -> int& { return s.slug.vbands; }));
-    r.push_back(choice("slug.aa", "avg", {"avg", "ss", "wa"}, "anti-aliasing (thesis 4.2.1)", {"slug"},
+    r.push_back(choice("slug.aa", "avg", {"avg", "ss", "wa", "exact"}, "anti-aliasing (thesis 4.2.1; exact: the pixel's area, ours)", {"slug"},
                        [](const Settings& s) { return static_cast<int>(s.slug.aa); },
                        [](Settings& s, int v) { s.slug.aa = static_cast<SlugAa>(v); }));
     r.push_back(real("slug.ss_min_px", "12", "px/em", 1, 1000, "smallest size drawn; ss bands widen by half its pixel",
@@ -197,7 +197,7 @@ std::vector<ParamSpec> buildRegistry() {
                        [](Settings& s, int v) { s.slug.evenOdd = v == 1; }));
     r.push_back(integer("hybrid.sdf_res", "64", "samples/em", 4, 1024, "the hybrids' SDF (thesis 5: 64)", kHybrids,
                         [](Settings& s) -> int& { return s.hybrid.sdfRes; }));
-    r.push_back(choice("hybrid.slug_aa", "wa", {"avg", "ss", "wa"}, "the hybrids' Slug AA (thesis 5: WA)", kHybrids,
+    r.push_back(choice("hybrid.slug_aa", "wa", {"avg", "ss", "wa", "exact"}, "the hybrids' Slug AA (thesis 5: WA)", kHybrids,
                        [](const Settings& s) { return static_cast<int>(s.hybrid.slugAa); },
                        [](Settings& s, int v) { s.hybrid.slugAa = static_cast<SlugAa>(v); }));
     r.push_back(real("hybrid.theta_max", "170", "degrees", 0, 180,
@@ -261,14 +261,20 @@ std::vector<std::string> paramsOf(const std::string& method) {
     return keys;
 }
 
-std::string toString(SlugAa aa) { return aa == SlugAa::Avg ? "avg" : aa == SlugAa::Ss ? "ss" : "wa"; }
+std::string toString(SlugAa aa) {
+    return aa == SlugAa::Avg ? "avg" : aa == SlugAa::Ss ? "ss" : aa == SlugAa::Wa ? "wa" : "exact";
+}
 
 std::string methodLabel(const std::string& method, const Settings& s) {
     auto res = [](int r) { return " (" + std::to_string(r) + " × " + std::to_string(r) + ")"; };
     if (method == "atlas") return "Pre-rasterized";
     if (method == "sdf") return "SDF" + res(s.sdf.res);
     if (method == "msdf") return (s.msdf.mtsdf ? "MTSDF" : "MSDF") + res(s.msdf.res);
-    if (method == "slug") return s.slug.aa == SlugAa::Avg ? "Slug" : s.slug.aa == SlugAa::Ss ? "Slug + SS" : "Slug + WA";
+    if (method == "slug")
+        return s.slug.aa == SlugAa::Avg  ? "Slug"
+               : s.slug.aa == SlugAa::Ss ? "Slug + SS"
+               : s.slug.aa == SlugAa::Wa ? "Slug + WA"
+                                         : "Slug + exact";
     if (method == "hybrid-stencil") return "Stencil";
     if (method == "hybrid-tiles") return "Tiling";
     if (method == "hybrid-combined") return "Combined shading";

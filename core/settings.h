@@ -10,7 +10,7 @@
 
 namespace gs {
 
-enum class SlugAa { Avg, Ss, Wa };
+enum class SlugAa { Avg, Ss, Wa, Exact };  // Exact: the area inside the pixel (shaders/slug_exact.glsl)
 enum class AtlasSource { Reference, FreeType, FreeTypeHinted };
 
 struct FontSettings {

@@ -5,6 +5,7 @@
 #include <cstring>
 #include <limits>
 
+#include "overlap_removal.h"
 #include "parallel.h"
 #include "slug_cells.h"
 
@@ -245,7 +246,8 @@ struct GlyphBuild {
 GlyphBuild buildGlyph(const Outline& outline, uint32_t id, const SlugBandOptions& o) {
     GlyphBuild g;
     g.info.glyph = id;
-    g.contours = quantiseOutline(outline, o.precision);
+    g.contours = o.removeOverlaps ? quantiseOutline(removeOverlaps(outline, o.evenOdd).outline, o.precision)
+                                  : quantiseOutline(outline, o.precision);
     std::vector<QuadCurve> flat;
     for (const auto& c : g.contours) flat.insert(flat.end(), c.begin(), c.end());
     g.info.curves = static_cast<int>(flat.size());

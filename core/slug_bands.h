@@ -51,6 +51,8 @@ struct SlugBandOptions {
     double expandEm = 0;     // extra growth of every band, em (ss: half a pixel at ss_min_px)
     int precision = 16;      // curve texture float bits: 16 (RGBA16F) or 32 (RGBA32F)
     double autoBudget = 4;   // auto: list entries per direction ≤ autoBudget × curves + bands
+    bool removeOverlaps = false;  // exact AA: store the filled region's boundary (core/overlap_removal.h)
+    bool evenOdd = false;         // ... under this fill rule
 };
 
 /// One glyph's place in the textures: what a vertex needs to find its bands.

@@ -12,7 +12,8 @@ void main() {
     // Everything that needs derivatives or implicit-LOD sampling comes before the branch.
     vec4 t = texture(uField, vUv / uAtlasSize);
     float tpp = texelsPerPixel(vUv);
-    vec2 emPerPixel = fwidth(vEm);
+    vec2 dx, dy;
+    slugSteps(vEm, dx, dy);
 #ifdef HYBRID_ERROR
     // Pixels per texel below √2 read the 1× mask, below √8 the 2× mask, above that the 4× mask.
     float ppt = 1.0 / tpp;
@@ -24,5 +25,5 @@ void main() {
         writeHybrid(stepCoverage(decodeTexels(t.r) / tpp), false);
         return;
     }
-    writeHybrid(slugCoverage(vEm, emPerPixel, SlugGlyph(int(vGlyph.x), ivec2(vGlyph.yz), vBand)), true);
+    writeHybrid(slugCoverage(vEm, dx, dy, SlugGlyph(int(vGlyph.x), ivec2(vGlyph.yz), vBand)), true);
 }

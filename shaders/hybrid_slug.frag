@@ -5,6 +5,7 @@
 #include "hybrid_common.glsl"
 
 void main() {
-    vec2 emPerPixel = fwidth(vEm);
-    writeHybrid(slugCoverage(vEm, emPerPixel, SlugGlyph(int(vGlyph.x), ivec2(vGlyph.yz), vBand)), true);
+    vec2 dx, dy;
+    slugSteps(vEm, dx, dy);
+    writeHybrid(slugCoverage(vEm, dx, dy, SlugGlyph(int(vGlyph.x), ivec2(vGlyph.yz), vBand)), true);
 }

@@ -18,9 +18,10 @@ vec3 slugHeat(int n) {
 #endif
 
 void main() {
-    vec2 emPerPixel = fwidth(vEm);
+    vec2 dx, dy;
+    slugSteps(vEm, dx, dy);
     SlugGlyph g = SlugGlyph(int(vGlyph.x), ivec2(vGlyph.yz), vBand);
-    float coverage = slugCoverage(vEm, emPerPixel, g);
+    float coverage = slugCoverage(vEm, dx, dy, g);
 #ifdef SLUG_DEBUG
     if (uDebug == 1) {
         fragColor = vec4(mix(slugHeat(slugCost), vec3(1.0), 0.25 * clamp(coverage, 0.0, 1.0)), 1.0);

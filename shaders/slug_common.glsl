@@ -4,7 +4,8 @@
 // It does not write the output; the caller decides (slug.frag, the hybrids).
 //
 // Options (defines): SLUG_AA_SS (three rays a direction, ±1/4 px), SLUG_AA_WA (weights from the
-// slope at the nearest crossing), neither: the average of the two rays; SLUG_EVEN_ODD;
+// slope at the nearest crossing), SLUG_AA_EXACT (the area inside the pixel's square, in closed
+// form: slug_exact.glsl), none: the average of the two rays; SLUG_EVEN_ODD;
 // SLUG_DEBUG (slugCost counts curves evaluated); SLUG_PLAIN (the thesis's band walk only: no
 // cell shortcut, rays always towards +x and +y — the same coverage, for comparison).
 // For timing experiments only (GS_SLUG_DEFINES, core/gl/slug_renderer.cpp): SLUG_HEADERS (the
@@ -33,6 +34,32 @@ ivec2 slugBand = ivec2(0);    // (vertical band, horizontal band) of the last sa
 
 // Texel i of a 4096-wide texture, row-major.
 ivec2 slugTexel(int i) { return ivec2(i & 4095, i >> 12); }
+
+// The control points (em) of the curve that list entry `entry` (a band texel) names.
+void slugFetchCurve(int entry, out vec2 p0, out vec2 p1, out vec2 p2) {
+#ifdef SLUG_PLAIN
+    // The thesis's indirection: the entry names the curve's texels.
+    ivec2 loc = ivec2(texelFetch(uSlugBands, slugTexel(entry), 0).xy);
+    vec4 a = texelFetch(uSlugCurves, loc, 0);
+    vec2 c = texelFetch(uSlugCurves, ivec2(loc.x + 1, loc.y), 0).xy;
+#else
+    // The same curve from the inline copy: one fetch, no dependent one.
+    vec4 a;
+    vec2 c;
+    if (uSlugInlineStride == 1) {
+        uvec4 q = texelFetch(uSlugInline, slugTexel(entry), 0);
+        a = vec4(unpackHalf2x16(q.x), unpackHalf2x16(q.y));
+        c = unpackHalf2x16(q.z);
+    } else {
+        ivec2 t = slugTexel(2 * entry);
+        a = uintBitsToFloat(texelFetch(uSlugInline, t, 0));
+        c = uintBitsToFloat(texelFetch(uSlugInline, ivec2(t.x + 1, t.y), 0).xy);
+    }
+#endif
+    p0 = a.xy;
+    p1 = a.zw;
+    p2 = c;
+}
 
 // Which roots cross the ray (thesis Table 4.1 with the errata): the y-signs of the three control
 // points index the table 0x2E74 with a 2-bit stride; bit 0 → t1 counts, bit 1 → t2 counts.
@@ -117,28 +144,11 @@ void slugListRays(int list, int count, vec2 em, vec2 ppe, vec3 offsets, int rays
     float ppeRay = vertical ? ppe.y : ppe.x;
     vec2 mirror = vec2(reverse ? -1.0 : 1.0, 1.0);  // a reversed ray is a +x ray of the mirrored frame
     for (int i = 0; i < count; ++i) {
-#ifdef SLUG_PLAIN
-        // The thesis's indirection: the entry names the curve's texels.
-        ivec2 loc = ivec2(texelFetch(uSlugBands, slugTexel(list + i), 0).xy);
-        vec4 a = texelFetch(uSlugCurves, loc, 0);
-        vec2 c = texelFetch(uSlugCurves, ivec2(loc.x + 1, loc.y), 0).xy;
-#else
-        // The same curve from the inline copy: one fetch, no dependent one.
-        vec4 a;
-        vec2 c;
-        if (uSlugInlineStride == 1) {
-            uvec4 q = texelFetch(uSlugInline, slugTexel(list + i), 0);
-            a = vec4(unpackHalf2x16(q.x), unpackHalf2x16(q.y));
-            c = unpackHalf2x16(q.z);
-        } else {
-            ivec2 t = slugTexel(2 * (list + i));
-            a = uintBitsToFloat(texelFetch(uSlugInline, t, 0));
-            c = uintBitsToFloat(texelFetch(uSlugInline, ivec2(t.x + 1, t.y), 0).xy);
-        }
-#endif
-        vec2 p0 = ((vertical ? a.yx : a.xy) - e) * mirror;
-        vec2 p1 = ((vertical ? a.wz : a.zw) - e) * mirror;
-        vec2 p2 = ((vertical ? c.yx : c.xy) - e) * mirror;
+        vec2 c0, c1, c2;
+        slugFetchCurve(list + i, c0, c1, c2);
+        vec2 p0 = ((vertical ? c0.yx : c0) - e) * mirror;
+        vec2 p1 = ((vertical ? c1.yx : c1) - e) * mirror;
+        vec2 p2 = ((vertical ? c2.yx : c2) - e) * mirror;
         // Early exit: lists are sorted by descending max along the ray, so once a curve lies
         // wholly more than half a pixel behind the sample, so do all that follow.
         if (max(max(p0.x, p1.x), p2.x) * ppeRay < -0.5) break;
@@ -167,9 +177,30 @@ float slugFill(float w) {
 #endif
 }
 
-/// Coverage in [0, 1] of the pixel at em point `em`; `emPerPixel` = fwidth(em), taken by the
-/// caller in uniform control flow.
-float slugCoverage(vec2 em, vec2 emPerPixel, SlugGlyph g) {
+#ifdef SLUG_AA_EXACT
+#include "slug_exact.glsl"
+#endif
+
+/// The em steps of one pixel along the screen's x and y at `em`, for slugCoverage; call it in
+/// uniform control flow. Exact needs the two steps themselves, per pixel (fine derivatives: in a
+/// perspective view a 2 × 2 quad's shared difference would tilt the footprint); the rays need
+/// only fwidth = |dx| + |dy|.
+void slugSteps(vec2 em, out vec2 dx, out vec2 dy) {
+#ifdef SLUG_AA_EXACT
+    dx = dFdxFine(em);
+    dy = dFdyFine(em);
+#else
+    dx = dFdx(em);
+    dy = dFdy(em);
+#endif
+}
+
+/// Coverage in [0, 1] of the pixel at em point `em` whose screen steps are `dx`, `dy` em (slugSteps).
+float slugCoverage(vec2 em, vec2 dx, vec2 dy, SlugGlyph g) {
+#ifdef SLUG_AA_EXACT
+    return slugExactCoverage(em, dx, dy, g);
+#else
+    vec2 emPerPixel = abs(dx) + abs(dy);  // fwidth(em)
     vec2 ppe = 1.0 / max(emPerPixel, vec2(1e-12));
     vec2 band = clamp(floor(em * g.bandTransform.xy + g.bandTransform.zw), vec2(0.0), vec2(g.bandCount.yx - 1));
     slugBand = ivec2(band);
@@ -231,4 +262,5 @@ float slugCoverage(vec2 em, vec2 emPerPixel, SlugGlyph g) {
 #else
     return 0.5 * (slugFill(rx.w.x) + slugFill(ry.w.x));  // eq. 4.2
 #endif
+#endif  // SLUG_AA_EXACT
 }

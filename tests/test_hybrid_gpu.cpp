@@ -171,3 +171,26 @@ TEST_F(HybridGpu, ErrorRuleDrawsLessSlugThanCornerRule) {
     ASSERT_TRUE(rc.ok() && re.ok());
     EXPECT_LE(re.value().rmse.mean, rc.value().rmse.mean * 1.05);
 }
+
+// hybrid.slug_aa=exact: the Slug region draws the pixel's area, and hybrid-error measures its mask
+// against that Slug (core/hybrid_regions_error's model). Each hybrid is at least as close to the
+// reference as with WA, at a size where the Slug region is large and one where it is small.
+TEST_F(HybridGpu, ExactSlugRegionIsNoWorseThanWa) {
+    auto font = test::loadFont("OpenSans-Regular.ttf");
+    ASSERT_TRUE(font);
+    GlyphSet set = protocolGlyphs(*font, "AHOgkw3");
+    ReferenceCache refs;
+    OffscreenTarget target;
+    for (const char* id : {"hybrid-stencil", "hybrid-error"}) {
+        Settings wa, exact;
+        exact.hybrid.slugAa = SlugAa::Exact;
+        auto rw = make(id, wa), re = make(id, exact);
+        ASSERT_TRUE(rw && re);
+        for (double size : {24.0, 96.0}) {
+            auto a = runQuality(*rw, font, set, size, refs, target), b = runQuality(*re, font, set, size, refs, target);
+            ASSERT_TRUE(a.ok() && b.ok());
+            std::printf("%s %.0f px: wa %.3f, exact %.3f\n", id, size, a.value().rmse.mean, b.value().rmse.mean);
+            EXPECT_LE(b.value().rmse.mean, a.value().rmse.mean + 1e-3) << id << " at " << size << " px";
+        }
+    }
+}

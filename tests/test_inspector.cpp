@@ -551,6 +551,32 @@ TEST_F(InspectorWindow, LoupeShowsRenderedAndReferenceCoverage) {
     EXPECT_NE(l["method_value"].get<std::string>().find("field distance +"), std::string::npos) << l["method_value"];
 }
 
+TEST_F(InspectorWindow, ExactSlugShowsInTheLoupeAndTheCostView) {
+    // slug.aa=exact like the other Slug modes: the loupe's rendered value (here it is the
+    // reference's, to the output's rounding) and winding number, and the cost heat map, which
+    // `glyphscope render` of the pane's own command reproduces.
+    std::string shot = path("exact.png"), cost = path("exact_cost.png");
+    ASSERT_EQ(inspector(std::string(kWindow) + " --method slug --set slug.aa=exact --loupe 14,40 --screenshot " + shot), 0)
+        << log();
+    json j = loadJson(shot + ".json");
+    const json& l = j["loupe_sample"];
+    EXPECT_NEAR(l["rendered"].get<double>(), l["reference"].get<double>(), 0.5 / 255 + 1e-6);
+    EXPECT_NE(l["method_value"].get<std::string>().find("winding number 1"), std::string::npos) << l["method_value"];
+    const json& pane = j["panes_status"][0];
+    EXPECT_NE(pane["render_command"].get<std::string>().find("slug.aa=exact"), std::string::npos) << pane["render_command"];
+    ASSERT_EQ(inspector(std::string(kWindow) + " --method slug --set slug.aa=exact --overlay cost --screenshot " + cost), 0)
+        << log();
+    json jc = loadJson(cost + ".json");
+    EXPECT_EQ(jc["overlays"]["debug"], "cost");
+    int coloured = countPixels(loadPng(cost), jc["panes_status"][0], [](const uint8_t* p) {
+        return std::max({p[0], p[1], p[2]}) - std::min({p[0], p[1], p[2]}) > 60;
+    });
+    EXPECT_GT(coloured, 500) << "the cost view colours the text";
+    const json& cp = jc["panes_status"][0];
+    expectPaneMatchesRender(loadPng(cost), cp, path("exact_cost.render.png"),
+                            render(cp["render_command"], path("exact_cost.render.png")));
+}
+
 TEST_F(InspectorWindow, UsageErrorsExitWithTwo) {
     EXPECT_EQ(inspector("--method nosuch --screenshot " + path("x.png")), 2);
     EXPECT_EQ(inspector("--ui-script 'fly away' --screenshot " + path("x.png")), 2);

@@ -66,6 +66,10 @@ SlugBandOptions slugBandOptions(const SlugSettings& s) {
     o.vbands = s.vbands;
     o.precision = s.precision;
     o.expandEm = s.aa == SlugAa::Ss ? 0.5 / s.ssMinPx : 0.0;
+    // Exact sums areas: a region covered twice would count twice, so it draws the boundary of
+    // the filled region instead (the other modes keep the font's contours, as the thesis).
+    o.removeOverlaps = s.aa == SlugAa::Exact;
+    o.evenOdd = s.evenOdd;
     // Developer experiment: the auto band count's entry budget (core/slug_bands.h), default 4;
     // read once per process (builds run on worker threads, where getenv must not race setenv).
     static const double budget = [] {
@@ -80,6 +84,7 @@ std::vector<std::string> slugDefines(SlugAa aa, bool evenOdd) {
     std::vector<std::string> d;
     if (aa == SlugAa::Ss) d.push_back("SLUG_AA_SS");
     if (aa == SlugAa::Wa) d.push_back("SLUG_AA_WA");
+    if (aa == SlugAa::Exact) d.push_back("SLUG_AA_EXACT");
     if (evenOdd) d.push_back("SLUG_EVEN_ODD");
     return d;
 }

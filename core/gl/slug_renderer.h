@@ -25,9 +25,11 @@ private:
     std::size_t bytes_ = 0;
 };
 
-/// Band options for the settings: counts, precision, and ss's band growth (half a pixel at ss_min_px).
+/// Band options for the settings: counts, precision, ss's band growth (half a pixel at
+/// ss_min_px), and for exact the overlaps removed under the fill rule.
 SlugBandOptions slugBandOptions(const SlugSettings& s);
-/// The shader defines of the settings' AA mode and fill rule (SLUG_AA_SS, SLUG_AA_WA, SLUG_EVEN_ODD).
+/// The shader defines of the settings' AA mode and fill rule (SLUG_AA_SS, SLUG_AA_WA, SLUG_AA_EXACT,
+/// SLUG_EVEN_ODD).
 std::vector<std::string> slugDefines(SlugAa aa, bool evenOdd);
 
 class SlugRenderer : public MethodRenderer {

@@ -1,0 +1,42 @@
+#!/usr/bin/env bash
+# Runs on the NVIDIA device machine: Slug's exact-area AA (slug.aa=exact) timed beside Slug + WA in
+# the same run, on the three fonts of scripts/gpu-run.sh at every size, and hybrid-error with
+# hybrid.slug_aa=exact beside wa; the quality protocol of both pairs on the same GPU.
+# Usage: scripts/gpu-exact.sh OUT_DIR [PARTS] [quick]   (after `. .gpu-bundle/env.sh`, see README)
+#   PARTS: comma-separated, any of slug,hybrid,quality,precision (default slug,hybrid,quality)
+#   slug:      bench, Slug with slug.aa=wa,exact (one run, one atlas baseline per font)
+#   hybrid:    bench, hybrid-error with hybrid.slug_aa=wa,exact
+#   quality:   RMSE of both pairs (Slug at 16 and 32 bits)
+#   precision: bench, Slug wa,exact × slug.precision=16,32 on Open Sans
+set -uo pipefail
+out=${1:?output folder}; parts=${2:-slug,hybrid,quality}; mode=${3:-full}
+mkdir -p "$out"
+frames=200; warmup=20; repeats=3; budget=1.5
+[ "$mode" = quick ] && frames=30 && warmup=5 && repeats=1
+timing="--frames $frames --warmup $warmup --repeats $repeats --budget $budget"
+has() { [[ ",$parts," == *",$1,"* ]]; }
+nvidia-smi --query-gpu=name,driver_version,clocks.sm,clocks.max.sm --format=csv > "$out/gpu.txt" 2>&1 || true
+fonts="OpenSans-Regular.ttf Blankenburg_UNZ1A.ttf EBGaramond-Initials.ttf"
+step() {  # name, limit in s, command...
+  local name=$1 limit=$2; shift 2
+  local t0=$SECONDS
+  timeout "$limit" "$@" 2> "$out/$name.log"
+  echo "$name rc=$? $((SECONDS - t0))s" >> "$out/status.txt"
+}
+for f in $fonts; do
+  base=${f%.ttf}
+  has slug && step "bench-slug-$base" 120 glyphscope-bench bench --font fonts/$f --methods slug \
+    --set slug.aa=wa,exact $timing --json "$out/bench-slug-$base.json"
+  has hybrid && step "bench-hybrid-error-$base" 180 glyphscope-bench bench --font fonts/$f --methods hybrid-error \
+    --set hybrid.slug_aa=wa,exact $timing --json "$out/bench-hybrid-error-$base.json"
+done
+for f in $fonts; do
+  base=${f%.ttf}
+  has quality && step "quality-slug-$base" 120 glyphscope-bench quality --font fonts/$f --methods slug \
+    --set slug.aa=wa,exact --set slug.precision=16,32 --json "$out/quality-slug-$base.json"
+  has quality && step "quality-hybrid-error-$base" 240 glyphscope-bench quality --font fonts/$f --methods hybrid-error \
+    --set hybrid.slug_aa=wa,exact --json "$out/quality-hybrid-error-$base.json"
+done
+has precision && step "bench-precision-OpenSans-Regular" 120 glyphscope-bench bench --font fonts/OpenSans-Regular.ttf \
+  --methods slug --set slug.aa=wa,exact --set slug.precision=16,32 $timing --json "$out/bench-precision-OpenSans-Regular.json"
+exit 0
