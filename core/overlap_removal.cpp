@@ -21,6 +21,12 @@ constexpr double kFlatEm = 1e-12;
 // Subdivision steps a pair may take: past it the pair runs together over a length (partly
 // coincident curved pieces), which this file does not resolve.
 constexpr int kMaxSteps = 50000;
+// Pairs of curves whose hulls meet, and crossings, per outline: past these (tens of thousands of
+// curves, or a star of segments through one point) the outline is left as it is.
+constexpr long kMaxPairs = 2000000;
+constexpr int kMaxCrossings = 20000;
+// Ray tests to classify the pieces of crossed contours (each against every piece): about a second.
+constexpr long kMaxClassifyTests = 50000000;
 
 double cross(Vec2 a, Vec2 b) { return a.x * b.y - a.y * b.x; }
 
@@ -172,13 +178,22 @@ OverlapRemoval removeOverlaps(const Outline& outline, bool evenOdd) {
     const std::size_t n = curves.size();
     if (n == 0) return out;
 
-    // 1. Where curves cross: every pair whose hulls meet.
+    // 1. Where curves cross: every pair whose hulls meet (a sweep along x).
     std::vector<std::vector<Split>> splits(n);
     std::vector<Box> hulls(n);
     for (std::size_t i = 0; i < n; ++i) hulls[i] = hull(curves[i].c);
-    for (std::size_t i = 0; i < n; ++i)
-        for (std::size_t j = i + 1; j < n; ++j) {
+    std::vector<std::size_t> byX(n);
+    std::iota(byX.begin(), byX.end(), std::size_t(0));
+    std::sort(byX.begin(), byX.end(), [&](std::size_t p, std::size_t q) { return hulls[p].lo.x < hulls[q].lo.x; });
+    long pairs = 0;
+    for (std::size_t u = 0; u < n; ++u)
+        for (std::size_t v = u + 1; v < n && hulls[byX[v]].lo.x <= hulls[byX[u]].hi.x + kSnapEm; ++v) {
+            const std::size_t i = std::min(byX[u], byX[v]), j = std::max(byX[u], byX[v]);
             if (!meet(hulls[i], hulls[j], kSnapEm)) continue;
+            if (++pairs > kMaxPairs || out.crossings > kMaxCrossings) {
+                out.resolved = false;  // far past any font's glyph: not worth the time
+                return out;
+            }
             const QuadCurve &A = curves[i].c, &B = curves[j].c;
             if (sameCurve(A, B)) continue;  // coincident whole: merged below
             std::vector<Hit> hits;
@@ -306,6 +321,12 @@ OverlapRemoval removeOverlaps(const Outline& outline, bool evenOdd) {
         if (!splits[i].empty()) involved[curves[i].contour] = 1;
     for (const auto& p : pieces)
         if (groupSize[p.group] > 1) involved[p.contour] = 1;
+    long involvedPieces = 0;
+    for (const auto& p : pieces) involvedPieces += involved[p.contour];
+    if (involvedPieces * static_cast<long>(pieces.size()) > kMaxClassifyTests) {
+        out.resolved = false;
+        return out;
+    }
     std::vector<int> verdict(groups, 2);  // +1 keep, −1 keep reversed, 0 drop; 2 not yet known
     std::vector<int> contourVerdict(outline.contours.size(), 2);
     auto classify = [&](const Piece& rep) {
