@@ -186,7 +186,7 @@ std::vector<ParamSpec> buildRegistry() {
     r.push_back(choice("slug.aa", "avg", {"avg", "ss", "wa", "exact"}, "anti-aliasing (thesis 4.2.1; exact: the pixel's area, ours)", {"slug"},
                        [](const Settings& s) { return static_cast<int>(s.slug.aa); },
                        [](Settings& s, int v) { s.slug.aa = static_cast<SlugAa>(v); }));
-    r.push_back(real("slug.ss_min_px", "12", "px/em", 1, 1000, "smallest size drawn; ss bands widen by half its pixel",
+    r.push_back(real("slug.ss_min_px", "12", "px/em", 1, 1000, "smallest size drawn; ss and exact bands widen by half its pixel",
                      {"slug"}, [](Settings& s) -> double& { return s.slug.ssMinPx; }));
     r.push_back(choice("slug.precision", "16", {"16", "32"}, "curve texture float bits", {"slug"},
                        [](const Settings& s) { return s.slug.precision == 32 ? 1 : 0; },

@@ -36,7 +36,7 @@ struct MsdfSettings {
 struct SlugSettings {
     int hbands = 16, vbands = 16;     // 1–32; 0 = auto
     SlugAa aa = SlugAa::Avg;
-    double ssMinPx = 12;              // smallest size drawn with ss, px per em, 1–1000
+    double ssMinPx = 12;              // smallest size drawn with ss (and exact's one-band walk), px per em, 1–1000
     int precision = 16;               // curve texture float bits, 16 or 32
     bool evenOdd = false;             // fill rule
 };

@@ -344,6 +344,7 @@ Result<SlugData> buildSlugData(const std::vector<const Outline*>& outlines, cons
 
     SlugData d;
     d.precision = o.precision;
+    d.expandEm = static_cast<float>(o.expandEm);
     CurveWriter curves(o.precision);
     std::vector<uint16_t>& bands = d.bandTexels;
     std::vector<std::pair<std::size_t, uint32_t>> entries;  // (band texel, curve texel) of every list entry

@@ -48,7 +48,7 @@ constexpr double kSlugBandOverlapEm = 1.0 / 16384.0;
 struct SlugBandOptions {
     int hbands = 16;         // horizontal bands per glyph, 1–32; 0 = auto (1–64)
     int vbands = 16;         // vertical bands per glyph, 1–32; 0 = auto (1–64)
-    double expandEm = 0;     // extra growth of every band, em (ss: half a pixel at ss_min_px)
+    double expandEm = 0;     // extra growth of every band, em (ss, exact: half a pixel at ss_min_px)
     int precision = 16;      // curve texture float bits: 16 (RGBA16F) or 32 (RGBA32F)
     double autoBudget = 4;   // auto: list entries per direction ≤ autoBudget × curves + bands
     bool removeOverlaps = false;  // exact AA: store the filled region's boundary (core/overlap_removal.h)
@@ -74,6 +74,7 @@ struct SlugGlyphInfo {
 
 struct SlugData {
     int precision = 16;
+    float expandEm = 0;                // the bands' growth beyond kSlugBandOverlapEm (SlugBandOptions)
     int curveRows = 0;
     std::vector<uint16_t> curveHalf;   // precision 16: RGBA16F bits, 4096 × curveRows × 4
     std::vector<float> curveFloat;     // precision 32: RGBA32F, 4096 × curveRows × 4

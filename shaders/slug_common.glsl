@@ -21,6 +21,7 @@ uniform sampler2D uSlugCurves;   // RGBA16F or RGBA32F control points
 uniform usampler2D uSlugBands;   // RG16UI headers (count, offset) and lists (texel x, y)
 uniform usampler2D uSlugInline;  // RGBA32UI: each list entry's curve (packed halves, or floats over 2 texels)
 uniform int uSlugInlineStride;   // texels an inline entry takes: 1 (precision 16) or 2 (32)
+uniform float uSlugGrowEm;       // how far each band's lists reach past it, em (besides the overlap)
 
 struct SlugGlyph {
     int bandStart;       // band texel (linear) of the first header

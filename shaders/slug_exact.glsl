@@ -50,13 +50,18 @@
 //    (x ≤ −½ on every control point) adds 0 in every slab: the lists run by descending maximum x,
 //    so the walk stops there (the same rule as the rays', with −½ for the footprint's reach).
 //
-// 6. Bands. A footprint may span several horizontal bands (small sizes, or a pixel on a
-//    boundary). The integral is additive over heights, so each band's list integrates only its
-//    own heights, cut at the band boundaries, which neighbours compute from one expression
-//    (lists hold every curve meeting their band, grown by the overlap): no curve counts twice
-//    and none is missed, at any size, without growing the bands. Cost per pixel: the curves
-//    walked (those right of the footprint, each a compare and the clipped height) plus, for the
-//    few that meet its bounds, two y roots and per piece and side one x root and two quartics.
+// 6. Bands. The lists are grown by half a pixel at slug.ss_min_px (as for ss), so from that
+//    size on an upright pixel's heights lie within its centre band's reach: one list. Where
+//    they do not (smaller sizes, rotated views near a boundary), the integral is additive over
+//    heights: each band the footprint meets integrates only its own heights, cut at the band
+//    boundaries, which neighbours compute from one expression (every list holds the curves
+//    meeting its band): no curve counts twice and none is missed, at any size. Growing beats
+//    always cutting: measured on Open Sans (test CurvesWalkedPerPixelBesideWa, llvmpipe), curves
+//    walked per pixel at 12 / 24 / 48 / 96 / 192 px are 2.66 / 2.51 / 2.53 / 2.53 / 2.50 grown
+//    against 5.46 / 3.48 / 2.71 / 2.24 / 2.02 cut (WA's two rays: 3.51 / 3.29 / 3.42 / 3.41 /
+//    3.41). Cost per pixel: the curves walked (those right of the footprint, each a compare and
+//    the clipped height) plus, for the few that meet its bounds, two y roots and per piece (at
+//    most two) and side one x root and two quartics; three slabs a pixel in a rotated view.
 
 struct SlugSlab {
     vec2 y;      // heights y0 < y1 (frame)
@@ -220,6 +225,12 @@ float slugExactCoverage(vec2 em, vec2 dx, vec2 dy, SlugGlyph g) {
     int last = g.bandCount.x - 1;
     int b0 = clamp(int(floor((em.y - 0.5 * fw.y) * sy + oy)), 0, last);
     int b1 = clamp(int(floor((em.y + 0.5 * fw.y) * sy + oy)), 0, last);
+    // Within the centre band's grown reach (its lists grown by uSlugGrowEm past the boundaries,
+    // which lie at (b − oy) / sy; the end bands reach to infinity): that band alone.
+    int c = slugBand.y;
+    if ((c == 0 || em.y - 0.5 * fw.y >= (float(c) - oy) / sy - uSlugGrowEm) &&
+        (c == last || em.y + 0.5 * fw.y <= (float(c + 1) - oy) / sy + uSlugGrowEm))
+        b0 = b1 = c;
     float sum = 0.0, y0 = -0.5;
     for (int b = b0; b <= b1; ++b) {
         float y1 = b == b1 ? 0.5 : ((float(b + 1) - oy) / sy - em.y) * scale.y;

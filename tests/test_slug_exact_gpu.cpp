@@ -145,8 +145,9 @@ TEST_F(SlugExactGpu, ExactUnderRotationAndShear) {
 }
 
 TEST_F(SlugExactGpu, PixelsSpanningManyBandsAddUpOnce) {
-    // 32 bands a glyph at 3–7 px per em: a pixel spans up to ten bands, each integrating its own
-    // heights. Also 37 px with the pen on band boundaries, where a pixel straddles two.
+    // 32 bands a glyph at 3–7 px per em (below slug.ss_min_px, so past the lists' growth): a pixel
+    // spans up to ten bands, each integrating its own heights. At 37 px a pixel straddling a
+    // boundary reads its centre band's grown list alone.
     auto font = test::loadFont("Blankenburg_UNZ1A.ttf");
     ASSERT_TRUE(font);
     auto r = makeSlug(SlugAa::Exact, 32, false, false, 32);
@@ -364,4 +365,35 @@ TEST_F(SlugExactGpu, CostViewCountsTheCurvesWalked) {
     // One direction only, at most two bands at this size.
     EXPECT_LE(maxCost, static_cast<float>(2 * r->data().glyphs[0].hMaxCurves));
     EXPECT_EQ(nans, 0);
+}
+
+TEST_F(SlugExactGpu, CurvesWalkedPerPixelBesideWa) {
+    // What bounds exact's cost: the curves it walks (one list, towards the side the cell chose,
+    // one per band the footprint meets) against WA's two rays (a list each way). Mean over the
+    // pixels of the glyphs' quads that walked any curve, a line of Open Sans at the protocol's sizes.
+    auto font = test::loadFont("OpenSans-Regular.ttf");
+    ASSERT_TRUE(font);
+    auto exact = makeSlug(SlugAa::Exact), wa = makeSlug(SlugAa::Wa);
+    ASSERT_TRUE(exact && wa);
+    std::printf("curves walked per pixel that walks any (pixels walking), Open Sans 'Hamburgefonstiv':\n");
+    for (double size : {12.0, 24.0, 48.0, 96.0, 192.0}) {
+        int w, h;
+        Scene scene = textScene(font, U"Hamburgefonstiv", size, w, h);
+        double mean[2];
+        long walking[2];
+        for (int m = 0; m < 2; ++m) {
+            SlugRenderer& r = m == 0 ? *exact : *wa;
+            ASSERT_TRUE(r.setScene(scene).ok());
+            Probe p = renderProbe(r, w, h, imageTransform(w, h));
+            double sum = 0;
+            walking[m] = 0;
+            for (int y = 0; y < h; ++y)
+                for (int x = 0; x < w; ++x)
+                    if (p.cost(x, y) > 0) sum += p.cost(x, y), ++walking[m];
+            mean[m] = sum / std::max(1L, walking[m]);
+        }
+        std::printf("  %5.0f px: exact %.2f (%ld), wa %.2f (%ld)\n", size, mean[0], walking[0], mean[1], walking[1]);
+        EXPECT_GT(mean[0], 0.5);
+        EXPECT_LT(mean[0], mean[1]) << size << " px";
+    }
 }

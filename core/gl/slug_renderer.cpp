@@ -40,6 +40,7 @@ Result<void> SlugTextures::upload(const SlugData& d) {
     glTextureSubImage2D(inline_.get(), 0, 0, 0, kSlugTextureWidth, d.inlineRows, GL_RGBA_INTEGER, GL_UNSIGNED_INT,
                         d.inlineTexels.data());
     stride_ = d.precision == 32 ? 2 : 1;
+    growEm_ = d.expandEm;
     for (GLuint t : {curves_.get(), bands_.get(), inline_.get()}) {
         glTextureParameteri(t, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
         glTextureParameteri(t, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
@@ -58,6 +59,7 @@ void SlugTextures::bind(GLuint program, int curveUnit, int bandUnit) const {
     glUniform1i(glGetUniformLocation(program, "uSlugBands"), bandUnit);
     glUniform1i(glGetUniformLocation(program, "uSlugInline"), bandUnit + 1);
     glUniform1i(glGetUniformLocation(program, "uSlugInlineStride"), stride_);
+    glUniform1f(glGetUniformLocation(program, "uSlugGrowEm"), growEm_);
 }
 
 SlugBandOptions slugBandOptions(const SlugSettings& s) {
@@ -65,7 +67,8 @@ SlugBandOptions slugBandOptions(const SlugSettings& s) {
     o.hbands = s.hbands;
     o.vbands = s.vbands;
     o.precision = s.precision;
-    o.expandEm = s.aa == SlugAa::Ss ? 0.5 / s.ssMinPx : 0.0;
+    // ss's offset rays, and exact's pixel heights, reach half a pixel from the centre.
+    o.expandEm = s.aa == SlugAa::Ss || s.aa == SlugAa::Exact ? 0.5 / s.ssMinPx : 0.0;
     // Exact sums areas: a region covered twice would count twice, so it draws the boundary of
     // the filled region instead (the other modes keep the font's contours, as the thesis).
     o.removeOverlaps = s.aa == SlugAa::Exact;

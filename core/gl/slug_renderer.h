@@ -15,18 +15,19 @@ public:
     /// Uploads `data`; the error names the GPU limit it passes.
     Result<void> upload(const SlugData& data);
     /// Binds the textures to units `curveUnit`, `bandUnit` and `bandUnit` + 1, and sets
-    /// uSlugCurves, uSlugBands, uSlugInline and uSlugInlineStride of `program` (current).
+    /// uSlugCurves, uSlugBands, uSlugInline, uSlugInlineStride and uSlugGrowEm of `program` (current).
     void bind(GLuint program, int curveUnit = 0, int bandUnit = 1) const;
     std::size_t gpuBytes() const { return bytes_; }
 
 private:
     Texture curves_, bands_, inline_;
     int stride_ = 1;
+    float growEm_ = 0;
     std::size_t bytes_ = 0;
 };
 
-/// Band options for the settings: counts, precision, ss's band growth (half a pixel at
-/// ss_min_px), and for exact the overlaps removed under the fill rule.
+/// Band options for the settings: counts, precision, the band growth of ss and exact (half a
+/// pixel at ss_min_px), and for exact the overlaps removed under the fill rule.
 SlugBandOptions slugBandOptions(const SlugSettings& s);
 /// The shader defines of the settings' AA mode and fill rule (SLUG_AA_SS, SLUG_AA_WA, SLUG_AA_EXACT,
 /// SLUG_EVEN_ODD).
