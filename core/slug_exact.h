@@ -1,7 +1,8 @@
 // Slug's `exact` anti-aliasing on the CPU, in double: the area of a pixel's footprint inside the
 // outline, integrated in closed form from the quadratics. The same maths as the shader
-// (shaders/slug_exact.glsl, where each step is derived); here for the error-driven hybrid's model
-// of Slug and for tests. It walks no bands and draws nothing.
+// (shaders/slug_exact.glsl, where each step is derived, and which adds exact shortcuts for
+// straight and y-monotone curves); here for the error-driven hybrid's model of Slug and for
+// tests. It walks no bands and draws nothing.
 #pragma once
 #include <vector>
 

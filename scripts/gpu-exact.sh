@@ -3,11 +3,13 @@
 # the same run, on the three fonts of scripts/gpu-run.sh at every size, and hybrid-error with
 # hybrid.slug_aa=exact beside wa; the quality protocol of both pairs on the same GPU.
 # Usage: scripts/gpu-exact.sh OUT_DIR [PARTS] [quick]   (after `. .gpu-bundle/env.sh`, see README)
-#   PARTS: comma-separated, any of slug,hybrid,quality,precision (default slug,hybrid,quality)
+#   PARTS: comma-separated, any of slug,hybrid,quality,precision,variants (default slug,hybrid,quality)
 #   slug:      bench, Slug with slug.aa=wa,exact (one run, one atlas baseline per font)
 #   hybrid:    bench, hybrid-error with hybrid.slug_aa=wa,exact
 #   quality:   RMSE of both pairs (Slug at 16 and 32 bits)
 #   precision: bench, Slug wa,exact × slug.precision=16,32 on Open Sans
+#   variants:  bench, Slug wa,exact with GS_SLUG_DEFINES=SLUG_EXACT_GENERAL_ONLY (exact without its
+#              line and monotone shortcuts; shaders/slug_exact.glsl), Open Sans and the initials
 set -uo pipefail
 out=${1:?output folder}; parts=${2:-slug,hybrid,quality}; mode=${3:-full}
 mkdir -p "$out"
@@ -39,4 +41,10 @@ for f in $fonts; do
 done
 has precision && step "bench-precision-OpenSans-Regular" 120 glyphscope-bench bench --font fonts/OpenSans-Regular.ttf \
   --methods slug --set slug.aa=wa,exact --set slug.precision=16,32 $timing --json "$out/bench-precision-OpenSans-Regular.json"
+if has variants; then
+  for f in OpenSans-Regular EBGaramond-Initials; do
+    GS_SLUG_DEFINES=SLUG_EXACT_GENERAL_ONLY step "bench-general-only-$f" 120 glyphscope-bench bench --font fonts/$f.ttf \
+      --methods slug --set slug.aa=wa,exact $timing --json "$out/bench-general-only-$f.json"
+  done
+fi
 exit 0

@@ -10,7 +10,8 @@
 // cell shortcut, rays always towards +x and +y — the same coverage, for comparison).
 // For timing experiments only (GS_SLUG_DEFINES, core/gl/slug_renderer.cpp): SLUG_HEADERS (the
 // cell and both band headers fetched separately, as before the cells' inline texels: the same
-// coverage) and SLUG_FLOOR (a constant, no fetch: the cost of the quads alone, wrong coverage).
+// coverage), SLUG_FLOOR (a constant, no fetch: the cost of the quads alone, wrong coverage) and
+// SLUG_EXACT_GENERAL_ONLY (exact without its line and monotone shortcuts: the same coverage).
 //
 // Beyond the thesis, by default: a pixel whose rays' footprint stays inside a cell that no curve
 // meets takes the cell's winding number without walking any list (exact: every crossing would

@@ -49,6 +49,11 @@
 //    differential, whatever it does in between. A curve left of the footprint's leftmost point
 //    (x ≤ −½ on every control point) adds 0 in every slab: the lists run by descending maximum x,
 //    so the walk stops there (the same rule as the rays', with −½ for the footprint's reach).
+//    Two cases need fewer roots (both exact, both decided by the curve alone, so a warp walking
+//    one list takes the same branch): a straight curve is its chord, clipped at one division,
+//    and each side's ramp over a segment has a closed form; a curve monotone in y (the usual
+//    case) has one piece and one root a height. SLUG_EXACT_GENERAL_ONLY leaves them out (timing
+//    experiments only: the same coverage).
 //
 // 6. Bands. The lists are grown by half a pixel at slug.ss_min_px (as for ss), so from that
 //    size on an upright pixel's heights lie within its centre band's reach: one list. Where
@@ -68,48 +73,73 @@ struct SlugSlab {
     vec4 sides;  // (mL, kL, mR, kR): the chord from x = mL y + kL to x = mR y + kR
 };
 
-// Roots of a t² − 2b t + c: (falling, rising), the discriminant clamped at zero (both at the vertex
-// b / a without real roots). A line (|a| tiny against |b|) has its root c / (2b) on its one branch
-// and 0 (rising line: falling branch) or 1 (falling line: rising branch) on the other, which makes
-// that branch's interval empty in steps 3 and 4. c / q and q / a: the forms that do not cancel.
-vec2 slugExactRoots(float a, float b, float c) {
-    if (abs(a) <= 1e-6 * abs(b)) {
-        float t = c / (2.0 * b);
-        return b < 0.0 ? vec2(0.0, t) : vec2(t, 1.0);
-    }
-    float disc = b * b - a * c;
-    if (disc <= 0.0) return vec2(b / a);
-    float d = sqrt(disc);
-    if (b >= 0.0) {
-        float q = b + d;
-        return vec2(c / q, q / a);
-    }
-    float q = b - d;
-    return vec2(q / a, c / q);
+// Roots of a t² − 2b t + c, per component (two quadratics at once, no branches): the falling
+// and the rising root, the discriminant clamped at zero (both at the vertex b / a without real
+// roots). A line (|a| tiny against |b|) has its root c / (2b) on its one branch and 0 (rising
+// line: falling branch) or 1 (falling line: rising branch) on the other, which makes that
+// branch's interval empty in steps 3 and 4. c / q and q / a: the forms that do not cancel; the
+// candidates a case does not use may be infinite and are selected away.
+void slugExactRoots(vec2 a, vec2 b, vec2 c, out vec2 fall, out vec2 rise) {
+    vec2 disc = b * b - a * c;
+    vec2 d = sqrt(max(disc, vec2(0.0)));
+    bvec2 pos = greaterThanEqual(b, vec2(0.0));
+    vec2 q = b + mix(-d, d, pos);
+    vec2 ia = 1.0 / a;
+    vec2 r1 = c / q, r2 = q * ia;
+    fall = mix(r2, r1, pos);
+    rise = mix(r1, r2, pos);
+    bvec2 real = greaterThan(disc, vec2(0.0));
+    vec2 vertex = b * ia;
+    fall = mix(vertex, fall, real);
+    rise = mix(vertex, rise, real);
+    bvec2 line = lessThanEqual(abs(a), 1e-6 * abs(b));
+    vec2 t = 0.5 * c / b;
+    bvec2 up = lessThan(b, vec2(0.0));
+    fall = mix(fall, mix(t, vec2(0.0), up), line);
+    rise = mix(rise, mix(vec2(1.0), t, up), line);
 }
 
-// Step 4: ∫₀¹ r(x(u) − m y(u) − k) y′(u) du of the piece q0, q1, q2, side (m, k).
-float slugRampArea(vec2 q0, vec2 q1, vec2 q2, vec2 side) {
-    float x0 = q0.x - side.x * q0.y - side.y;
-    float x1 = q1.x - side.x * q1.y - side.y;
-    float x2 = q2.x - side.x * q2.y - side.y;
-    if (max(max(x0, x1), x2) <= 0.0) return 0.0;
-    float A = x0 - 2.0 * x1 + x2, B = x0 - x1;
+// Step 4 for both sides of a slab at once: (∫₀¹ r(x − mL y − kL) y′ du, the same for mR, kR) of
+// the piece q0, q1, q2; sides = (mL, kL, mR, kR).
+vec2 slugRampAreas(vec2 q0, vec2 q1, vec2 q2, vec4 sides) {
+    vec2 m = sides.xz, k = sides.yw;
+    vec2 x0 = q0.x - m * q0.y - k, x1 = q1.x - m * q1.y - k, x2 = q2.x - m * q2.y - k;
+    vec2 hi = max(max(x0, x1), x2), lo = min(min(x0, x1), x2);
+    vec2 A = x0 - 2.0 * x1 + x2, B = x0 - x1;
     float Ay = q0.y - 2.0 * q1.y + q2.y, By = q0.y - q1.y;
-    // F(u) = u (k.x + u (k.y + u (k.z + u k.w)))
-    vec4 k = vec4(-2.0 * x0 * By, 2.0 * B * By + x0 * Ay, -(2.0 / 3.0) * (A * By + 2.0 * B * Ay), 0.5 * A * Ay);
-    float F1 = k.x + k.y + k.z + k.w;
-    if (min(min(x0, x1), x2) >= 0.0) return F1;
-    vec2 u = clamp(slugExactRoots(A, B, x0), 0.0, 1.0);
-    vec2 F = u * (k.x + u * (k.y + u * (k.z + u * k.w)));
-    bool convex = A > 0.0 || abs(A) <= 1e-6 * abs(B);
-    return F.x - F.y + (convex ? F1 : 0.0);
+    // F(u) = u (k1 + u (k2 + u (k3 + u k4))) per side
+    vec2 k1 = -2.0 * x0 * By, k2 = 2.0 * B * By + x0 * Ay, k3 = -(2.0 / 3.0) * (A * By + 2.0 * B * Ay), k4 = 0.5 * A * Ay;
+    vec2 F1 = k1 + k2 + k3 + k4;
+    vec2 R = mix(vec2(0.0), F1, greaterThanEqual(lo, vec2(0.0)));  // wholly right of the side, or left
+    bvec2 straddle = bvec2(lo.x < 0.0 && hi.x > 0.0, lo.y < 0.0 && hi.y > 0.0);
+    if (any(straddle)) {
+        vec2 uf, ur;
+        slugExactRoots(A, B, x0, uf, ur);
+        uf = clamp(uf, 0.0, 1.0);
+        ur = clamp(ur, 0.0, 1.0);
+        vec2 Ff = uf * (k1 + uf * (k2 + uf * (k3 + uf * k4)));
+        vec2 Fr = ur * (k1 + ur * (k2 + ur * (k3 + ur * k4)));
+        bvec2 convex = bvec2(A.x > 0.0 || abs(A.x) <= 1e-6 * abs(B.x), A.y > 0.0 || abs(A.y) <= 1e-6 * abs(B.y));
+        R = mix(R, Ff - Fr + mix(vec2(0.0), F1, convex), straddle);
+    }
+    return R;
+}
+
+// Steps 3 and 4 for one clipped span [t0, t1] of the curve C(t) = a t² − 2b t + p0: its piece,
+// then the two ramps of the slab's sides.
+float slugSpanArea(vec2 p0, vec2 a, vec2 b, float t0, float t1, vec4 sides) {
+    if (!(t1 > t0)) return 0.0;
+    vec2 q0 = (a * t0 - 2.0 * b) * t0 + p0;
+    vec2 q2 = (a * t1 - 2.0 * b) * t1 + p0;
+    vec2 q1 = q0 + (t1 - t0) * (a * t0 - b);
+    vec2 R = slugRampAreas(q0, q1, q2, sides);
+    return R.x - R.y;
 }
 
 // Steps 3 and 5: the curve's share of ∫∫ w over one slab (frame coordinates).
 float slugSlabArea(vec2 p0, vec2 p1, vec2 p2, SlugSlab s) {
     float ylo = min(min(p0.y, p1.y), p2.y), yhi = max(max(p0.y, p1.y), p2.y);
-    if (yhi <= s.y.x || ylo >= s.y.y || !(s.y.y > s.y.x)) return 0.0;
+    if (yhi <= s.y.x || ylo >= s.y.y || !(s.y.y > s.y.x) || !(yhi > ylo)) return 0.0;
     vec3 xs = vec3(p0.x, p1.x, p2.x), ys = vec3(p0.y, p1.y, p2.y);
     vec3 dL = xs - s.sides.x * ys - s.sides.y;
     if (max(max(dL.x, dL.y), dL.z) <= 0.0) return 0.0;
@@ -120,24 +150,59 @@ float slugSlabArea(vec2 p0, vec2 p1, vec2 p2, SlugSlab s) {
         vec2 W = (0.5 * (s.sides.z - s.sides.x) * e + (s.sides.w - s.sides.y)) * e;
         return W.y - W.x;
     }
-    vec2 a = p0 - 2.0 * p1 + p2, b = p0 - p1;
-    vec2 r0 = slugExactRoots(a.y, b.y, p0.y - s.y.x), r1 = slugExactRoots(a.y, b.y, p0.y - s.y.y);
-    vec4 span = clamp(vec4(r1.x, r0.x, r0.y, r1.y), 0.0, 1.0);  // [falling piece], [rising piece]
-    float sum = 0.0;
-    for (int j = 0; j < 2; ++j) {
-        float t0 = j == 0 ? span.x : span.z, t1 = j == 0 ? span.y : span.w;
-        if (!(t1 > t0)) continue;
-        vec2 q0 = (a * t0 - 2.0 * b) * t0 + p0;
-        vec2 q2 = (a * t1 - 2.0 * b) * t1 + p0;
-        vec2 q1 = q0 + (t1 - t0) * (a * t0 - b);
-        sum += slugRampArea(q0, q1, q2, s.sides.xy) - slugRampArea(q0, q1, q2, s.sides.zw);
+    // A straight curve (its control point within 10⁻⁴ px of the chord, so its area within about
+    // that of the chord's): whatever its speed, even doubling back, the area is the chord's.
+    // Clipped to the slab's heights at one division; a side's ramp over the clipped segment, whose
+    // values run linearly from d0 to d1, averages (d0 + d1) / 2 where both are positive and
+    // max(d0, d1)² / (2 |d1 − d0|) where it crosses the side.
+    vec2 e = p2 - p0, g = p1 - p0;
+    float cr = e.x * g.y - e.y * g.x;
+#ifndef SLUG_EXACT_GENERAL_ONLY
+    if (cr * cr <= 4e-8 * dot(e, e)) {
+        if (e.y == 0.0) return 0.0;  // out and back along a line: no area
+        float iy = 1.0 / e.y;
+        vec2 t = clamp((s.y - p0.y) * iy, 0.0, 1.0);  // the chord at y0 and y1
+        vec2 q0 = p0 + min(t.x, t.y) * e, q1 = p0 + max(t.x, t.y) * e;  // in the curve's direction
+        vec2 d0 = q0.x - s.sides.xz * q0.y - s.sides.yw, d1 = q1.x - s.sides.xz * q1.y - s.sides.yw;
+        vec2 hi = max(d0, d1), lo = min(d0, d1);
+        vec2 mean = mix(mix(vec2(0.0), 0.5 * (d0 + d1), greaterThanEqual(lo, vec2(0.0))),
+                        0.5 * hi * hi / max(hi - lo, vec2(1e-30)), bvec2(lo.x < 0.0 && hi.x > 0.0, lo.y < 0.0 && hi.y > 0.0));
+        return (q1.y - q0.y) * (mean.x - mean.y);
     }
-    return sum;
+#endif
+    // Wholly within the slab's heights: the curve is its own piece (step 4 needs no monotony).
+    if (ylo >= s.y.x && yhi <= s.y.y) {
+        vec2 R = slugRampAreas(p0, p1, p2, s.sides);
+        return R.x - R.y;
+    }
+    vec2 a = p0 - 2.0 * p1 + p2, b = p0 - p1;
+#ifndef SLUG_EXACT_GENERAL_ONLY
+    if ((p1.y - p0.y) * (p2.y - p1.y) >= 0.0) {
+        // Monotone in y (the usual case: fonts put on-curve points at extrema): one piece, and
+        // per height one root, of the branch the curve is on. The heights clamped to the curve's
+        // own make it real and in [0, 1]; q = b ∓ d is then the form that does not cancel
+        // (b < 0 rising, b > 0 falling), and t = c / q.
+        bool up = p2.y > p0.y;
+        vec2 c = p0.y - clamp(s.y, min(p0.y, p2.y), max(p0.y, p2.y));
+        vec2 d = sqrt(max(b.y * b.y - a.y * c, vec2(0.0)));
+        vec2 q = up ? min(b.y - d, vec2(-1e-30)) : max(b.y + d, vec2(1e-30));
+        vec2 t = clamp(c / q, 0.0, 1.0);  // at y0, y1
+        vec2 span = up ? t : t.yx;
+        return slugSpanArea(p0, a, b, span.x, span.y, s.sides);
+    }
+#endif
+    vec2 fall, rise;  // at heights (y0, y1)
+    slugExactRoots(vec2(a.y), vec2(b.y), p0.y - s.y, fall, rise);
+    fall = clamp(fall, 0.0, 1.0);
+    rise = clamp(rise, 0.0, 1.0);
+    // The falling piece runs from y1 down to y0, the rising one from y0 up to y1.
+    return slugSpanArea(p0, a, b, fall.y, fall.x, s.sides) + slugSpanArea(p0, a, b, rise.x, rise.y, s.sides);
 }
 
-// Step 2: the slabs of the footprint ±a ± b; returns how many (0: degenerate). `area`: |S|,
+// Step 2: the slabs of the footprint ±a ± b, in s0 (upright and sheared views: the only one) and
+// s1, s2 (empty where absent); returns 1 or 3, 0 for a degenerate footprint. `area`: |S|,
 // `left`: its smallest x.
-int slugFootprint(vec2 a, vec2 b, out SlugSlab slabs[3], out float area, out float left) {
+int slugFootprint(vec2 a, vec2 b, out SlugSlab s0, out SlugSlab s1, out SlugSlab s2, out float area, out float left) {
     if (a.y < 0.0) a = -a;
     if (b.y < 0.0) b = -b;
     if (a.y < b.y) {
@@ -147,34 +212,34 @@ int slugFootprint(vec2 a, vec2 b, out SlugSlab slabs[3], out float area, out flo
     }
     area = 4.0 * abs(a.x * b.y - a.y * b.x);
     left = -(abs(a.x) + abs(b.x));
-    slabs[0] = slabs[1] = slabs[2] = SlugSlab(vec2(0.0), vec4(0.0));
+    s0 = s1 = s2 = SlugSlab(vec2(0.0), vec4(0.0));
     if (!(a.y > 0.0) || !(area > 0.0)) return 0;
     float H = a.y + b.y, h = a.y - b.y, ma = a.x / a.y;
     vec2 B = -a - b, T = a + b, Q = b - a;
-    int n = 0;
-    if (h > 0.0) {
-        // Middle: both sides along a, one through B (to P), one through Q (to T).
-        float k1 = B.x + ma * H, k2 = Q.x + ma * h;
-        slabs[n++] = SlugSlab(vec2(-h, h), vec4(ma, min(k1, k2), ma, max(k1, k2)));
-    }
-    if (b.y > 0.0) {
-        // Below Q the sides leave B (the smaller slope on the left); above P they meet at T
-        // (the larger slope on the left).
-        float mb = b.x / b.y, lo = min(ma, mb), hi = max(ma, mb);
-        slabs[n++] = SlugSlab(vec2(-H, -h), vec4(lo, B.x + lo * H, hi, B.x + hi * H));
-        slabs[n++] = SlugSlab(vec2(h, H), vec4(hi, T.x - hi * H, lo, T.x - lo * H));
-    }
-    return n;
+    // Middle: both sides along a, one through B (to P), one through Q (to T); empty at h = 0.
+    float k1 = B.x + ma * H, k2 = Q.x + ma * h;
+    s0 = SlugSlab(vec2(-h, h), vec4(ma, min(k1, k2), ma, max(k1, k2)));
+    if (!(b.y > 0.0)) return 1;
+    // Below Q the sides leave B (the smaller slope on the left); above P they meet at T (the
+    // larger slope on the left).
+    float mb = b.x / b.y, lo = min(ma, mb), hi = max(ma, mb);
+    s1 = SlugSlab(vec2(-H, -h), vec4(lo, B.x + lo * H, hi, B.x + hi * H));
+    s2 = SlugSlab(vec2(h, H), vec4(hi, T.x - hi * H, lo, T.x - lo * H));
+    return 3;
 }
 
+// A slab's heights cut to `range`.
+SlugSlab slugCut(SlugSlab s, vec2 range) { return SlugSlab(vec2(max(s.y.x, range.x), min(s.y.y, range.y)), s.sides); }
+
 // Walks `count` entries of a horizontal band's list from texel `list`, integrating the heights
-// `range` (frame) of the footprint's slabs. `em`: the centre; `scale` = 1 / fwidth(em); `mirror`:
-// −1 for a list sorted for rays towards −x (the frame mirrored, so it runs towards +x).
-float slugExactList(int list, int count, vec2 em, vec2 scale, float mirror, SlugSlab slabs[3], int n, vec2 range,
-                    float left) {
-    SlugSlab cut[3];
-    for (int k = 0; k < 3; ++k)
-        cut[k] = SlugSlab(vec2(max(slabs[k].y.x, range.x), min(slabs[k].y.y, range.y)), slabs[k].sides);
+// `range` (frame) of the footprint's slabs (n of them: 1, or 3 in s0, s1, s2). `em`: the centre;
+// `scale` = 1 / fwidth(em); `mirror`: −1 for a list sorted for rays towards −x (the frame
+// mirrored, so it runs towards +x).
+float slugExactList(int list, int count, vec2 em, vec2 scale, float mirror, SlugSlab s0, SlugSlab s1, SlugSlab s2,
+                    int n, vec2 range, float left) {
+    s0 = slugCut(s0, range);
+    s1 = slugCut(s1, range);
+    s2 = slugCut(s2, range);
     vec2 f = vec2(mirror, 1.0) * scale;
     float sum = 0.0;
     for (int i = 0; i < count; ++i) {
@@ -187,7 +252,8 @@ float slugExactList(int list, int count, vec2 em, vec2 scale, float mirror, Slug
 #endif
         float ylo = min(min(p0.y, p1.y), p2.y), yhi = max(max(p0.y, p1.y), p2.y);
         if (yhi <= range.x || ylo >= range.y) continue;
-        for (int k = 0; k < n; ++k) sum += slugSlabArea(p0, p1, p2, cut[k]);
+        sum += slugSlabArea(p0, p1, p2, s0);
+        if (n > 1) sum += slugSlabArea(p0, p1, p2, s1) + slugSlabArea(p0, p1, p2, s2);
     }
     return sum;
 }
@@ -215,10 +281,10 @@ float slugExactCoverage(vec2 em, vec2 dx, vec2 dy, SlugGlyph g) {
     centreList = int(cell.y);
     centreCount = int(cell.w & 0xFFFFu);
 #endif
-    SlugSlab slabs[3];
+    SlugSlab s0, s1, s2;
     float area, left;
     vec2 m = vec2(mirror, 1.0) * scale;
-    int n = slugFootprint(0.5 * dx * m, 0.5 * dy * m, slabs, area, left);
+    int n = slugFootprint(0.5 * dx * m, 0.5 * dy * m, s0, s1, s2, area, left);
     if (n == 0) return 0.0;
     // Step 6: the horizontal bands the footprint's heights meet, each integrating its own.
     float sy = g.bandTransform.y, oy = g.bandTransform.w;
@@ -243,7 +309,7 @@ float slugExactCoverage(vec2 em, vec2 dx, vec2 dy, SlugGlyph g) {
             count = int(h.x);
             list = g.bandStart + int(h.y) + (mirror < 0.0 ? count : 0);
         }
-        sum += slugExactList(list, count, em, scale, mirror, slabs, n, vec2(y0, y1), left);
+        sum += slugExactList(list, count, em, scale, mirror, s0, s1, s2, n, vec2(y0, y1), left);
         y0 = y1;
     }
 #ifdef SLUG_DEBUG
