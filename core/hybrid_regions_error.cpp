@@ -30,7 +30,10 @@ double valueToPx(const FieldGrid& g, double value, double pxPerEm) {
 
 }  // namespace
 
-double sdfModelCoverage(const HybridField& field, Vec2 p, double pxPerEm, bool smoothStep) {
+namespace {
+
+// Channel 0 at em point p as GL's bilinear filter reads it (clamp to edge), 0–1.
+double filteredValue(const HybridField& field, Vec2 p) {
     const FieldGrid& g = field.grid;
     // Texel-centre coordinates: GL's bilinear filter blends the four centres around p.
     Vec2 t = (p - g.originEm) * g.res - 0.5;
@@ -38,9 +41,17 @@ double sdfModelCoverage(const HybridField& field, Vec2 p, double pxPerEm, bool s
     double ax = t.x - fu, ay = t.y - fv;
     int u0 = static_cast<int>(fu), v0 = static_cast<int>(fv);
     auto at = [&](int u, int v) { return clampedValue(field, u, v); };
-    double e = (1 - ay) * ((1 - ax) * at(u0, v0) + ax * at(u0 + 1, v0)) +
-               ay * ((1 - ax) * at(u0, v0 + 1) + ax * at(u0 + 1, v0 + 1));
-    double dPx = valueToPx(g, e, pxPerEm);
+    return (1 - ay) * ((1 - ax) * at(u0, v0) + ax * at(u0 + 1, v0)) + ay * ((1 - ax) * at(u0, v0 + 1) + ax * at(u0 + 1, v0 + 1));
+}
+
+}  // namespace
+
+double hybridSdfTexels(const HybridField& field, Vec2 p) {
+    return (filteredValue(field, p) - 0.5) * 2.0 * field.grid.spreadTexels;
+}
+
+double sdfModelCoverage(const HybridField& field, Vec2 p, double pxPerEm, bool smoothStep) {
+    double dPx = valueToPx(field.grid, filteredValue(field, p), pxPerEm);
     if (smoothStep) {
         double x = std::clamp(dPx + 0.5, 0.0, 1.0);
         return x * x * (3 - 2 * x);
@@ -239,7 +250,7 @@ ErrorMask measureSdfError(const Outline& outline, const HybridField& field, cons
     mask.marked.assign(texels, 0);
     if (g.width == 0 || outline.empty()) return mask;
     // Slug as the GPU sees it: control points rounded to the curve texture's precision; exact
-    // draws the filled region's boundary (core/gl/slug_renderer.cpp, slugBandOptions).
+    // draws the filled region's boundary (core/slug_bands.cpp, buildGlyph).
     Outline quantised;
     const Outline drawn = options.slugAa == SlugAa::Exact ? removeOverlaps(outline, false).outline : outline;
     for (auto& k : quantiseOutline(drawn, options.slugPrecision)) quantised.contours.push_back({std::move(k)});

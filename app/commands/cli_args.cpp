@@ -13,7 +13,8 @@ namespace gs::cli {
 
 Result<void> checkAtlasLimit(const std::string& method, const Settings& settings, const Font& font,
                              const std::vector<uint32_t>& glyphs, double sizePx) {
-    if (method != "atlas") return {};
+    const MethodInfo* m = findMethod(method);
+    if (!m || m->family != MethodFamily::Atlas) return {};
     GLint maxTex = 0;
     glGetIntegerv(GL_MAX_TEXTURE_SIZE, &maxTex);
     double S = settings.atlas.px > 0 ? settings.atlas.px : sizePx;
@@ -68,30 +69,10 @@ Result<Args> parseArgs(const std::vector<std::string>& argv, const std::set<std:
     return a;
 }
 
-Result<double> parseDouble(const std::string& option, const std::string& text, double lo, double hi) {
-    double x = 0;
-    auto [p, ec] = std::from_chars(text.data(), text.data() + text.size(), x);
-    if (ec != std::errc() || p != text.data() + text.size() || !std::isfinite(x))
-        return makeError(option + ": '" + text + "' is not a number.");
-    if (x < lo || x > hi) {
-        char buf[200];
-        std::snprintf(buf, sizeof buf, "%s: %s is out of range [%g, %g].", option.c_str(), text.c_str(), lo, hi);
-        return makeError(buf);
-    }
-    return x;
-}
-
-Result<int> parseInt(const std::string& option, const std::string& text, int lo, int hi) {
-    auto x = parseDouble(option, text, lo, hi);
-    if (!x.ok()) return makeError(x.error());
-    if (x.value() != std::floor(x.value())) return makeError(option + ": '" + text + "' is not a whole number.");
-    return static_cast<int>(x.value());
-}
-
-Result<std::vector<double>> parseDoubleList(const std::string& option, const std::string& text, double lo, double hi) {
+Result<std::vector<double>> parseNumberList(const std::string& option, const std::string& text, double lo, double hi) {
     std::vector<double> out;
     for (const auto& part : splitList(text)) {
-        auto x = parseDouble(option, part, lo, hi);
+        auto x = parseNumber(option, part, lo, hi);
         if (!x.ok()) return makeError(x.error());
         out.push_back(x.value());
     }
@@ -104,7 +85,7 @@ Result<std::vector<double>> parseTuple(const std::string& option, const std::str
         return makeError(option + ": expected " + std::to_string(n) + " comma-separated numbers, got '" + text + "'.");
     std::vector<double> out;
     for (const auto& p : parts) {
-        auto x = parseDouble(option, p, -1e7, 1e7);
+        auto x = parseNumber(option, p, -1e7, 1e7);
         if (!x.ok()) return makeError(x.error());
         out.push_back(x.value());
     }
@@ -123,7 +104,7 @@ Result<std::vector<double>> parseColour(const std::string& option, const std::st
     if (parts.size() == 3) {
         std::vector<double> c;
         for (const auto& p : parts) {
-            auto x = parseDouble(option, p, 0, 255);
+            auto x = parseNumber(option, p, 0, 255);
             if (!x.ok()) return makeError(x.error());
             c.push_back(x.value() / 255.0);
         }
@@ -165,9 +146,9 @@ Result<std::vector<Variant>> expandVariants(const std::vector<std::string>& meth
         std::string key = s.substr(0, eq);
         const ParamSpec* spec = findParam(key);
         if (!spec) return makeError("--set: unknown key '" + key + "' (glyphscope methods lists them).");
-        bool used = spec->methods.empty();
-        for (const auto& m : methods)
-            for (const auto& u : spec->methods) used = used || u == m;
+        const auto users = usersOf(key);
+        bool used = users.empty();
+        for (const auto& m : methods) used = used || std::find(users.begin(), users.end(), m) != users.end();
         if (!used) return makeError("--set " + key + ": no requested method uses this key.");
         Sweep sw{key, splitList(s.substr(eq + 1))};
         // Validate every value now, so a bad one fails before any work.

@@ -6,6 +6,8 @@
 #include "gl_objects.h"
 #include "method_renderer.h"
 #include "slug_bands.h"
+#include "slug_vertex.h"
+#include "triangle_buffer.h"
 
 namespace gs {
 
@@ -26,9 +28,9 @@ private:
     std::size_t bytes_ = 0;
 };
 
-/// Band options for the settings: counts, precision, the band growth of ss and exact (half a
-/// pixel at ss_min_px), and for exact the overlaps removed under the fill rule.
-SlugBandOptions slugBandOptions(const SlugSettings& s);
+/// The auto band count's entry budget: kSlugAutoBudget, or GS_SLUG_AUTO_BUDGET (a developer
+/// experiment that changes speed, not coverage).
+double slugAutoBudget();
 /// The shader defines of the settings' AA mode and fill rule (SLUG_AA_SS, SLUG_AA_WA, SLUG_AA_EXACT,
 /// SLUG_EVEN_ODD).
 std::vector<std::string> slugDefines(SlugAa aa, bool evenOdd);
@@ -45,9 +47,6 @@ public:
     Result<void> upload(const Scene& scene, std::shared_ptr<PreparedScene> prepared) override;
     void draw(const DrawParams& params) override;
     MethodStats stats() const override { return stats_; }
-    bool supports(DebugView view) const override {
-        return view == DebugView::None || view == DebugView::Cost || view == DebugView::Bands;
-    }
     /// The data of the last scene (glyph order: ascending glyph index), for overlays and reports.
     const SlugData& data() const { return data_; }
     /// Tests: draw() writes (raw coverage, 1 where a root was NaN or infinite, curves evaluated, 1)
@@ -59,9 +58,7 @@ private:
     Program program_, debugProgram_;
     SlugTextures textures_;
     SlugData data_;
-    Buffer vbo_;
-    VertexArray vao_;
-    int vertexCount_ = 0;
+    TriangleBuffer buffer_;
     float sizePx_ = 1;
     bool probe_ = false;
     MethodStats stats_;
