@@ -68,7 +68,17 @@ Result<void> writePng(const std::string& path, int width, int height, int channe
     const ImageModule& m = imageModule();
     if (!m.api) return makeError(m.error);
     char err[1024] = "";
-    if (m.api->writeImage(path.c_str(), width, height, channels, pixels.data(), err, sizeof err) != 0)
+    if (m.api->writeImage(path.c_str(), width, height, channels, 8, pixels.data(), err, sizeof err) != 0)
+        return makeError(err);
+    return {};
+}
+
+Result<void> writePng16(const std::string& path, int width, int height, int channels,
+                        const std::vector<uint16_t>& pixels) {
+    const ImageModule& m = imageModule();
+    if (!m.api) return makeError(m.error);
+    char err[1024] = "";
+    if (m.api->writeImage(path.c_str(), width, height, channels, 16, pixels.data(), err, sizeof err) != 0)
         return makeError(err);
     return {};
 }

@@ -47,6 +47,7 @@ public:
     Result<void> upload(const Scene& scene, std::shared_ptr<PreparedScene> prepared) override;
     void draw(const DrawParams& params) override;
     MethodStats stats() const override { return stats_; }
+    std::vector<ProgramSource> programs() const override { return {{"main", "slug.vert", "slug.frag", defines_}}; }
     /// The data of the last scene (glyph order: ascending glyph index), for overlays and reports.
     const SlugData& data() const { return data_; }
     /// Tests: draw() writes (raw coverage, 1 where a root was NaN or infinite, curves evaluated, 1)
@@ -55,6 +56,7 @@ public:
 
 private:
     SlugSettings settings_;
+    std::vector<std::string> defines_;  // program_'s
     Program program_, debugProgram_;
     SlugTextures textures_;
     SlugData data_;
