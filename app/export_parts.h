@@ -62,7 +62,8 @@ struct ShaderNotes {
 Result<void> writeShaders(ExportContext& c, const ShaderNotes& notes);
 
 /// Writes the Slug textures of `d` as raw little-endian files (`prefix` + curves.bin, bands.bin,
-/// inline.bin: 4096 texels a row); the JSON object naming each file, format and size.
+/// inline.bin: 4096 texels a row); the JSON object naming each file, format and size, the
+/// inline stride and the lists' reach past their bands (growEm, uSlugGrowEm).
 Result<Json> writeSlugTextures(ExportContext& c, const SlugData& d, const std::string& prefix);
 /// A glyph's place in the band texture: bandStart, hBands, vBands, bandTransform, curves.
 Json slugGlyphJson(const SlugGlyphInfo& g);

@@ -41,6 +41,9 @@ ShaderNotes slugNotes() {
     n.uniforms["uSlugInline"] =
         "unit 2: inline.bin as GL_RGBA32UI (GL_RGBA_INTEGER, GL_UNSIGNED_INT), 4096 wide, GL_NEAREST.";
     n.uniforms["uSlugInlineStride"] = "textures.inlineStride: 1 for 16-bit curves, 2 for 32-bit.";
+    n.uniforms["uSlugGrowEm"] =
+        "textures.growEm: how far past its band each list reaches, em (slug.aa=exact reads it to walk one band's list "
+        "for a pixel within that reach; the other modes do not read it).";
     n.drawing = "glEnable(GL_BLEND), glBlendFunc(GL_ONE, GL_ONE_MINUS_SRC_ALPHA), every glyph's quad in one "
                 "glDrawArrays(GL_TRIANGLES), in text order.";
     return n;
@@ -68,6 +71,7 @@ Result<Json> writeSlugTextures(ExportContext& c, const SlugData& d, const std::s
     t["bands"] = bands.value();
     t["inline"] = inl.value();
     t["inlineStride"] = d.precision == 32 ? 2 : 1;
+    t["growEm"] = d.expandEm;
     t["byteOrder"] = "little-endian";
     return t;
 }

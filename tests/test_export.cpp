@@ -116,6 +116,7 @@ protected:
 
 struct Case {
     std::string name, method, sets;
+    double growEm = 0;  // slug: slug.json's textures.growEm, em (ss and exact: half a pixel at slug.ss_min_px)
 };
 
 TEST_F(Export, EveryMethodsLoaderImageMatchesRender) {
@@ -128,7 +129,15 @@ TEST_F(Export, EveryMethodsLoaderImageMatchesRender) {
         {"mtsdf", "msdf", "--set msdf.mode=mtsdf --set msdf.res=40"},
         {"slug", "slug", ""},
         {"slug_wa32", "slug", "--set slug.aa=wa --set slug.precision=32"},
-        {"slug_ss_auto", "slug", "--set slug.aa=ss --set slug.hbands=auto --set slug.vbands=5 --set slug.fill=evenodd"},
+        {"slug_ss_auto", "slug", "--set slug.aa=ss --set slug.hbands=auto --set slug.vbands=5 --set slug.fill=evenodd",
+         0.5 / 12},
+        // exact: its own shader, the overlaps removed in the textures, and the lists' reach
+        // (uSlugGrowEm). Grown for 200 px, the lists reach 0.12 px past their bands at 48 px, so
+        // pixels near a boundary integrate each band's own heights; a growEm read too large there
+        // walks one list and misses curves (0.05 em: 87 grey levels off, llvmpipe 2026-12-17).
+        {"slug_exact", "slug", "--set slug.aa=exact", 0.5 / 12},
+        {"slug_exact32_evenodd", "slug",
+         "--set slug.aa=exact --set slug.precision=32 --set slug.fill=evenodd --set slug.ss_min_px=200", 0.5 / 200},
     };
     // Every case in parallel: most of the time is starting the binaries and building.
     std::vector<std::future<int>> jobs;
@@ -161,6 +170,9 @@ TEST_F(Export, EveryMethodsLoaderImageMatchesRender) {
         }
         EXPECT_LE(worst, kMaxGreyDiff) << "loader vs render, worst pixel";
         EXPECT_GT(ink, 2000) << "the text is drawn";
+        if (c.method == "slug")
+            EXPECT_FLOAT_EQ(loadJson(path(c.name) + "/slug.json")["textures"]["growEm"].get<float>(),
+                            static_cast<float>(c.growEm));
     }
 }
 

@@ -49,6 +49,7 @@ void drawHybrid(const Job& job);  // hybrid-*: hybrid.json + field.png + the Slu
 struct SlugTextures {
     GLuint curves = 0, bands = 0, inlineList = 0;
     int stride = 1;
+    float growEm = 0;  // textures.growEm: uSlugGrowEm
 };
 SlugTextures loadSlugTextures(const Job& job, const nlohmann::json& textures);
 void bindSlugTextures(GLuint program, const SlugTextures& t, int firstUnit);

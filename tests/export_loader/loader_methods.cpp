@@ -98,6 +98,7 @@ SlugTextures loadSlugTextures(const Job& job, const json& textures) {
     t.bands = load("bands", GL_RG16UI, GL_RG_INTEGER, GL_UNSIGNED_SHORT);
     t.inlineList = load("inline", GL_RGBA32UI, GL_RGBA_INTEGER, GL_UNSIGNED_INT);
     t.stride = textures.at("inlineStride").get<int>();
+    t.growEm = textures.at("growEm").get<float>();
     return t;
 }
 
@@ -109,6 +110,7 @@ void bindSlugTextures(GLuint p, const SlugTextures& t, int first) {
     glUniform1i(glGetUniformLocation(p, "uSlugBands"), first + 1);
     glUniform1i(glGetUniformLocation(p, "uSlugInline"), first + 2);
     glUniform1i(glGetUniformLocation(p, "uSlugInlineStride"), t.stride);
+    glUniform1f(glGetUniformLocation(p, "uSlugGrowEm"), t.growEm);
 }
 
 void drawSlug(const Job& job) {
