@@ -102,14 +102,15 @@ int runExport(const std::vector<std::string>& argv, const std::string& commandLi
     r.outDir = a.get("--out");
     r.commandLine = commandLine;
 
-    auto session = Session::open(r.fontPath, r.face, r.settings.font);
-    if (!session.ok()) return fail(kExitRuntime, session.error());
-    auto summary = exportMethod(r, session.value()->font);
+    // The default instance: export does not take --variations yet.
+    std::unique_ptr<Session> session;
+    if (int rc = Session::open(r.fontPath, r.face, r.settings.font, {}, session)) return rc;
+    auto summary = exportMethod(r, session->font);
     if (!summary.ok()) return fail(kExitRuntime, summary.error());
     for (char32_t c : summary.value().missing) {
         char cp[16];
         std::snprintf(cp, sizeof cp, "%04X", static_cast<unsigned>(c));
-        warn(session.value()->font->fileName() + " has no glyph for U+" + cp + " '" + encodeUtf8(c) +
+        warn(session->font->fileName() + " has no glyph for U+" + cp + " '" + encodeUtf8(c) +
              "'; exported as .notdef.");
     }
     std::printf("%s: %s of %d glyphs, %zu files\n", r.outDir.c_str(), r.method.c_str(), summary.value().glyphs,
