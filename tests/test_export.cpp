@@ -170,9 +170,10 @@ TEST_F(Export, EveryMethodsLoaderImageMatchesRender) {
         }
         EXPECT_LE(worst, kMaxGreyDiff) << "loader vs render, worst pixel";
         EXPECT_GT(ink, 2000) << "the text is drawn";
-        if (c.method == "slug")
+        if (c.method == "slug") {
             EXPECT_FLOAT_EQ(loadJson(path(c.name) + "/slug.json")["textures"]["growEm"].get<float>(),
                             static_cast<float>(c.growEm));
+        }
     }
 }
 
