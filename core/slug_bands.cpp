@@ -5,6 +5,7 @@
 #include <cstring>
 #include <limits>
 
+#include "overlap_removal.h"
 #include "parallel.h"
 #include "slug_cells.h"
 
@@ -206,7 +207,9 @@ Result<void> checkSlugSettings(const SlugSettings& s) {
     return {};
 }
 
-double slugBandGrowthEm(const SlugSettings& s) { return s.aa == SlugAa::Ss ? 0.5 / s.ssMinPx : 0.0; }
+double slugBandGrowthEm(const SlugSettings& s) {
+    return s.aa == SlugAa::Ss || s.aa == SlugAa::Exact ? 0.5 / s.ssMinPx : 0.0;
+}
 
 void chooseSlugBandCounts(const std::vector<QuadCurve>& curves, const Box& emBox, const SlugSettings& s,
                           double autoBudget, int& hbands, int& vbands) {
@@ -256,7 +259,10 @@ struct GlyphBuild {
 GlyphBuild buildGlyph(const Outline& outline, uint32_t id, const SlugSettings& o, double autoBudget) {
     GlyphBuild g;
     g.info.glyph = id;
-    g.contours = quantiseOutline(outline, o.precision);
+    // Exact sums areas: a region covered twice would count twice, so it stores the boundary of
+    // the filled region instead (the other modes keep the font's contours, as the thesis).
+    g.contours = o.aa == SlugAa::Exact ? quantiseOutline(removeOverlaps(outline, o.evenOdd).outline, o.precision)
+                                       : quantiseOutline(outline, o.precision);
     std::vector<QuadCurve> flat;
     for (const auto& c : g.contours) flat.insert(flat.end(), c.begin(), c.end());
     g.info.curves = static_cast<int>(flat.size());
@@ -351,6 +357,7 @@ Result<SlugData> buildSlugData(const std::vector<const Outline*>& outlines, cons
 
     SlugData d;
     d.precision = o.precision;
+    d.expandEm = static_cast<float>(slugBandGrowthEm(o));
     CurveWriter curves(o.precision);
     std::vector<uint16_t>& bands = d.bandTexels;
     std::vector<std::pair<std::size_t, uint32_t>> entries;  // (band texel, curve texel) of every list entry
