@@ -15,13 +15,20 @@ int failWith(const std::string& message, char* err, size_t errSize) {
     return 1;
 }
 
-int writeImage(const char* path, int width, int height, int channels, const unsigned char* pixels, char* err,
+int writeImage(const char* path, int width, int height, int channels, int bitsPerChannel, const void* pixels, char* err,
                size_t errSize) {
+    if (bitsPerChannel != 8 && bitsPerChannel != 16)
+        return failWith(std::string(path) + ": " + std::to_string(bitsPerChannel) + " bits a channel cannot be written.", err,
+                        errSize);
+    const OIIO::TypeDesc type = bitsPerChannel == 16 ? OIIO::TypeDesc::UINT16 : OIIO::TypeDesc::UINT8;
     auto out = OIIO::ImageOutput::create(path);
     if (!out) return failWith(std::string(path) + ": cannot create an image file of this type.", err, errSize);
-    OIIO::ImageSpec spec(width, height, channels, OIIO::TypeDesc::UINT8);
+    OIIO::ImageSpec spec(width, height, channels, type);
+    // The pixels are data (distance fields, selectors), not colour over alpha: stored as given,
+    // never un-premultiplied by the alpha channel on the way.
+    spec.attribute("oiio:UnassociatedAlpha", 1);
     if (!out->open(path, spec)) return failWith(std::string(path) + ": cannot be written (" + out->geterror() + ").", err, errSize);
-    bool ok = out->write_image(OIIO::TypeDesc::UINT8, pixels);
+    bool ok = out->write_image(type, pixels);
     ok = out->close() && ok;
     if (!ok) return failWith(std::string(path) + ": write failed (" + out->geterror() + ").", err, errSize);
     return 0;

@@ -8,7 +8,9 @@ namespace {
 
 std::string res(int r) { return " (" + std::to_string(r) + " × " + std::to_string(r) + ")"; }
 
-std::string slugLabel(SlugAa aa) { return aa == SlugAa::Avg ? "Slug" : aa == SlugAa::Ss ? "Slug + SS" : "Slug + WA"; }
+std::string slugLabel(SlugAa aa) {
+    return aa == SlugAa::Avg ? "Slug" : aa == SlugAa::Ss ? "Slug + SS" : aa == SlugAa::Wa ? "Slug + WA" : "Slug + exact";
+}
 
 // One row per method: id, thesis, description, family, the keys it reads, its corner threshold,
 // its debug views, its field views, its label, its build stages with the keys each reads.
@@ -21,20 +23,30 @@ std::vector<MethodInfo> builtInMethods() {
          [](const Settings&) { return std::string("Pre-rasterized"); },
          {{"bitmaps", {"atlas.px", "atlas.source"}}, {"upload", {"atlas.mipmaps"}}}},
         {"sdf", "3, 3.3", "single-channel signed distance field atlas", F::DistanceField,
-         {"sdf.res", "sdf.spread", "sdf.step"}, "hybrid.theta_max", {}, FieldViews::Field,
+         {"sdf.res", "sdf.spread", "sdf.step", "sdf.bits"}, "hybrid.theta_max", {}, FieldViews::Field,
          [](const Settings& s) { return "SDF" + res(s.sdf.res); },
-         {{"fields", {"sdf.res", "sdf.spread"}}, {"program", {"sdf.step"}}}},
+         {{"fields", {"sdf.res", "sdf.spread", "sdf.bits"}}, {"program", {"sdf.step"}}}},
         {"msdf", "3.2", "multi-channel SDF (Chlumsky): edge colouring + median, overlap-safe, error-corrected",
          F::DistanceField,
-         {"sdf.step", "msdf.res", "msdf.spread", "msdf.angle", "msdf.correction", "msdf.mode"}, "msdf.angle", {},
-         FieldViews::Field, [](const Settings& s) { return (s.msdf.mtsdf ? "MTSDF" : "MSDF") + res(s.msdf.res); },
-         {{"fields", {"msdf.res", "msdf.spread", "msdf.angle", "msdf.correction", "msdf.mode"}},
-          {"program", {"sdf.step", "msdf.mode"}}}},
+         {"sdf.step", "msdf.res", "msdf.spread", "msdf.angle", "msdf.correction", "msdf.mode", "msdf.bits", "msdf.filter"},
+         "msdf.angle", {}, FieldViews::Field,
+         [](const Settings& s) { return (s.msdf.mtsdf ? "MSDF + true distance" : "MSDF") + res(s.msdf.res); },
+         {{"fields", {"msdf.res", "msdf.spread", "msdf.angle", "msdf.correction", "msdf.mode", "msdf.bits"}},
+          {"program", {"sdf.step", "msdf.mode", "msdf.filter"}}}},
+        {"mtsdf", "3.2, 9.1 (ours)",
+         "MSDF + true distance in alpha, 16-bit, one filtered fetch: median magnified, distance minified", F::DistanceField,
+         {"msdf.angle", "msdf.correction", "mtsdf.res", "mtsdf.spread", "mtsdf.bits", "mtsdf.filter", "mtsdf.step",
+          "mtsdf.footprint_from", "mtsdf.blend_from", "mtsdf.blend_width"},
+         "msdf.angle", {}, FieldViews::Field, [](const Settings& s) { return "MTSDF" + res(s.mtsdf.res); },
+         {{"fields", {"msdf.angle", "msdf.correction", "mtsdf.res", "mtsdf.spread", "mtsdf.bits"}},
+          {"program", {"mtsdf.filter", "mtsdf.step", "mtsdf.footprint_from"}},
+          {"draw", {"mtsdf.blend_from", "mtsdf.blend_width", "mtsdf.footprint_from"}}}},
         {"slug", "4", "winding number from quadratic curves in the pixel shader, banded", F::Slug,
          {"slug.hbands", "slug.vbands", "slug.aa", "slug.ss_min_px", "slug.precision", "slug.fill"}, "hybrid.theta_max",
          {D::Cost, D::Bands}, FieldViews::None, [](const Settings& s) { return slugLabel(s.slug.aa); },
-         // The bands read slug.aa only through ss's growth (slugBandGrowthEm).
-         {{"bands", {"slug.hbands", "slug.vbands", "slug.precision", "slug.aa", "slug.ss_min_px"}},
+         // The bands read slug.aa through ss's and exact's growth and exact's overlap removal,
+         // which reads slug.fill (slugDataKey).
+         {{"bands", {"slug.hbands", "slug.vbands", "slug.precision", "slug.aa", "slug.ss_min_px", "slug.fill"}},
           {"program", {"slug.aa", "slug.fill"}}}},
         {"hybrid-stencil", "5.2", "Slug in corner triangles marked in the stencil buffer, SDF elsewhere", F::Hybrid,
          {"sdf.step", "hybrid.sdf_res", "hybrid.slug_aa", "hybrid.theta_max", "hybrid.side_texels"}, "hybrid.theta_max",

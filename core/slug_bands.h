@@ -52,8 +52,8 @@ constexpr double kSlugAutoBudget = 4;
 /// Why `s` cannot be built (band counts outside 1–32 and not 0 = auto, precision not 16 or 32,
 /// ss_min_px not positive), or nothing: the one check of SlugSettings, made by buildSlugData.
 Result<void> checkSlugSettings(const SlugSettings& s);
-/// Extra growth of every band, em, for the settings' AA: ss samples reach half a pixel at
-/// slug.ss_min_px, so its bands widen by that much; 0 for the others.
+/// Extra growth of every band, em, for the settings' AA: ss samples and exact's pixel heights
+/// reach half a pixel at slug.ss_min_px, so their bands widen by that much; 0 for the others.
 double slugBandGrowthEm(const SlugSettings& s);
 
 /// One glyph's place in the textures: what a vertex needs to find its bands.
@@ -75,6 +75,7 @@ struct SlugGlyphInfo {
 
 struct SlugData {
     int precision = 16;
+    float expandEm = 0;                // the bands' growth beyond kSlugBandOverlapEm (slugBandGrowthEm)
     int curveRows = 0;
     std::vector<uint16_t> curveHalf;   // precision 16: RGBA16F bits, 4096 × curveRows × 4
     std::vector<float> curveFloat;     // precision 32: RGBA32F, 4096 × curveRows × 4
@@ -112,7 +113,8 @@ void chooseSlugBandCounts(const std::vector<QuadCurve>& curves, const Box& emBox
 std::vector<std::vector<QuadCurve>> quantiseOutline(const Outline& outline, int precision);
 
 /// Builds the textures for `outlines` (one per glyph, `ids[i]` naming it) with the settings'
-/// bands, precision and AA growth; the error names `where` and the glyph when a glyph's band
+/// bands, precision and AA growth (for exact: the overlaps removed under the fill rule,
+/// core/overlap_removal.h); the error names `where` and the glyph when a glyph's band
 /// data passes the 16-bit offsets, or the setting checkSlugSettings refuses.
 Result<SlugData> buildSlugData(const std::vector<const Outline*>& outlines, const std::vector<uint32_t>& ids,
                                const SlugSettings& settings, const std::string& where,
@@ -120,5 +122,9 @@ Result<SlugData> buildSlugData(const std::vector<const Outline*>& outlines, cons
 /// The same for glyphs of a font (outlines loaded through the font's cache).
 Result<SlugData> buildSlugData(const Font& font, const std::vector<uint32_t>& glyphs, const SlugSettings& settings,
                                double autoBudget = kSlugAutoBudget);
+/// What buildSlugData reads of `settings` and `autoBudget`, as text: two settings with the same
+/// key build the same data (avg and wa share theirs; ss and exact grow the bands, exact also
+/// removes overlaps under the fill rule). A build cache's key (core/gl/build_cache.h).
+std::string slugDataKey(const SlugSettings& settings, double autoBudget = kSlugAutoBudget);
 
 }  // namespace gs

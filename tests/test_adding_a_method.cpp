@@ -9,6 +9,7 @@
 #include <algorithm>
 
 #include "cli_args.h"
+#include "build_cache.h"
 #include "commands.h"
 #include "field_renderer.h"
 #include "gpu_test_env.h"
@@ -19,6 +20,7 @@
 #include "report.h"
 #include "sdf_generator.h"
 #include "test_helpers.h"
+#include "text_layout.h"
 
 namespace {
 
@@ -31,11 +33,13 @@ struct DummyMethod {
     gs::ScopedMethodRow row{gs::MethodInfo{
         "dummy", "(test)", "the SDF's builder and shader under another id", gs::MethodFamily::DistanceField,
         {"sdf.res", "sdf.spread"}, "hybrid.theta_max", {}, gs::FieldViews::Field,
-        [](const gs::Settings& s) { return "Dummy " + std::to_string(s.sdf.res); }}};
-    gs::ScopedRendererRow renderer{gs::RendererRow{"dummy", [](const gs::Settings& s, gs::BuildCache*) {
+        [](const gs::Settings& s) { return "Dummy " + std::to_string(s.sdf.res); },
+        {{"fields", {"sdf.res", "sdf.spread"}}}}};
+    gs::ScopedRendererRow renderer{gs::RendererRow{"dummy", [](const gs::Settings& s, gs::BuildCache* cache) {
         gs::SdfSettings sdf = s.sdf;
-        return gs::FieldRenderer::create(
-            {"dummy", "sdf.frag", {}, [sdf](const gs::Outline& o) { return gs::generateSdf(o, sdf); }});
+        return gs::FieldRenderer::create({"dummy", "sdf.frag", {}, [sdf](const gs::Outline& o) { return gs::generateSdf(o, sdf); },
+                                          {}, false, gs::fieldStageKey("dummy", s)},
+                                         cache);
     }}};
 };
 
@@ -154,4 +158,29 @@ TEST(AddingAMethod, TheChartRunMeasuresItLikeTheMethodItCopies) {
     auto label = gs::Font::load(gs::test::fontPath("OpenSans-Regular.ttf"));
     auto chart = run.value()->chart(*label.value(), gs::ChartStyle{});
     EXPECT_TRUE(chart.ok()) << chart.error();
+}
+
+TEST(AddingAMethod, ItsRowsStagesKeyItsCachedFields) {
+    GS_REQUIRE_GPU();
+    DummyMethod dummy;
+    auto font = gs::Font::load(gs::test::fontPath("OpenSans-Regular.ttf"));
+    ASSERT_TRUE(font.ok()) << font.error();
+    auto layout = gs::layoutText(*font.value(), U"aHg", 24, gs::Vec2(4, 30));
+    ASSERT_TRUE(layout.ok()) << layout.error();
+    gs::Scene scene{font.value(), {}, 24};
+    for (const auto& g : layout.value().glyphs) scene.glyphs.push_back({g.glyph, g.penPx});
+    gs::BuildCache cache;
+    auto fieldsBuilt = [&](const gs::Settings& s) {
+        auto r = gs::createRenderer("dummy", s, &cache);
+        EXPECT_TRUE(r.ok()) << r.error();
+        if (!r.ok() || !r.value()->setScene(scene).ok()) return -1;
+        for (const auto& st : r.value()->stats().stages)
+            if (st.name == "fields") return st.built;
+        return -1;
+    };
+    gs::Settings coarse;
+    ASSERT_TRUE(gs::applySetting(coarse, "sdf.res=32").ok());
+    EXPECT_EQ(fieldsBuilt(gs::Settings{}), 3);
+    EXPECT_EQ(fieldsBuilt(coarse), 3) << "sdf.res is in the row's fields stage";
+    EXPECT_EQ(fieldsBuilt(gs::Settings{}), 0) << "the first build's fields are reused";
 }

@@ -70,6 +70,16 @@ Settings with(const std::string& assignment) {
     return s;
 }
 
+// Another valid value of `spec` than the default's, far from it so that the change shows: the
+// next choice; auto for a number that may be auto; else the lowest value (the highest where the
+// default is the lowest).
+std::string otherValue(const ParamSpec& spec) {
+    const double d = spec.read(Settings{});
+    if (spec.kind == ParamKind::Choice) return spec.choices[(static_cast<std::size_t>(d) + 1) % spec.choices.size()];
+    if (spec.orAuto && d != 0) return "auto";
+    return spec.format(d != spec.lo ? spec.lo : spec.hi);
+}
+
 std::shared_ptr<const Font> openSans() {
     auto f = Font::load(test::fontPath("OpenSans-Regular.ttf"));
     EXPECT_TRUE(f.ok()) << f.error();
@@ -135,6 +145,13 @@ TEST(BuildCache, AStepOrAaChangeRebuildsNoCpuData) {
     EXPECT_EQ(wa.rgba, build("slug", with("slug.aa=wa"), nullptr, scene).rgba);
     Built ss = build("slug", with("slug.aa=ss"), &cache, scene);
     EXPECT_EQ(built(ss, "bands"), 1);
+    // atlas.mipmaps is the upload's: the same bitmaps, mipmapped.
+    Built plain = build("atlas", Settings{}, &cache, scene);
+    EXPECT_EQ(built(plain, "bitmaps"), 7);
+    Built mipmapped = build("atlas", with("atlas.mipmaps=on"), &cache, scene);
+    EXPECT_EQ(built(mipmapped, "bitmaps"), 0);
+    EXPECT_EQ(reused(mipmapped, "bitmaps"), 7);
+    EXPECT_EQ(mipmapped.rgba, build("atlas", with("atlas.mipmaps=on"), nullptr, scene).rgba);
     // A key a stage reads rebuilds it: msdf.angle remakes the fields.
     build("msdf", Settings{}, &cache, scene);
     Built angle = build("msdf", with("msdf.angle=150"), &cache, scene);
@@ -187,4 +204,70 @@ TEST(BuildCache, EveryKeyOfAMethodIsReadByOneOfItsStages) {
     }
     EXPECT_EQ(stageKey("hybrid-combined", "sdf", with("hybrid.sdf_res=32")), "sdf|hybrid.sdf_res=32");
     EXPECT_EQ(stageKey("hybrid-error", "sdf", Settings{}), stageKey("hybrid-tiles", "sdf", Settings{}));
+}
+
+// The method table's stage rows decide what a cached build reuses: a key missing from the stage
+// that reads it would reuse a stale result. Every key of every method, changed alone after a
+// build of the defaults filled the cache, must draw what a build from scratch draws; so too from
+// slug.aa=exact, whose bands read more (the growth, and the overlap removal under the fill rule).
+// The strokes font's contours overlap where strokes join, so the fill rule shows.
+TEST(BuildCache, EveryKeyChangedAloneDrawsWhatABuildFromScratchDraws) {
+    GS_REQUIRE_GPU();
+    auto font = Font::load(test::fontPath("GlyphscopeStrokes-VF.ttf"));
+    ASSERT_TRUE(font.ok()) << font.error();
+    Scene scene = sceneOf(font.value(), U"HOA", 24);
+    for (const std::string base : {"", "slug.aa=exact"})
+        for (const auto& m : methodList()) {
+            const std::string baseKey = base.substr(0, base.find('='));
+            if (!base.empty() && std::find(m.params.begin(), m.params.end(), baseKey) == m.params.end()) continue;
+            Settings from = base.empty() ? Settings{} : with(base);
+            BuildCache cache;
+            Built first = build(m.id, from, &cache, scene);
+            ASSERT_FALSE(first.rgba.empty()) << m.id;
+            for (const auto& key : m.params) {
+                const ParamSpec* spec = findParam(key);
+                ASSERT_TRUE(spec) << key;
+                if (key == baseKey) continue;
+                const std::string assignment = key + "=" + otherValue(*spec);
+                Settings changed = from;
+                ASSERT_TRUE(applySetting(changed, assignment).ok()) << assignment;
+                Built cached = build(m.id, changed, &cache, scene);
+                Built fresh = build(m.id, changed, nullptr, scene);
+                EXPECT_EQ(cached.rgba, fresh.rgba) << m.id << " " << base << " " << assignment;
+                // And back: the first build's entries are still its own.
+                EXPECT_EQ(build(m.id, from, &cache, scene).rgba, first.rgba) << m.id << " " << base << " after " << assignment;
+            }
+        }
+}
+
+// Glyph indices are per font: another instance of a variable font, or another cubic tolerance,
+// is another Font and builds its own fields, bands and regions.
+TEST(BuildCache, InstancesAndTolerancesAreTheirOwnEntries) {
+    GS_REQUIRE_GPU();
+    auto load = [](const std::string& variations, double tol) -> std::shared_ptr<const Font> {
+        auto v = parseVariations(variations);
+        EXPECT_TRUE(v.ok()) << v.error();
+        auto f = Font::load(test::fontPath("GlyphscopeStrokes-VF.ttf"), 0, tol, v.value());
+        EXPECT_TRUE(f.ok()) << f.error();
+        return f.ok() ? f.value() : nullptr;
+    };
+    auto thin = load("wght=100", 0.001), bold = load("wght=900", 0.001), coarse = load("wght=900", 0.05);
+    ASSERT_TRUE(thin && bold && coarse);
+    for (const char* method : {"sdf", "slug", "hybrid-combined"}) {
+        BuildCache cache;
+        const std::string stage = std::string(method) == "slug" ? "bands" : std::string(method) == "sdf" ? "fields" : "sdf";
+        Built a = build(method, Settings{}, &cache, sceneOf(thin, U"HOX", 40));
+        for (const auto& font : {bold, coarse}) {
+            Scene scene = sceneOf(font, U"HOX", 40);
+            Built cached = build(method, Settings{}, &cache, scene);
+            EXPECT_EQ(reused(cached, stage), 0) << method;
+            EXPECT_GT(built(cached, stage), 0) << method;
+            EXPECT_EQ(cached.rgba, build(method, Settings{}, nullptr, scene).rgba) << method;
+            EXPECT_NE(cached.rgba, a.rgba) << method;
+        }
+        // The same Font object again: all reused.
+        Built again = build(method, Settings{}, &cache, sceneOf(thin, U"HOX", 40));
+        EXPECT_EQ(built(again, stage), 0) << method;
+        EXPECT_EQ(again.rgba, a.rgba) << method;
+    }
 }

@@ -171,3 +171,64 @@ TEST_F(HybridGpu, ErrorRuleDrawsLessSlugThanCornerRule) {
     ASSERT_TRUE(rc.ok() && re.ok());
     EXPECT_LE(re.value().rmse.mean, rc.value().rmse.mean * 1.05);
 }
+
+// hybrid.slug_aa=exact: the Slug region draws the pixel's area, and hybrid-error measures its mask
+// against that Slug (core/hybrid_regions_error's model). Each hybrid is at least as close to the
+// reference as with WA, at a size where the Slug region is large and one where it is small.
+TEST_F(HybridGpu, ExactSlugRegionIsNoWorseThanWa) {
+    auto font = test::loadFont("OpenSans-Regular.ttf");
+    ASSERT_TRUE(font);
+    GlyphSet set = protocolGlyphs(*font, "AHOgkw3");
+    ReferenceCache refs;
+    OffscreenTarget target;
+    for (const char* id : {"hybrid-stencil", "hybrid-error"}) {
+        Settings wa, exact;
+        exact.hybrid.slugAa = SlugAa::Exact;
+        auto rw = make(id, wa), re = make(id, exact);
+        ASSERT_TRUE(rw && re);
+        for (double size : {24.0, 96.0}) {
+            auto a = runQuality(*rw, font, set, size, refs, target), b = runQuality(*re, font, set, size, refs, target);
+            ASSERT_TRUE(a.ok() && b.ok());
+            std::printf("%s %.0f px: wa %.3f, exact %.3f\n", id, size, a.value().rmse.mean, b.value().rmse.mean);
+            EXPECT_LE(b.value().rmse.mean, a.value().rmse.mean + 1e-3) << id << " at " << size << " px";
+        }
+    }
+}
+
+TEST_F(HybridGpu, OverlappingContoursDrawAsTheirUnion) {
+    // Issue 16: two overlapping squares at 50 px. A distance field that measured to every curve
+    // took the edges buried in the other square's ink for outline, and hybrid-error drew a streak
+    // about 11% too light along them (its error mask missed it at that phase). Each contour pair
+    // must draw as the single contour of their union does (the nonzero rule), within a few
+    // grey levels, for every method with a field.
+    auto square = [](double x0, double y0, double side) { return test::square(x0, y0, side).contours[0]; };
+    Outline crossing, nested, unionShape;
+    // Edges 0.1 px off pixel centres at 50 px, so no method's trouble with edges on sample rows
+    // hides the streak.
+    crossing.contours = {square(0.062, 0.062, 0.5), square(0.262, 0.262, 0.5)};
+    nested.contours = {square(0.062, 0.062, 0.7), square(0.212, 0.212, 0.4)};  // the inner one filled twice
+    unionShape.contours.push_back(test::polygon({{0.062, 0.062}, {0.562, 0.062}, {0.562, 0.262}, {0.762, 0.262},
+                                                 {0.762, 0.762}, {0.262, 0.762}, {0.262, 0.562}, {0.062, 0.562}}));
+    Outline big = test::square(0.062, 0.062, 0.7);
+    auto font = Font::synthetic("overlaps.ttf",
+                                {{0, "crossing", crossing, 0.8}, {0, "nested", nested, 0.8},
+                                 {0, "union", unionShape, 0.8}, {0, "big", big, 0.8}},
+                                {'a', 'b', 'c', 'd'});
+    GlyphSet set = protocolGlyphs(*font, "abcd");
+    ASSERT_EQ(set.glyphs.size(), 4u);
+    ReferenceCache refs;
+    OffscreenTarget target;
+    for (const char* id : {"sdf", "msdf", "hybrid-stencil", "hybrid-tiles", "hybrid-combined", "hybrid-error"}) {
+        auto r = make(id);
+        ASSERT_TRUE(r);
+        auto run = runQuality(*r, font, set, 50, refs, target);
+        ASSERT_TRUE(run.ok()) << run.error();
+        const auto& g = run.value().glyphs;
+        std::printf("%-16s max |error| crossing %.1f, nested %.1f, union %.1f, square %.1f grey\n", id, g[0].error.maxAbs,
+                    g[1].error.maxAbs, g[2].error.maxAbs, g[3].error.maxAbs);
+        EXPECT_LT(g[0].error.maxAbs, g[2].error.maxAbs + 6) << id << ": crossing squares vs their union";
+        EXPECT_LT(g[1].error.maxAbs, g[3].error.maxAbs + 6) << id << ": nested squares vs the outer one";
+        EXPECT_LT(g[0].error.rmse, g[2].error.rmse + 0.5) << id;
+        EXPECT_LT(g[1].error.rmse, g[3].error.rmse + 0.5) << id;
+    }
+}

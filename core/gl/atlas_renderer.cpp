@@ -2,12 +2,13 @@
 
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <set>
 
+#include "build_cache.h"
 #include "glyph_atlas.h"
 #include "parallel.h"
 #include "reference_rasterizer.h"
-#include "build_cache.h"
 #include "stopwatch.h"
 
 namespace gs {
@@ -15,6 +16,8 @@ namespace gs {
 Result<std::unique_ptr<MethodRenderer>> AtlasRenderer::create(const Settings& s, BuildCache* cache) {
     std::unique_ptr<AtlasRenderer> r(new AtlasRenderer());
     r->settings_ = s.atlas;
+    r->cache_ = cache;
+    r->bitmapsKey_ = stageKey("atlas", "bitmaps", s);
     auto prog = cachedProgram(cache, "atlas.vert", "atlas.frag", {}, r->createLog_);
     if (!prog.ok()) return makeError(prog.error());
     r->program_ = std::move(prog.value());
@@ -27,6 +30,7 @@ struct AtlasRenderer::Prepared : PreparedScene {
     std::vector<std::pair<uint32_t, Bitmap>> made;     // bitmaps the renderer did not have
     bool reusesCache = false;                          // the rest are expected in the cache (this size and font)
     int wanted = 0;                                    // distinct glyphs of the scene
+    int rasterized = 0;                                // of `made`, those not from the BuildCache
     double cpuMs = 0;
 };
 
@@ -47,8 +51,22 @@ Result<std::shared_ptr<PreparedScene>> AtlasRenderer::prepare(const Scene& scene
     auto fits = checkAtlasBitmaps(font, std::vector<uint32_t>(wanted.begin(), wanted.end()), S, maxTexture_);
     if (!fits.ok()) return makeError("atlas: " + fits.error());
     std::vector<Bitmap> made(missing.size());
+    // Bitmaps the BuildCache has (the same bitmaps stage keys, size, font and glyph) are copied.
+    const bool cached = cache_ && !bitmapsKey_.empty();
+    auto cacheKey = [&](uint32_t g) {
+        char size[40];
+        std::snprintf(size, sizeof size, "|size=%.17g|", S);
+        return bitmapsKey_ + size + fontKey(scene.font.get()) + std::to_string(g);
+    };
+    std::vector<std::size_t> todo;
+    for (std::size_t i = 0; i < missing.size(); ++i) {
+        auto hit = cached ? cache_->find<Bitmap>(cacheKey(missing[i])) : nullptr;
+        if (hit) made[i] = *hit;
+        else todo.push_back(i);
+    }
     std::vector<std::string> errors(missing.size());
-    bool finished = parallelForWithProgress(missing.size(), progress, "bitmaps", [&](std::size_t i) {
+    bool finished = parallelForWithProgress(todo.size(), progress, "bitmaps", [&](std::size_t t) {
+        const std::size_t i = todo[t];
         auto glyph = font.glyph(missing[i]);
         if (!glyph.ok()) {
             errors[i] = glyph.error();
@@ -89,9 +107,14 @@ Result<std::shared_ptr<PreparedScene>> AtlasRenderer::prepare(const Scene& scene
     if (!finished) return makeError(id() + ": the build was cancelled.");
     for (const auto& e : errors)
         if (!e.empty()) return makeError(e);
+    if (cached)
+        for (std::size_t i : todo)
+            cache_->store(cacheKey(missing[i]), std::make_shared<const Bitmap>(made[i]), made[i].coverage.size() + 64,
+                          scene.font);
     auto out = std::make_shared<Prepared>();
     out->sizePx = S;
     out->reusesCache = reuse;
+    out->rasterized = static_cast<int>(todo.size());
     for (std::size_t i = 0; i < missing.size(); ++i) out->made.emplace_back(missing[i], std::move(made[i]));
     out->wanted = static_cast<int>(wanted.size());
     out->cpuMs = msSince(start);
@@ -109,7 +132,7 @@ Result<void> AtlasRenderer::upload(const Scene& scene, std::shared_ptr<PreparedS
     if (S != bitmapSizePx_ || scene.font != bitmapsFont_) bitmaps_.clear();
     bitmapSizePx_ = S;
     bitmapsFont_ = scene.font;
-    const int rasterized = static_cast<int>(p->made.size());
+    const int rasterized = p->rasterized;
     for (auto& [g, bm] : p->made) bitmaps_[g] = std::move(bm);
     p->made.clear();
     std::set<uint32_t> wanted;
@@ -131,7 +154,8 @@ Result<void> AtlasRenderer::upload(const Scene& scene, std::shared_ptr<PreparedS
         return makeError("atlas: the glyph atlas needs " + std::to_string(pack.width) + "×" +
                          std::to_string(pack.height) + " texels, past this GPU's limit of " + std::to_string(maxTex) + ".");
     std::vector<uint8_t> pixels(static_cast<std::size_t>(pack.width) * pack.height, 0);
-    std::map<uint32_t, AtlasRect> where;
+    std::map<uint32_t, AtlasRect>& where = rects_;
+    where.clear();
     for (std::size_t i = 0; i < order.size(); ++i) {
         const Bitmap& bm = bitmaps_[order[i]];
         const AtlasRect& r = pack.rects[i];
@@ -140,6 +164,8 @@ Result<void> AtlasRenderer::upload(const Scene& scene, std::shared_ptr<PreparedS
             std::copy_n(&bm.coverage[static_cast<std::size_t>(y) * bm.w], bm.w,
                         &pixels[static_cast<std::size_t>(r.y + y) * pack.width + r.x]);
     }
+    atlasW_ = pack.width;
+    atlasH_ = pack.height;
     int levels = 1;
     if (settings_.mipmaps)
         while ((std::max(pack.width, pack.height) >> levels) > 0) ++levels;
@@ -172,11 +198,16 @@ Result<void> AtlasRenderer::upload(const Scene& scene, std::shared_ptr<PreparedS
     stats_.gpuBytes = pixels.size() * (levels > 1 ? 4 : 3) / 3 + quads_.gpuBytes();
     // The build's CPU and GL stages, not the time the result waited between them.
     stats_.buildMs = p->cpuMs + msSince(start);
-    // The bitmaps are this renderer's own (a new renderer rasterizes again); no BuildCache for them.
     stats_.stages = createLog_;
     noteStage(stats_.stages, "bitmaps", rasterized, p->wanted - rasterized, p->cpuMs);
     noteStage(stats_.stages, "upload", 1, 0, msSince(start));
     return {};
+}
+
+std::optional<AtlasRect> AtlasRenderer::bitmapBox(uint32_t glyph) const {
+    auto it = bitmaps_.find(glyph);
+    if (it == bitmaps_.end() || it->second.w == 0) return std::nullopt;
+    return AtlasRect{it->second.x0, it->second.y0, it->second.w, it->second.h};
 }
 
 void AtlasRenderer::draw(const DrawParams& p) {

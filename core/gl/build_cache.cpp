@@ -3,14 +3,22 @@
 #include <chrono>
 #include <cstdio>
 
+#include "shader_source.h"
 #include "stopwatch.h"
 
 namespace gs {
 
 Result<std::shared_ptr<const Program>> BuildCache::program(const std::string& vertFile, const std::string& fragFile,
                                                            const std::vector<std::string>& defines, bool& reused) {
-    std::string key = vertFile + "|" + fragFile;
-    for (const auto& d : defines) key += "|" + d;
+    // The key is what the driver compiles: each stage's text with its includes resolved (the
+    // embedded shaders/ files) and the defines.
+    std::string key;
+    for (const std::string* file : {&vertFile, &fragFile}) {
+        auto text = shaderWithIncludes(*file);
+        if (!text.ok()) return makeError(text.error());
+        key += "\n#stage " + *file + "\n" + text.value();
+    }
+    for (const auto& d : defines) key += "\n#define " + d;
     auto it = programs_.find(key);
     reused = it != programs_.end();
     if (reused) return it->second;
@@ -80,12 +88,11 @@ Result<std::shared_ptr<const Program>> cachedProgram(BuildCache* cache, const st
 Result<std::shared_ptr<const SlugData>> cachedSlugData(BuildCache* cache, const std::shared_ptr<const Font>& font,
                                                        const std::vector<uint32_t>& glyphs,
                                                        const SlugSettings& settings, double autoBudget, bool& reused) {
-    char head[160];
-    std::snprintf(head, sizeof head, "h=%d|v=%d|p=%d|grow=%.17g|budget=%.17g|", settings.hbands, settings.vbands,
-                  settings.precision, slugBandGrowthEm(settings), autoBudget);
-    std::string key = "bands|" + fontKey(font.get()) + head;
-    for (uint32_t g : glyphs) key += std::to_string(g) + ",";
     reused = false;
+    // Refused settings stay refused, cached or not.
+    if (auto valid = checkSlugSettings(settings); !valid.ok()) return makeError(font->fileName() + ": " + valid.error());
+    std::string key = "bands|" + fontKey(font.get()) + slugDataKey(settings, autoBudget) + "|glyphs=";
+    for (uint32_t g : glyphs) key += std::to_string(g) + ",";
     if (cache)
         if (auto hit = cache->find<SlugData>(key)) {
             reused = true;
@@ -99,9 +106,17 @@ Result<std::shared_ptr<const SlugData>> cachedSlugData(BuildCache* cache, const 
 }
 
 std::string fontKey(const Font* font) {
-    char buf[40];
-    std::snprintf(buf, sizeof buf, "font@%p|", static_cast<const void*>(font));
-    return buf;
+    // The address names the object (an instance of a variable font, a cubic tolerance: each is
+    // its own Font; the entries keep theirs alive, so it is not reused while it is a key); the
+    // rest says which font that is, for a reader of the keys.
+    char head[64];
+    std::snprintf(head, sizeof head, "font@%p|", static_cast<const void*>(font));
+    if (!font) return head;
+    char tol[40];
+    std::snprintf(tol, sizeof tol, "|%d|tol=%.9g|", font->face(), font->cubicToleranceEm());
+    std::string k = head + font->path() + tol;
+    for (double c : font->designCoords()) k += std::to_string(c) + ",";
+    return k + "|";
 }
 
 std::string stageKey(const std::string& method, const std::string& stage, const Settings& s) {
@@ -115,6 +130,11 @@ std::string stageKey(const std::string& method, const std::string& stage, const 
             return k;
         }
     return "";
+}
+
+std::string fieldStageKey(const std::string& method, const Settings& s) {
+    std::string k = stageKey(method, "fields", s);
+    return k.empty() ? k : method + ":" + k;
 }
 
 }  // namespace gs

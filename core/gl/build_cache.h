@@ -22,8 +22,9 @@ public:
     /// `budgetBytes`: the CPU stage results kept, least recently used dropped first.
     explicit BuildCache(std::size_t budgetBytes = std::size_t(512) << 20) : budget_(budgetBytes) {}
 
-    /// The program of these files and defines, compiled once (GL thread; the cache's context).
-    /// `reused` says whether it was compiled before.
+    /// The program of these files and defines, compiled once: kept by the text the driver
+    /// compiles (each file with its includes resolved) and the defines (GL thread; the cache's
+    /// context). `reused` says whether it was compiled before.
     Result<std::shared_ptr<const Program>> program(const std::string& vertFile, const std::string& fragFile,
                                                    const std::vector<std::string>& defines, bool& reused);
 
@@ -62,18 +63,24 @@ Result<std::shared_ptr<const Program>> cachedProgram(BuildCache* cache, const st
                                                      const std::vector<std::string>& defines, StageLog& log);
 
 /// The Slug data of `glyphs` (in that order) of `font` for `settings`, through `cache` when it
-/// is not null: the key is what buildSlugData reads — band counts, precision, ss's band growth
-/// (so slug.aa between avg and wa reuses it) and the auto budget — with the font and the glyphs.
+/// is not null: the key is what buildSlugData reads (slugDataKey: band counts, precision, the
+/// band growth of ss and exact, exact's overlap removal under the fill rule, the auto budget; so
+/// slug.aa between avg and wa reuses it) with the font and the glyphs.
 Result<std::shared_ptr<const SlugData>> cachedSlugData(BuildCache* cache, const std::shared_ptr<const Font>& font,
                                                        const std::vector<uint32_t>& glyphs,
                                                        const SlugSettings& settings, double autoBudget, bool& reused);
 
-/// "font@0x…|": the part of a stage key that names the font (glyph indices are per font; the
-/// entries keep their font alive, so an address is not reused while it is a key).
+/// "font@0x…|path|face|tol=…|coords|": the part of a stage key that names the font object (glyph
+/// indices and outlines are per font; a variable font's instance and the cubic tolerance are
+/// each their own Font; the entries keep their font alive, so an address is not reused while it
+/// is a key).
 std::string fontKey(const Font* font);
 
 /// The values of the keys a method's build stage reads, from the method table's row:
 /// "stage|key=value|…" (the empty string when the row has no such stage).
 std::string stageKey(const std::string& method, const std::string& stage, const Settings& s);
+/// A field method's FieldMethod::fieldKey: "method:" + its "fields" stage key ("" when its row
+/// has no such stage: then its fields are not cached).
+std::string fieldStageKey(const std::string& method, const Settings& s);
 
 }  // namespace gs

@@ -1,11 +1,14 @@
-// The distance-field methods (`sdf`, `msdf`): per-glyph fields from a generator, packed in
-// one atlas (R8 for SDF, RGBA8 for MSDF/MTSDF), one quad per glyph covering the field.
+// The distance-field methods (`sdf`, `msdf`, `mtsdf`): per-glyph fields from a generator, packed
+// in one atlas (R8 or R16 for SDF, RGBA8 or RGBA16 for MSDF/MTSDF: the fields' bits), one quad per
+// glyph covering the field.
 // Which generator and fragment shader is the caller's choice (see renderer_factory.cpp).
 #pragma once
 #include <functional>
 #include <map>
 
+#include "atlas_texture.h"
 #include "distance_field.h"
+#include "glyph_atlas.h"
 #include "gl_objects.h"
 #include "method_renderer.h"
 #include "quad_batch.h"
@@ -13,10 +16,14 @@
 namespace gs {
 
 struct FieldMethod {
-    std::string id;                                   // "sdf", "msdf"
+    std::string id;                                   // "sdf", "msdf", "mtsdf"
     std::string fragShader;                           // "sdf.frag", "msdf.frag"
     std::vector<std::string> defines;                 // e.g. "SMOOTH_STEP"
     std::function<DistanceField(const Outline&)> generate;
+    std::vector<std::pair<std::string, float>> uniforms;  // set at every draw, e.g. {"uBlendFrom", 1}
+    // Quads of the outline's box dilated by half a pixel on screen (field_dilate.vert) instead of
+    // the whole field: the same pixels, without drawing the field's padding.
+    bool boxQuads = false;
     std::string fieldKey;                             // the generator's inputs (stageKey "fields"); "" = not cached
 };
 
@@ -32,6 +39,17 @@ public:
     Result<void> upload(const Scene& scene, std::shared_ptr<PreparedScene> prepared) override;
     void draw(const DrawParams& params) override;
     MethodStats stats() const override { return stats_; }
+    std::vector<ProgramSource> programs() const override {
+        return {{"main", method_.boxQuads ? "field_dilate.vert" : "sdf.vert", method_.fragShader, method_.defines}};
+    }
+    /// The float uniforms the method's settings fix, set at every draw (e.g. uBlendFrom).
+    const std::vector<std::pair<std::string, float>>& fixedUniforms() const { return method_.uniforms; }
+    /// The last scene's atlas (GL_R8 or GL_R16 for one channel, GL_RGBA8 or GL_RGBA16 for more;
+    /// rows bottom-up: a field's row v = 0 is its bottom).
+    AtlasTexture atlasTexture() const {
+        const GLenum format = channels_ == 1 ? (wide_ ? GL_R16 : GL_R8) : (wide_ ? GL_RGBA16 : GL_RGBA8);
+        return {texture_.get(), format, atlasW_, atlasH_, rects_};
+    }
     /// The field of a glyph of the current scene (for overlays and the loupe), or null.
     const DistanceField* field(uint32_t glyph) const;
     FieldTexels fieldTexels(uint32_t glyph) const override;
@@ -39,6 +57,8 @@ public:
     double msPerGlyph() const;
 
 private:
+    // Two triangles over the outline's box of field `g` (atlas rect `r`) at the pen, for field_dilate.vert.
+    void addBoxQuad(const FieldGrid& g, const AtlasRect& r, Vec2 penPx, double sizePx);
     FieldMethod method_;
     BuildCache* cache_ = nullptr;
     std::shared_ptr<const Program> program_;
@@ -47,8 +67,11 @@ private:
     QuadBatch quads_;
     std::map<uint32_t, std::shared_ptr<const DistanceField>> fields_;
     std::shared_ptr<const Font> fieldsFont_;  // the font fields_ belongs to (glyph indices are per font)
-    int atlasW_ = 0, atlasH_ = 0;
+    int atlasW_ = 0, atlasH_ = 0, channels_ = 1;
+    bool wide_ = false;  // 16-bit texels
+    std::map<uint32_t, AtlasRect> rects_;  // the last scene's glyphs in texture_
     float spread_ = 4;
+    float fieldRes_ = 64, sizePx_ = 1;  // texels per em, layout px per em: box quads' dilation
     MethodStats stats_;
 };
 

@@ -261,7 +261,7 @@ Result<std::shared_ptr<PreparedScene>> HybridRenderer::prepare(const Scene& scen
     std::vector<std::shared_ptr<const GlyphData>> made(missing.size());
     std::vector<std::string> errors(missing.size());
     std::atomic<int> sdfBuilt{0}, regionsBuilt{0};
-    std::atomic<long> sdfMicros{0};
+    std::atomic<long> sdfMicros{0}, regionsMicros{0};
     auto buildStart = std::chrono::steady_clock::now();
     bool finished = parallelForWithProgress(missing.size(), progress, "fields and regions", [&](std::size_t i) {
         const std::string g = std::to_string(missing[i]);
@@ -286,7 +286,9 @@ Result<std::shared_ptr<PreparedScene>> HybridRenderer::prepare(const Scene& scen
             ++sdfBuilt;
             if (cache_) cache_->store(sdfKey + g, sdf, sdf->texels.size() * sizeof(uint16_t) + 64, scene.font);
         }
+        auto t1 = std::chrono::steady_clock::now();
         made[i] = std::make_shared<const GlyphData>(build(outline, *sdf));
+        regionsMicros += static_cast<long>(1000 * msSince(t1));
         ++regionsBuilt;
         if (cache_)
             cache_->store(regionsKey + g, made[i],
@@ -297,8 +299,10 @@ Result<std::shared_ptr<PreparedScene>> HybridRenderer::prepare(const Scene& scen
     for (const auto& e : errors)
         if (!e.empty()) return makeError(e);
     const int glyphCount = static_cast<int>(wanted.size());
-    // Times are the stage's share of the parallel section: the SDFs' summed time, the rest the regions'.
-    const double sectionMs = msSince(buildStart), sdfMs = std::min(sectionMs, sdfMicros / 1000.0);
+    // Each stage's time is its share of the parallel section's wall time, split by the stages'
+    // summed per-glyph times (the section's cache look-ups and waits go with them).
+    const double sectionMs = msSince(buildStart), work = static_cast<double>(sdfMicros + regionsMicros);
+    const double sdfMs = work > 0 ? sectionMs * static_cast<double>(sdfMicros) / work : 0;
     noteStage(out->stages, "sdf", sdfBuilt, glyphCount - sdfBuilt, sdfMs);
     noteStage(out->stages, "regions", regionsBuilt, glyphCount - regionsBuilt, sectionMs - sdfMs);
     std::map<uint32_t, const GlyphData*> data;

@@ -68,6 +68,14 @@ struct MethodStats {
     StageLog stages;               // the last build's stages (programs: those of creation)
 };
 
+/// A program draw() uses (debug views aside): its shaders/ files and the defines it was built
+/// with, for `glyphscope export` (core/gl/shader_source.h turns them into standalone text).
+struct ProgramSource {
+    std::string role;                  // "main"; the hybrids: "slug" (Slug or selecting pass), "sdf"
+    std::string vertFile, fragFile;
+    std::vector<std::string> defines;
+};
+
 /// What a renderer's CPU stage made for one scene (fields, bands, regions, vertices); opaque.
 struct PreparedScene {
     virtual ~PreparedScene() = default;
@@ -119,6 +127,8 @@ public:
     }
     /// The field of `glyph` in the current scene, for methods whose row has field views.
     virtual FieldTexels fieldTexels(uint32_t /*glyph*/) const { return {}; }
+    /// The programs draw() uses without a debug view, in the order it draws with them.
+    virtual std::vector<ProgramSource> programs() const { return {}; }
 };
 
 /// setScene() for a renderer with both stages: prepare() then upload() on this thread.

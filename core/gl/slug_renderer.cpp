@@ -41,6 +41,7 @@ Result<void> SlugTextures::upload(const SlugData& d) {
     glTextureSubImage2D(inline_.get(), 0, 0, 0, kSlugTextureWidth, d.inlineRows, GL_RGBA_INTEGER, GL_UNSIGNED_INT,
                         d.inlineTexels.data());
     stride_ = d.precision == 32 ? 2 : 1;
+    growEm_ = d.expandEm;
     for (GLuint t : {curves_.get(), bands_.get(), inline_.get()}) {
         glTextureParameteri(t, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
         glTextureParameteri(t, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
@@ -59,6 +60,7 @@ void SlugTextures::bind(GLuint program, int curveUnit, int bandUnit) const {
     glUniform1i(glGetUniformLocation(program, "uSlugBands"), bandUnit);
     glUniform1i(glGetUniformLocation(program, "uSlugInline"), bandUnit + 1);
     glUniform1i(glGetUniformLocation(program, "uSlugInlineStride"), stride_);
+    glUniform1f(glGetUniformLocation(program, "uSlugGrowEm"), growEm_);
 }
 
 double slugAutoBudget() {
@@ -75,6 +77,7 @@ std::vector<std::string> slugDefines(SlugAa aa, bool evenOdd) {
     std::vector<std::string> d;
     if (aa == SlugAa::Ss) d.push_back("SLUG_AA_SS");
     if (aa == SlugAa::Wa) d.push_back("SLUG_AA_WA");
+    if (aa == SlugAa::Exact) d.push_back("SLUG_AA_EXACT");
     if (evenOdd) d.push_back("SLUG_EVEN_ODD");
     return d;
 }
@@ -102,6 +105,7 @@ Result<std::unique_ptr<MethodRenderer>> SlugRenderer::create(const Settings& s, 
     auto prog = cachedProgram(cache, "slug.vert", "slug.frag", defines, r->createLog_);
     if (!prog.ok()) return makeError(prog.error());
     r->program_ = std::move(prog.value());
+    r->defines_ = defines;
     defines.push_back("SLUG_DEBUG");
     auto debug = cachedProgram(cache, "slug.vert", "slug.frag", defines, r->createLog_);
     if (!debug.ok()) return makeError(debug.error());

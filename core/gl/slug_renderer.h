@@ -17,20 +17,22 @@ public:
     /// Uploads `data`; the error names the GPU limit it passes.
     Result<void> upload(const SlugData& data);
     /// Binds the textures to units `curveUnit`, `bandUnit` and `bandUnit` + 1, and sets
-    /// uSlugCurves, uSlugBands, uSlugInline and uSlugInlineStride of `program` (current).
+    /// uSlugCurves, uSlugBands, uSlugInline, uSlugInlineStride and uSlugGrowEm of `program` (current).
     void bind(GLuint program, int curveUnit = 0, int bandUnit = 1) const;
     std::size_t gpuBytes() const { return bytes_; }
 
 private:
     Texture curves_, bands_, inline_;
     int stride_ = 1;
+    float growEm_ = 0;
     std::size_t bytes_ = 0;
 };
 
 /// The auto band count's entry budget: kSlugAutoBudget, or GS_SLUG_AUTO_BUDGET (a developer
 /// experiment that changes speed, not coverage).
 double slugAutoBudget();
-/// The shader defines of the settings' AA mode and fill rule (SLUG_AA_SS, SLUG_AA_WA, SLUG_EVEN_ODD).
+/// The shader defines of the settings' AA mode and fill rule (SLUG_AA_SS, SLUG_AA_WA, SLUG_AA_EXACT,
+/// SLUG_EVEN_ODD).
 std::vector<std::string> slugDefines(SlugAa aa, bool evenOdd);
 
 class SlugRenderer : public MethodRenderer {
@@ -46,6 +48,7 @@ public:
     Result<void> upload(const Scene& scene, std::shared_ptr<PreparedScene> prepared) override;
     void draw(const DrawParams& params) override;
     MethodStats stats() const override { return stats_; }
+    std::vector<ProgramSource> programs() const override { return {{"main", "slug.vert", "slug.frag", defines_}}; }
     /// The data of the last scene (glyph order: ascending glyph index), for overlays and reports.
     const SlugData& data() const { return *data_; }
     /// Tests: draw() writes (raw coverage, 1 where a root was NaN or infinite, curves evaluated, 1)
@@ -55,6 +58,7 @@ public:
 private:
     SlugSettings settings_;
     BuildCache* cache_ = nullptr;
+    std::vector<std::string> defines_;  // program_'s
     std::shared_ptr<const Program> program_, debugProgram_;
     StageLog createLog_;
     SlugTextures textures_;
