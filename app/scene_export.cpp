@@ -130,7 +130,6 @@ bool usesSlug(const std::string& method) { return method == "slug" || method.rfi
 
 Result<ExportSummary> exportMethod(const ExportRequest& r, const std::shared_ptr<const Font>& font) {
     if (!isMethod(r.method)) return makeError("export: unknown method '" + r.method + "'.");
-    if (r.method.rfind("hybrid-", 0) == 0) return makeError("export: " + r.method + " cannot be exported by this build yet.");
     if (const char* x = std::getenv("GS_SLUG_DEFINES"); x && *x && usesSlug(r.method))
         return makeError("export: GS_SLUG_DEFINES=" + std::string(x) +
                          " selects a Slug shader experiment, not the method; unset it to export " + r.method + ".");
@@ -164,7 +163,9 @@ Result<ExportSummary> exportMethod(const ExportRequest& r, const std::shared_ptr
     if (!built.ok()) return makeError(built.error());
 
     ExportContext c{r, *font, chars, glyphs, *renderer.value(), dir};
-    Result<void> wrote = r.method == "slug" ? exportSlugMethod(c) : exportFieldMethod(c);
+    Result<void> wrote = r.method == "slug"                  ? exportSlugMethod(c)
+                         : r.method.rfind("hybrid-", 0) == 0 ? exportHybridMethod(c)
+                                                             : exportFieldMethod(c);
     if (!wrote.ok()) return makeError(wrote.error());
 
     Json m;

@@ -116,7 +116,7 @@ protected:
 
 struct Case {
     std::string name, method, sets;
-    double growEm = 0;  // slug: slug.json's textures.growEm, em (ss and exact: half a pixel at slug.ss_min_px)
+    double growEm = 0;  // slug.json textures.growEm or hybrid.json slug.growEm, em (ss and exact: half a pixel at slug.ss_min_px)
 };
 
 TEST_F(Export, EveryMethodsLoaderImageMatchesRender) {
@@ -138,6 +138,12 @@ TEST_F(Export, EveryMethodsLoaderImageMatchesRender) {
         {"slug_exact", "slug", "--set slug.aa=exact", 0.5 / 12},
         {"slug_exact32_evenodd", "slug",
          "--set slug.aa=exact --set slug.precision=32 --set slug.fill=evenodd --set slug.ss_min_px=200", 0.5 / 200},
+        {"stencil", "hybrid-stencil", ""},
+        {"tiles", "hybrid-tiles", "--set hybrid.min_tile_px=3"},
+        {"combined", "hybrid-combined", "--set hybrid.slug_aa=avg"},
+        // Tiled: at 32 texels per em a texel is 1.5 px at 48 px, where hybrid-error draws selector tiles.
+        {"error", "hybrid-error", "--set hybrid.sdf_res=32"},
+        {"error_exact", "hybrid-error", "--set hybrid.slug_aa=exact", 0.5 / 12},
     };
     // Every case in parallel: most of the time is starting the binaries and building.
     std::vector<std::future<int>> jobs;
@@ -173,6 +179,20 @@ TEST_F(Export, EveryMethodsLoaderImageMatchesRender) {
         if (c.method == "slug") {
             EXPECT_FLOAT_EQ(loadJson(path(c.name) + "/slug.json")["textures"]["growEm"].get<float>(),
                             static_cast<float>(c.growEm));
+        }
+        if (c.method.rfind("hybrid-", 0) == 0) {
+            json h = loadJson(path(c.name) + "/hybrid.json");
+            EXPECT_FLOAT_EQ(h["slug"]["growEm"].get<float>(), static_cast<float>(c.growEm));
+            // The field's channels: the SDF, and the selectors of combined shading and hybrid-error.
+            const std::size_t channels = c.method == "hybrid-combined" ? 2 : c.method == "hybrid-error" ? 4 : 1;
+            EXPECT_EQ(h["field"]["channels"].size(), channels);
+            EXPECT_EQ(h["tiled"], c.name == "error") << "selector tiles only where a texel is 1.5 px or more";
+            // 'H' has no curve: its twelve corners are the hybrids' corner data.
+            for (const auto& g : h["glyphs"]) {
+                if (g["unicode"] == 'H') {
+                    EXPECT_EQ(g["corners"].size(), 12u);
+                }
+            }
         }
     }
 }

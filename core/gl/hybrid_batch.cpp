@@ -13,15 +13,16 @@ HybridVertex HybridPlacement::vertex(Vec2 em, int dilateCorner) const {
     return v;
 }
 
-void HybridBatch::addTriangle(const HybridPlacement& p, Vec2 a, Vec2 b, Vec2 c) {
-    vertices_.insert(vertices_.end(), {p.vertex(a), p.vertex(b), p.vertex(c)});
+void HybridEmTriangles::addTriangle(Vec2 a, Vec2 b, Vec2 c) { vertices.insert(vertices.end(), {{a, 0}, {b, 0}, {c, 0}}); }
+
+void HybridEmTriangles::addBox(Vec2 lo, Vec2 hi, bool dilate) {
+    // 1 + the corner (bit 0 right, bit 1 top); 0: not dilated.
+    HybridEmVertex a{lo, dilate ? 1 : 0}, b{{hi.x, lo.y}, dilate ? 2 : 0}, c{hi, dilate ? 4 : 0}, d{{lo.x, hi.y}, dilate ? 3 : 0};
+    vertices.insert(vertices.end(), {a, b, c, a, c, d});
 }
 
-void HybridBatch::addBox(const HybridPlacement& p, Vec2 lo, Vec2 hi, bool dilate) {
-    // Corners: bit 0 right, bit 1 top.
-    HybridVertex a = p.vertex(lo, dilate ? 0 : -1), b = p.vertex({hi.x, lo.y}, dilate ? 1 : -1);
-    HybridVertex c = p.vertex(hi, dilate ? 3 : -1), d = p.vertex({lo.x, hi.y}, dilate ? 2 : -1);
-    vertices_.insert(vertices_.end(), {a, b, c, a, c, d});
+void HybridBatch::add(const HybridPlacement& p, const HybridEmTriangles& triangles) {
+    for (const HybridEmVertex& e : triangles.vertices) vertices_.push_back(p.vertex(e.em, e.dilate - 1));
 }
 
 void HybridBatch::upload() {

@@ -14,6 +14,30 @@ struct HybridVertex {
     float u, v;       // field atlas texels (location kSlugVertexLocations)
 };
 
+/// A vertex of a glyph's primitive in em, before an instance places it: `dilate` is 0, or 1 +
+/// the corner (bit 0 right, bit 1 top) of a box whose edges hybrid.vert moves out by half a pixel
+/// on screen (shaders/slug_dilate.glsl), for a box that is the glyph's exact bounds.
+struct HybridEmVertex {
+    Vec2 em{0.0};
+    int dilate = 0;
+};
+
+/// Triangles of em vertices, three a triangle.
+struct HybridEmTriangles {
+    std::vector<HybridEmVertex> vertices;
+    void addTriangle(Vec2 a, Vec2 b, Vec2 c);
+    /// An em box as two triangles (lo, (hi.x, lo.y), hi and lo, hi, (lo.x, hi.y)); see `dilate` above.
+    void addBox(Vec2 lo, Vec2 hi, bool dilate = false);
+    bool empty() const { return vertices.empty(); }
+};
+
+/// One glyph's primitives per pass, in em (the same for every instance of the glyph at a size).
+struct HybridPrimitives {
+    HybridEmTriangles sdf;   // drawn with the SDF shader: stencil's quads, tiles' SDF tiles, SDF-only selector tiles
+    HybridEmTriangles slug;  // the Slug or selecting pass: corner triangles, corner tiles, selector tiles or the one quad
+    HybridEmTriangles quad;  // combined, error with selector tiles: the one quad, for views tiles cannot draw
+};
+
 /// Where a glyph instance sits: em → layout px and em → atlas texels, plus its Slug bands.
 struct HybridPlacement {
     Vec2 penPx{0.0};
@@ -29,10 +53,8 @@ struct HybridPlacement {
 
 class HybridBatch {
 public:
-    void addTriangle(const HybridPlacement& p, Vec2 a, Vec2 b, Vec2 c);
-    /// An em box as two triangles; `dilate`: hybrid.vert moves its edges out by half a pixel on
-    /// screen (shaders/slug_dilate.glsl), for a box that is the glyph's exact bounds.
-    void addBox(const HybridPlacement& p, Vec2 lo, Vec2 hi, bool dilate = false);
+    /// Appends the triangles placed as `p` says.
+    void add(const HybridPlacement& p, const HybridEmTriangles& triangles);
     void clear() { vertices_.clear(); }
     /// Replaces the vertices to upload by those added to `other` (built off the GL thread).
     void takeVertices(HybridBatch& other) { vertices_ = std::move(other.vertices_); }

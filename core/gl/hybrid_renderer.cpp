@@ -94,6 +94,7 @@ Result<std::unique_ptr<MethodRenderer>> HybridRenderer::create(HybridMode mode, 
         auto p = buildProgram("hybrid.vert", frag, d);
         if (!p.ok()) return makeError(p.error());
         out = std::move(p.value());
+        if (!debug) r->programs_.push_back({&out == &r->slugProgram_ ? "slug" : "sdf", "hybrid.vert", frag, d});
         return {};
     };
     bool split = mode == HybridMode::Stencil || mode == HybridMode::Tiles;
@@ -219,6 +220,47 @@ HybridRenderer::GlyphData HybridRenderer::build(const Outline& outline) const {
     return d;
 }
 
+HybridPrimitives HybridRenderer::primitivesOf(const GlyphData& d, bool slug, double sizePx) const {
+    HybridPrimitives out;
+    const FieldGrid& fg = d.field.grid;
+    switch (mode_) {
+        case HybridMode::Stencil:
+            out.sdf.addBox(d.emBox.lo, d.emBox.hi, true);
+            if (slug)
+                for (const Triangle& t : buildStencilRegions(d.corners, settings_.hybrid, kStencilMarginTexels).triangles)
+                    out.slug.addTriangle(t[0], t[1], t[2]);
+            break;
+        case HybridMode::Tiles: {
+            TileRegions t = buildTileRegions(fg.originEm, fg.originEm + Vec2(fg.width, fg.height) / fg.res, d.corners,
+                                             settings_.hybrid, sizePx);
+            for (const TileRect& r : t.sdfTiles) out.sdf.addBox(t.box(r).lo, t.box(r).hi);
+            if (slug)
+                for (const TileRect& r : t.slugTiles) out.slug.addBox(t.box(r).lo, t.box(r).hi);
+            break;
+        }
+        case HybridMode::Combined:
+        case HybridMode::Error: {
+            // Tiles cover the field's box; the one quad is the outline box dilated by half a
+            // pixel. They draw the same pixels while the field's margin (spread + 1 texels)
+            // is at least a pixel; below that, and where no tile is SDF-only, one quad.
+            const double texelPx = sizePx / fg.res;
+            const bool tiled = selectorTiles_ == SelectorTiles::Always ||
+                               (selectorTiles_ == SelectorTiles::Large && texelPx >= selectorTilePx_);
+            const TileRegions* t = nullptr;
+            if (tiled && tileMarginPx(texelPx) >= 1.0) t = &selectorTileLevel(d.selectorTiles, texelPx, selectorTilePx_);
+            if (selectorTiles_ != SelectorTiles::Never) out.quad.addBox(d.emBox.lo, d.emBox.hi, true);
+            if (!t || t->sdfTiles.empty()) {
+                out.slug.addBox(d.emBox.lo, d.emBox.hi, true);
+                break;
+            }
+            for (const TileRect& r : t->sdfTiles) out.sdf.addBox(t->box(r).lo, t->box(r).hi);
+            for (const TileRect& r : t->slugTiles) (slug ? out.slug : out.sdf).addBox(t->box(r).lo, t->box(r).hi);
+            break;
+        }
+    }
+    return out;
+}
+
 // [SECTION] scene: prepare (CPU, any thread) then upload (GL thread)
 
 struct HybridRenderer::Prepared : PreparedScene {
@@ -230,6 +272,8 @@ struct HybridRenderer::Prepared : PreparedScene {
     // Where glyphs are tiled: one quad per glyph of the whole scene, for views in which tiles
     // would not draw its pixels (see draw()).
     HybridBatch quadBatch;
+    std::map<uint32_t, HybridPrimitives> primitives;  // per glyph drawn, em
+    std::map<uint32_t, AtlasRect> rects;              // per glyph drawn, its field in `pixels`
     int drawn = 0;
     double sizePx = 1;
     double cpuMs = 0;
@@ -292,7 +336,7 @@ Result<std::shared_ptr<PreparedScene>> HybridRenderer::prepare(const Scene& scen
     out->atlasH = pack.height;
     out->channels = channels;
     out->pixels.assign(static_cast<std::size_t>(pack.width) * pack.height * channels, 0);
-    std::map<uint32_t, AtlasRect> where;
+    std::map<uint32_t, AtlasRect>& where = out->rects;
     for (std::size_t i = 0; i < order.size(); ++i) {
         const HybridField& f = data[order[i]]->field;
         const AtlasRect& r = pack.rects[i];
@@ -306,21 +350,11 @@ Result<std::shared_ptr<PreparedScene>> HybridRenderer::prepare(const Scene& scen
 
     // Region geometry depends on the intended size (margins, tile cells): once per glyph.
     const double s = scene.sizePx;
-    std::map<uint32_t, StencilRegions> stencil;
-    std::map<uint32_t, TileRegions> tiles;
-    for (uint32_t g : order) {
-        const GlyphData& d = *data[g];
-        const FieldGrid& fg = d.field.grid;
-        if (mode_ == HybridMode::Stencil) stencil[g] = buildStencilRegions(d.corners, settings_.hybrid, kStencilMarginTexels);
-        if (mode_ == HybridMode::Tiles)
-            tiles[g] = buildTileRegions(fg.originEm, fg.originEm + Vec2(fg.width, fg.height) / fg.res, d.corners,
-                                        settings_.hybrid, s);
-    }
+    for (uint32_t g : order) out->primitives[g] = primitivesOf(*data[g], slugInfo.count(g) > 0, s);
     for (const auto& inst : scene.glyphs) {
         auto it = where.find(inst.glyph);
         if (it == where.end()) continue;
-        const GlyphData& d = *data[inst.glyph];
-        const FieldGrid& fg = d.field.grid;
+        const FieldGrid& fg = data[inst.glyph]->field.grid;
         HybridPlacement p;
         p.penPx = inst.penPx;
         p.sizePx = s;
@@ -329,41 +363,10 @@ Result<std::shared_ptr<PreparedScene>> HybridRenderer::prepare(const Scene& scen
         p.atlasTexel = Vec2(it->second.x, it->second.y);
         auto si = slugInfo.find(inst.glyph);
         p.slug = si == slugInfo.end() ? nullptr : si->second;
-        switch (mode_) {
-            case HybridMode::Stencil:
-                out->sdfBatch.addBox(p, d.emBox.lo, d.emBox.hi, true);
-                if (p.slug)
-                    for (const Triangle& t : stencil[inst.glyph].triangles) out->slugBatch.addTriangle(p, t[0], t[1], t[2]);
-                break;
-            case HybridMode::Tiles: {
-                const TileRegions& t = tiles[inst.glyph];
-                for (const TileRect& r : t.sdfTiles) out->sdfBatch.addBox(p, t.box(r).lo, t.box(r).hi);
-                if (p.slug)
-                    for (const TileRect& r : t.slugTiles) out->slugBatch.addBox(p, t.box(r).lo, t.box(r).hi);
-                break;
-            }
-            case HybridMode::Combined:
-            case HybridMode::Error: {
-                // Tiles cover the field's box; the one quad is the outline box dilated by half a
-                // pixel. They draw the same pixels while the field's margin (spread + 1 texels)
-                // is at least a pixel; below that, and where no tile is SDF-only, one quad.
-                const double texelPx = s / fg.res;
-                const bool tiled = selectorTiles_ == SelectorTiles::Always ||
-                                   (selectorTiles_ == SelectorTiles::Large && texelPx >= selectorTilePx_);
-                const TileRegions* t = nullptr;
-                if (tiled && tileMarginPx(texelPx) >= 1.0)
-                    t = &selectorTileLevel(d.selectorTiles, texelPx, selectorTilePx_);
-                if (selectorTiles_ != SelectorTiles::Never) out->quadBatch.addBox(p, d.emBox.lo, d.emBox.hi, true);
-                if (!t || t->sdfTiles.empty()) {
-                    out->slugBatch.addBox(p, d.emBox.lo, d.emBox.hi, true);
-                    break;
-                }
-                for (const TileRect& r : t->sdfTiles) out->sdfBatch.addBox(p, t->box(r).lo, t->box(r).hi);
-                for (const TileRect& r : t->slugTiles)
-                    (p.slug ? out->slugBatch : out->sdfBatch).addBox(p, t->box(r).lo, t->box(r).hi);
-                break;
-            }
-        }
+        const HybridPrimitives& prims = out->primitives[inst.glyph];
+        out->sdfBatch.add(p, prims.sdf);
+        out->slugBatch.add(p, prims.slug);
+        out->quadBatch.add(p, prims.quad);
         ++out->drawn;
     }
     for (std::size_t i = 0; i < missing.size(); ++i) out->made.emplace_back(missing[i], std::move(made[i]));
@@ -386,7 +389,9 @@ Result<void> HybridRenderer::upload(const Scene& scene, std::shared_ptr<Prepared
     if (!up.ok()) return up;
     atlasW_ = p->atlasW;
     atlasH_ = p->atlasH;
-    const int channels = p->channels;
+    const int channels = channels_ = p->channels;
+    rects_ = std::move(p->rects);
+    primitives_ = std::move(p->primitives);
     const GLenum internal = channels == 1 ? GL_R16 : channels == 2 ? GL_RG16 : GL_RGBA16;
     const GLenum format = channels == 1 ? GL_RED : channels == 2 ? GL_RG : GL_RGBA;
     field_ = makeTexture(GL_TEXTURE_2D);

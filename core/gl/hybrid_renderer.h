@@ -6,6 +6,7 @@
 #pragma once
 #include <map>
 
+#include "atlas_texture.h"
 #include "corner_detection.h"
 #include "hybrid_regions.h"
 #include "hybrid_regions_field.h"
@@ -65,6 +66,19 @@ public:
         std::vector<TileRegions> selectorTiles;
     };
     const GlyphData* glyph(uint32_t index) const;
+    /// A glyph's primitives in the last scene (at its size), or null when it draws nothing.
+    const HybridPrimitives* primitives(uint32_t glyph) const {
+        auto it = primitives_.find(glyph);
+        return it == primitives_.end() ? nullptr : &it->second;
+    }
+    /// The last scene's field atlas (GL_R16, GL_RG16 or GL_RGBA16; rows bottom-up) and Slug data.
+    AtlasTexture atlasTexture() const {
+        return {field_.get(), static_cast<GLenum>(channels_ == 1 ? GL_R16 : channels_ == 2 ? GL_RG16 : GL_RGBA16), atlasW_,
+                atlasH_, rects_};
+    }
+    const SlugData& slugData() const { return slugData_; }
+    HybridMode mode() const { return mode_; }
+    std::vector<ProgramSource> programs() const override { return programs_; }
 
 private:
     HybridMode mode_ = HybridMode::Stencil;
@@ -78,7 +92,10 @@ private:
     std::map<uint32_t, GlyphData> glyphs_;
     std::shared_ptr<const Font> glyphsFont_;  // the font glyphs_ belongs to (glyph indices are per font)
     Texture field_;
-    int atlasW_ = 0, atlasH_ = 0;
+    int atlasW_ = 0, atlasH_ = 0, channels_ = 1;
+    std::map<uint32_t, AtlasRect> rects_;               // the last scene's fields in field_
+    std::map<uint32_t, HybridPrimitives> primitives_;   // the last scene's glyphs, em
+    std::vector<ProgramSource> programs_;               // slugProgram_, then sdfProgram_ where built
     SlugTextures slugTextures_;
     SlugData slugData_;
     HybridBatch sdfBatch_, slugBatch_;  // combined and error draw everything from slugBatch_
@@ -88,6 +105,7 @@ private:
 
     struct Prepared;
     GlyphData build(const Outline& outline) const;
+    HybridPrimitives primitivesOf(const GlyphData& d, bool slug, double sizePx) const;
     void useProgram(GLuint program, const DrawParams& p, bool slug) const;
 };
 

@@ -11,7 +11,7 @@ namespace {
 using nlohmann::json;
 
 struct Passes {
-    std::vector<float> sdf, slug;  // 14 floats a vertex (hybrid.vert's five attributes)
+    std::vector<float> sdf, slug;  // 14 floats a vertex (hybrid.vert's five attributes, in location order)
 };
 
 void addPrimitives(std::vector<float>& out, const json& prims, const json& g, const Placed& p, double size, double res) {
@@ -30,9 +30,9 @@ void addPrimitives(std::vector<float>& out, const json& prims, const json& g, co
         const double ex = vtx.at(0).get<double>(), ey = vtx.at(1).get<double>();
         const float dilate = vtx.at(2).get<float>();
         out.insert(out.end(), {static_cast<float>(p.penX + ex * size), static_cast<float>(p.penY - ey * size),
-                               static_cast<float>(ax + (ex - fx) * res), static_cast<float>(ay + (ey - fy) * res),
                                static_cast<float>(ex), static_cast<float>(ey), slugGlyph[0], slugGlyph[1], slugGlyph[2],
-                               dilate, band[0], band[1], band[2], band[3]});
+                               dilate, band[0], band[1], band[2], band[3], static_cast<float>(ax + (ex - fx) * res),
+                               static_cast<float>(ay + (ey - fy) * res)});
     }
 }
 
@@ -68,7 +68,7 @@ void drawHybrid(const Job& job) {
         addPrimitives(passes.sdf, prims.at("sdf"), g, p, job.sizePx, res);
         addPrimitives(passes.slug, prims.at("slug"), g, p, job.sizePx, res);
     }
-    const std::vector<int> attrs = {2, 2, 2, 4, 4};
+    const std::vector<int> attrs = {2, 2, 4, 4, 2};  // aPos, aEm, aGlyph, aBand, aUv
     Vertices sdf(attrs, passes.sdf), slugPass(attrs, passes.slug);
 
     GLuint slugProg = programOf(job, "slug");
