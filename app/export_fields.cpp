@@ -191,7 +191,16 @@ Result<void> exportFieldMethod(ExportContext& c) {
                                   {"filter", "GL_LINEAR"},
                                   {"mipmaps", mipmaps},
                                   {"upload_rows", coverage ? "the PNG's top row first" : "the PNG's bottom row first"}};
-    return writeShaders(c, fieldNotes(coverage, mipmaps));
+    ShaderNotes notes = fieldNotes(coverage, mipmaps);
+    // The uniforms the method's settings fix: their values travel in the manifest.
+    c.manifestExtra["uniforms"] = Json::object();
+    if (field)
+        for (const auto& [name, value] : field->fixedUniforms()) {
+            c.manifestExtra["uniforms"][name] = value;
+            notes.uniforms[name] = "a constant of the exported settings: " + number(value).dump() +
+                                   " (manifest.json, method_data.uniforms).";
+        }
+    return writeShaders(c, notes);
 }
 
 }  // namespace gs::cli

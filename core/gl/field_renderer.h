@@ -1,5 +1,6 @@
-// The distance-field methods (`sdf`, `msdf`): per-glyph fields from a generator, packed in
-// one atlas (R8 for SDF, RGBA8 for MSDF/MTSDF), one quad per glyph covering the field.
+// The distance-field methods (`sdf`, `msdf`, `mtsdf`): per-glyph fields from a generator, packed
+// in one atlas (R8 or R16 for SDF, RGBA8 or RGBA16 for MSDF/MTSDF: the fields' bits), one quad per
+// glyph covering the field.
 // Which generator and fragment shader is the caller's choice (see renderer_factory.cpp).
 #pragma once
 #include <functional>
@@ -7,6 +8,7 @@
 
 #include "atlas_texture.h"
 #include "distance_field.h"
+#include "glyph_atlas.h"
 #include "gl_objects.h"
 #include "method_renderer.h"
 #include "quad_batch.h"
@@ -14,10 +16,14 @@
 namespace gs {
 
 struct FieldMethod {
-    std::string id;                                   // "sdf", "msdf"
+    std::string id;                                   // "sdf", "msdf", "mtsdf"
     std::string fragShader;                           // "sdf.frag", "msdf.frag"
     std::vector<std::string> defines;                 // e.g. "SMOOTH_STEP"
     std::function<DistanceField(const Outline&)> generate;
+    std::vector<std::pair<std::string, float>> uniforms;  // set at every draw, e.g. {"uBlendFrom", 1}
+    // Quads of the outline's box dilated by half a pixel on screen (field_dilate.vert) instead of
+    // the whole field: the same pixels, without drawing the field's padding.
+    bool boxQuads = false;
 };
 
 class FieldRenderer : public MethodRenderer {
@@ -32,12 +38,15 @@ public:
     void draw(const DrawParams& params) override;
     MethodStats stats() const override { return stats_; }
     std::vector<ProgramSource> programs() const override {
-        return {{"main", "sdf.vert", method_.fragShader, method_.defines}};
+        return {{"main", method_.boxQuads ? "field_dilate.vert" : "sdf.vert", method_.fragShader, method_.defines}};
     }
-    /// The last scene's atlas (GL_R8 for one channel, GL_RGBA8 for more; rows bottom-up: a
-    /// field's row v = 0 is its bottom).
+    /// The float uniforms the method's settings fix, set at every draw (e.g. uBlendFrom).
+    const std::vector<std::pair<std::string, float>>& fixedUniforms() const { return method_.uniforms; }
+    /// The last scene's atlas (GL_R8 or GL_R16 for one channel, GL_RGBA8 or GL_RGBA16 for more;
+    /// rows bottom-up: a field's row v = 0 is its bottom).
     AtlasTexture atlasTexture() const {
-        return {texture_.get(), static_cast<GLenum>(channels_ == 1 ? GL_R8 : GL_RGBA8), atlasW_, atlasH_, rects_};
+        const GLenum format = channels_ == 1 ? (wide_ ? GL_R16 : GL_R8) : (wide_ ? GL_RGBA16 : GL_RGBA8);
+        return {texture_.get(), format, atlasW_, atlasH_, rects_};
     }
     /// The field of a glyph of the current scene (for overlays and the loupe), or null.
     const DistanceField* field(uint32_t glyph) const;
@@ -46,6 +55,8 @@ public:
     double msPerGlyph() const;
 
 private:
+    // Two triangles over the outline's box of field `g` (atlas rect `r`) at the pen, for field_dilate.vert.
+    void addBoxQuad(const FieldGrid& g, const AtlasRect& r, Vec2 penPx, double sizePx);
     FieldMethod method_;
     Program program_;
     Texture texture_;
@@ -53,8 +64,10 @@ private:
     std::map<uint32_t, DistanceField> fields_;
     std::shared_ptr<const Font> fieldsFont_;  // the font fields_ belongs to (glyph indices are per font)
     int atlasW_ = 0, atlasH_ = 0, channels_ = 1;
+    bool wide_ = false;  // 16-bit texels
     std::map<uint32_t, AtlasRect> rects_;  // the last scene's glyphs in texture_
     float spread_ = 4;
+    float fieldRes_ = 64, sizePx_ = 1;  // texels per em, layout px per em: box quads' dilation
     MethodStats stats_;
 };
 
