@@ -5,9 +5,11 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <functional>
 
 #include "gpu_test_env.h"
 #include "offscreen_render.h"
+#include "overlap_removal.h"
 #include "quality_runner.h"
 #include "reference_rasterizer.h"
 #include "scene_reference.h"
@@ -20,10 +22,14 @@ namespace {
 
 const char* kVariable = "GlyphscopeStrokes-VF.ttf";
 
-std::shared_ptr<const Font> instance(const std::string& settings) {
+// Inter from Debian's fonts-inter-variable (weight 100–900): its masters keep the overlapping
+// contours of its drawing (the crossbar of A and the arms of K run into the stems).
+const char* kInter = "Inter-roman.var.ttf";
+
+std::shared_ptr<const Font> instance(const std::string& settings, const char* file = kVariable) {
     auto v = parseVariations(settings);
     EXPECT_TRUE(v.ok()) << v.error();
-    auto f = Font::load(test::fontPath(kVariable), 0, 0.001, v.value());
+    auto f = Font::load(test::fontPath(file), 0, 0.001, v.value());
     EXPECT_TRUE(f.ok()) << f.error();
     return f.ok() ? f.value() : nullptr;
 }
@@ -133,17 +139,14 @@ TEST(FontVariations, InstancesShapeWithTheirOwnAdvances) {
     }
 }
 
-TEST(FontVariations, EveryMethodDrawsThreeInstancesWithinTheCorpusBounds) {
-    GS_REQUIRE_GPU();
-    // FontCorpus's bounds at 16 px (mean below 15 grey levels, each glyph below 40), at the
-    // weight axis's minimum, default and maximum; and at 48 px Slug and hybrid-error leave no
-    // speckle on the strokes' overlapping joints. Slug alone misses the mean bound on this font:
-    // measured 16.3 / 15.4 / 12.5 at weights 100 / 400 / 900 (llvmpipe, 2026-12-17), where its two
-    // rays overestimate the thin weight's half-pixel strokes and count the joints' coincident
-    // edges twice (SlugGpu's torture shapes show both); it is held to that, 17.5.
+/// Every method at the weight axis's minimum, default and maximum of `file`: FontCorpus's bounds at
+/// 16 px (mean below `meanBound(method)`, each glyph below 40), and at 48 px no speckle from Slug
+/// and hybrid-error on the instances' overlapping contours.
+void expectThreeInstancesWithinBounds(const char* file, const std::function<double(const std::string&)>& meanBound) {
+    SCOPED_TRACE(file);
     OffscreenTarget target;
     for (const char* settings : {"wght=100", "wght=400", "wght=900"}) {
-        auto font = instance(settings);
+        auto font = instance(settings, file);
         ASSERT_TRUE(font);
         GlyphSet set = protocolGlyphs(*font, "AEHKMNOQRWXZ48");
         ASSERT_EQ(set.glyphs.size(), 14u);
@@ -153,10 +156,10 @@ TEST(FontVariations, EveryMethodDrawsThreeInstancesWithinTheCorpusBounds) {
             ASSERT_TRUE(renderer.ok()) << renderer.error();
             auto run = runQuality(*renderer.value(), font, set, 16, refs, target);
             ASSERT_TRUE(run.ok()) << run.error();
-            EXPECT_LT(run.value().rmse.mean, m.id == "slug" ? 17.5 : 15) << m.id << " " << settings;
+            EXPECT_LT(run.value().rmse.mean, meanBound(m.id)) << m.id << " " << settings;
             for (const auto& g : run.value().glyphs) EXPECT_LT(g.error.rmse, 40) << m.id << " " << settings;
-            std::printf("  %-10s %-16s 16 px mean %6.3f  max %6.3f\n", settings, m.id.c_str(), run.value().rmse.mean,
-                        run.value().rmse.max);
+            std::printf("  %-22s %-10s %-16s 16 px mean %6.3f  max %6.3f\n", file, settings, m.id.c_str(),
+                        run.value().rmse.mean, run.value().rmse.max);
             if (m.id == "slug" || m.id == "hybrid-error") {
                 auto big = runQuality(*renderer.value(), font, set, 48, refs, target);
                 ASSERT_TRUE(big.ok()) << big.error();
@@ -166,6 +169,30 @@ TEST(FontVariations, EveryMethodDrawsThreeInstancesWithinTheCorpusBounds) {
             }
         }
     }
+}
+
+TEST(FontVariations, EveryMethodDrawsThreeInstancesWithinTheCorpusBounds) {
+    GS_REQUIRE_GPU();
+    // Slug alone misses the mean bound on the stroke font: measured 16.3 / 15.4 / 12.5 at
+    // weights 100 / 400 / 900 (llvmpipe, 2026-12-17), where its two rays overestimate the thin
+    // weight's half-pixel strokes and count the joints' coincident edges twice (SlugGpu's torture
+    // shapes show both); it is held to that, 17.5.
+    expectThreeInstancesWithinBounds(kVariable, [](const std::string& id) { return id == "slug" ? 17.5 : 15.0; });
+}
+
+TEST(FontVariations, EveryMethodDrawsThreeInstancesOfInterWithinTheCorpusBounds) {
+    GS_REQUIRE_GPU();
+    // The glyphs measured do overlap: overlap removal changes some of them at every weight.
+    for (const char* settings : {"wght=100", "wght=400", "wght=900"}) {
+        auto font = instance(settings, kInter);
+        ASSERT_TRUE(font);
+        int overlapping = 0;
+        for (char c : std::string("AEHKMNOQRWXZ48"))
+            overlapping += removeOverlaps(font->glyph(font->glyphIndex(c)).value()->outline, false).changed;
+        std::printf("  %s: %d of 14 glyphs with overlapping contours\n", settings, overlapping);
+        EXPECT_GE(overlapping, 3) << settings;
+    }
+    expectThreeInstancesWithinBounds(kInter, [](const std::string&) { return 15.0; });
 }
 
 TEST(FontVariations, RenderersRebuildForAnotherInstanceOfTheSameFile) {
