@@ -77,8 +77,6 @@ int runRender(const std::vector<std::string>& argv, const std::string&) {
     if (!settings.ok()) return fail(kExitUsage, settings.error());
     auto text = readTextOptions(a);
     if (!text.ok()) return fail(kExitUsage, text.error());
-    auto face = parseInteger("--face", a.get("--face", "0"), 0, 1 << 16);
-    if (!face.ok()) return fail(kExitUsage, face.error());
     double rotate = 0;
     if (a.has("--rotate")) {
         auto r = parseNumber("--rotate", a.get("--rotate"), -3600, 3600);
@@ -105,11 +103,9 @@ int runRender(const std::vector<std::string>& argv, const std::string&) {
         }
     auto overlays = parseOverlayList("--overlay", a.get("--overlay"), true);
     if (!overlays.ok()) return fail(kExitUsage, overlays.error());
-    auto variations = readVariations(a);
-    if (!variations.ok()) return fail(kExitUsage, variations.error());
 
     std::unique_ptr<Session> session;
-    if (int rc = Session::open(a.get("--font"), face.value(), settings.value().font, variations.value(), session)) return rc;
+    if (int rc = Session::open(a, settings.value().font, session)) return rc;
     Session& s = *session;
     std::optional<TextScene> ts;
     if (int rc = textScene(s.font, text.value(), false, ts)) return rc;
@@ -204,12 +200,8 @@ int runCompare(const std::vector<std::string>& argv, const std::string&) {
     if (!text.ok()) return fail(kExitUsage, text.error());
     auto settings = settingsForMethods(methods.value(), a.sets);
     if (!settings.ok()) return fail(kExitUsage, settings.error());
-    auto face = parseInteger("--face", a.get("--face", "0"), 0, 1 << 16);
-    if (!face.ok()) return fail(kExitUsage, face.error());
-    auto variations = readVariations(a);
-    if (!variations.ok()) return fail(kExitUsage, variations.error());
     std::unique_ptr<Session> session;
-    if (int rc = Session::open(a.get("--font"), face.value(), settings.value().font, variations.value(), session)) return rc;
+    if (int rc = Session::open(a, settings.value().font, session)) return rc;
     Session& s = *session;
     std::optional<TextScene> ts;
     if (int rc = textScene(s.font, text.value(), true, ts)) return rc;

@@ -40,8 +40,6 @@ int runBench(const std::vector<std::string>& argv, const std::string& commandLin
     if (!variants.ok()) return fail(kExitUsage, variants.error());
     auto shaping = readShapingOptions(a);
     if (!shaping.ok()) return fail(kExitUsage, shaping.error());
-    auto variations = readVariations(a);
-    if (!variations.ok()) return fail(kExitUsage, variations.error());
     // The atlas baseline is always measured, so every row has its ratio from the same run.
     std::vector<Variant> runs = variants.value();
     bool haveBaseline = false;
@@ -49,11 +47,11 @@ int runBench(const std::vector<std::string>& argv, const std::string& commandLin
     if (!haveBaseline) runs.insert(runs.begin(), Variant{baselineMethod(), Settings{}, {}});
 
     std::unique_ptr<Session> session;
-    if (int rc = Session::open(a.get("--font"), 0, runs.front().settings.font, variations.value(), session)) return rc;
+    if (int rc = Session::open(a, runs.front().settings.font, session)) return rc;
     Session& s = *session;
     const DeviceInfo& dev = s.context->device();
     if (dev.software) warn("software renderer (" + dev.renderer + "): timing with the CPU clock around glFinish, not GPU time.");
-    auto report = reportEnvelope("bench", commandLine, s.font->fileName(), 0, dev);
+    auto report = reportEnvelope("bench", commandLine, s.font->fileName(), s.font->face(), dev);
     report["target"] = {{"width", width.value()}, {"height", height.value()}, {"format", "RGBA8"}};
     report["shaping"] = shapingJson(shaping.value(), *s.font);
     report["variations"] = variationsJson(*s.font);

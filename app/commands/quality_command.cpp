@@ -24,15 +24,9 @@ int runQuality(const std::vector<std::string>& argv, const std::string& commandL
     if (!sizes.ok()) return fail(kExitUsage, sizes.error());
     auto variants = expandVariants(methods.value(), a.sets);
     if (!variants.ok()) return fail(kExitUsage, variants.error());
-    auto face = parseInteger("--face", a.get("--face", "0"), 0, 1 << 16);
-    if (!face.ok()) return fail(kExitUsage, face.error());
 
-    auto variations = readVariations(a);
-    if (!variations.ok()) return fail(kExitUsage, variations.error());
     std::unique_ptr<Session> session;
-    if (int rc = Session::open(a.get("--font"), face.value(), variants.value().front().settings.font, variations.value(),
-                               session))
-        return rc;
+    if (int rc = Session::open(a, variants.value().front().settings.font, session)) return rc;
     Session& s = *session;
     GlyphSet set = protocolGlyphs(*s.font, a.get("--glyphs"));
     // Skipped means missing from the font (or blank); a glyph the font has that does not load is a
@@ -49,7 +43,7 @@ int runQuality(const std::vector<std::string>& argv, const std::string& commandL
     }
     if (set.glyphs.empty()) return fail(kExitRuntime, s.font->fileName() + ": has none of the requested glyphs.");
 
-    auto report = reportEnvelope("quality", commandLine, s.font->fileName(), face.value(), s.context->device());
+    auto report = reportEnvelope("quality", commandLine, s.font->fileName(), s.font->face(), s.context->device());
     // The protocol measures glyphs one per character, unshaped (DESIGN.md): nothing is laid out.
     report["shaping"] = nullptr;
     report["variations"] = variationsJson(*s.font);

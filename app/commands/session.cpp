@@ -30,4 +30,12 @@ int Session::open(const std::string& path, int face, const FontSettings& fs, con
     return kExitOk;
 }
 
+int Session::open(const Args& a, const FontSettings& fs, std::unique_ptr<Session>& out) {
+    auto face = parseInteger("--face", a.get("--face", "0"), 0, 1 << 16);
+    if (!face.ok()) return fail(kExitUsage, face.error());
+    auto variations = readVariations(a);
+    if (!variations.ok()) return fail(kExitUsage, variations.error());
+    return open(a.get("--font"), static_cast<int>(face.value()), fs, variations.value(), out);
+}
+
 }  // namespace gs::cli

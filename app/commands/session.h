@@ -28,6 +28,9 @@ struct Session {
     /// the exit code, 0 on success, having printed the error (selectInstance's codes).
     static int open(const std::string& path, int face, const FontSettings& fs, const std::vector<AxisValue>& variations,
                     std::unique_ptr<Session>& out);
+    /// open() with the command line's --font, --face and --variations (a bad face number or
+    /// variation syntax is a usage error, exit 2).
+    static int open(const Args& a, const FontSettings& fs, std::unique_ptr<Session>& out);
 };
 
 }  // namespace gs::cli

@@ -116,8 +116,6 @@ int runStability(const std::vector<std::string>& argv, const std::string& comman
     auto sizes = parseNumberList("--sizes", a.get("--sizes", opt.quick ? "24" : "12,24,48,96,192"), 4, 512);
     if (!sizes.ok()) return fail(kExitUsage, sizes.error());
     opt.sizesPx = sizes.value();
-    auto face = parseInteger("--face", a.get("--face", "0"), 0, 1 << 16);
-    if (!face.ok()) return fail(kExitUsage, face.error());
     auto magnify = parseNumber("--magnify-em", a.get("--magnify-em", "20000"), 64, 1e6);
     if (!magnify.ok()) return fail(kExitUsage, magnify.error());
     opt.magnifyEmPx = magnify.value();
@@ -136,13 +134,9 @@ int runStability(const std::vector<std::string>& argv, const std::string& comman
     auto shaping = readShapingOptions(a);
     if (!shaping.ok()) return fail(kExitUsage, shaping.error());
     opt.shaping = shaping.value();
-    auto variations = readVariations(a);
-    if (!variations.ok()) return fail(kExitUsage, variations.error());
 
     std::unique_ptr<Session> session;
-    if (int rc = Session::open(a.get("--font"), face.value(), variants.value().front().settings.font, variations.value(),
-                               session))
-        return rc;
+    if (int rc = Session::open(a, variants.value().front().settings.font, session)) return rc;
     Session& s = *session;
     // GL objects from here on: declared after the session, so they go before its context does.
     StabilityTargets targets;
@@ -154,7 +148,7 @@ int runStability(const std::vector<std::string>& argv, const std::string& comman
         mut.push_back({v.method, methodLabel(v.method, v.settings), v.settings, paramsJson(v.method, v.settings), std::move(r.value())});
     }
 
-    auto report = reportEnvelope("stability", commandLine, s.font->fileName(), face.value(), s.context->device());
+    auto report = reportEnvelope("stability", commandLine, s.font->fileName(), s.font->face(), s.context->device());
     report["target_format"] = target;
     report["shaping"] = shapingJson(opt.shaping, *s.font);  // the motion tests' text
     report["variations"] = variationsJson(*s.font);
