@@ -26,7 +26,8 @@ enum class FieldViews {
 
 /// A build stage of a method and the keys it reads itself; it is rebuilt when one of them or an
 /// earlier stage's result changes (a BuildCache keeps the rest). The GPU upload follows every
-/// build; "program" stages are the shaders' defines.
+/// build; "program" stages are the shaders' defines (programs are kept by text and defines);
+/// "draw" names keys read at each draw (uniforms), which build nothing.
 struct BuildStage {
     std::string name;                   // "fields", "sdf", "regions", "bands", "geometry", "program", ...
     std::vector<std::string> params;

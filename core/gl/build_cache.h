@@ -1,8 +1,9 @@
 // What a window keeps between builds so that a parameter change rebuilds only the stages whose
-// inputs it changed (the method table names each stage's keys): compiled programs by their files
-// and defines, and each CPU stage's results (fields, regions, bands) by the font, the glyphs and
-// the exact inputs of that stage. Renderers made without one build everything, as the commands
-// do (their build_ms is a whole build). It builds nothing itself.
+// inputs it changed (the method table names each stage's keys): compiled programs by their text
+// and defines, and each CPU stage's results (bitmaps, fields, hybrid SDFs and regions, Slug
+// bands) by the font object, the glyphs and the exact inputs of that stage. Renderers made
+// without one build everything, as the commands do (their build_ms is a whole build). It builds
+// nothing itself; docs/architecture.md ("Data flow") describes it.
 #pragma once
 #include <list>
 #include <map>
