@@ -54,7 +54,7 @@ struct MtsdfSettings {
     double blendFromTexels = 0.25;    // texels per pixel where the true distance starts to take over, 0–16
     double blendWidthTexels = 1.5;    // texels per pixel over which it takes over, 0–16 (0: a switch)
     FieldStep step = FieldStep::Box;
-    double footprintFromTexels = 3;   // texels per pixel from which a pixel takes 2 × 2 samples (box step), 0–64; 0: never
+    double footprintFromTexels = 1.5; // texels per pixel from which a pixel takes 2 × 2 samples (box step), 0–64; 0: never
 };
 struct SlugSettings {
     int hbands = 16, vbands = 16;     // 1–32; 0 = auto
