@@ -1,5 +1,6 @@
-// The CPU benchmarks' fonts (the thesis's three, by index 0–2) and each one's protocol glyph
-// set (quality_protocol), loaded once per process.
+// The CPU benchmarks' fonts (the thesis's three, by index 0–2, and a CFF font, 3, for the
+// builders that read its cubics) and each one's protocol glyph set (quality_protocol), loaded
+// once per process.
 #pragma once
 #include <benchmark/benchmark.h>
 
@@ -12,7 +13,9 @@
 
 namespace gs::bench {
 
-inline const char* const kFonts[] = {"OpenSans-Regular.ttf", "Blankenburg_UNZ1A.ttf", "EBGaramond-Initials.ttf"};
+inline const char* const kFonts[] = {"OpenSans-Regular.ttf", "Blankenburg_UNZ1A.ttf", "EBGaramond-Initials.ttf",
+                                     "LinLibertine_R.otf"};
+constexpr int kFontCount = 4;
 
 struct BenchFont {
     std::shared_ptr<Font> font;            // null when the file did not load
@@ -21,7 +24,7 @@ struct BenchFont {
 };
 
 inline const BenchFont& benchFont(int index) {
-    static BenchFont cache[3];
+    static BenchFont cache[kFontCount];
     BenchFont& b = cache[index];
     if (!b.font) {
         std::string here = __FILE__;  // …/tests/bench_fonts.h

@@ -1,6 +1,6 @@
 // CPU cost per glyph of the SDF and MSDF generators (single-threaded) at 32, 64 and 128
 // samples per em on the three fonts, over each font's protocol glyph set, and of the exact
-// reference rasterizer at 12, 48 and 192 px per em. The counter
+// reference rasterizer at 12, 48 and 192 px per em (also on Linux Libertine, whose cubics it reads). The counter
 // time_per_glyph is the figure to set beside msdfgen's (issue 3: MSDF 64 Open Sans 1,645 µs,
 // Blankenburg 1,359 µs, initials 323,000 µs; SDF 64 Open Sans 426 µs, measured here).
 #include <benchmark/benchmark.h>
@@ -73,7 +73,7 @@ void generatorArgs(benchmark::internal::Benchmark* b) {
 }
 
 void referenceArgs(benchmark::internal::Benchmark* b) {
-    for (int font = 0; font < 3; ++font)
+    for (int font = 0; font < 4; ++font)
         for (int px : {12, 48, 192}) b->Args({font, px});
     b->ArgNames({"font", "px"})->Unit(benchmark::kMillisecond);
 }

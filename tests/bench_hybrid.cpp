@@ -1,7 +1,7 @@
 // CPU cost per glyph of the hybrids' regions on the three fonts (protocol glyph sets): corner
 // detection, stencil triangles with hull merging, tiles with largest-rectangle merging (48 px),
 // the corner selector of combined shading, and the measured-error mask of hybrid-error (three
-// scales). Counters: corners, Slug triangles and tiles, marked texels per glyph.
+// scales; also on Linux Libertine, font 3, whose exact reference reads its cubics). Counters: corners, Slug triangles and tiles, marked texels per glyph.
 #include <benchmark/benchmark.h>
 
 #include <string>
@@ -25,7 +25,7 @@ struct Glyphs {
 };
 
 const Glyphs& glyphs(int fontIndex) {
-    static Glyphs cache[3];
+    static Glyphs cache[bench::kFontCount];
     Glyphs& g = cache[fontIndex];
     if (!g.font) {
         const bench::BenchFont& b = bench::benchFont(fontIndex);
@@ -116,4 +116,4 @@ BENCHMARK(BM_DetectCorners)->DenseRange(0, 2)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_StencilRegions)->DenseRange(0, 2)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_TileRegions48px)->DenseRange(0, 2)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_CornerSelector)->DenseRange(0, 2)->Unit(benchmark::kMicrosecond);
-BENCHMARK(BM_ErrorMask)->DenseRange(0, 2)->Unit(benchmark::kMillisecond)->Iterations(1);
+BENCHMARK(BM_ErrorMask)->DenseRange(0, 3)->Unit(benchmark::kMillisecond)->Iterations(1);
