@@ -90,6 +90,15 @@ void rasterizePolygons(const Polygons& polygons, CoverageImage& image) {
         int dir;
     };
     std::vector<Active> active;
+    struct Extent {
+        double xmin, xmax;  // of the edge within the row
+        int id;
+    };
+    std::vector<Extent> extents;
+    std::vector<int> byStart, live;  // positions in the row's list: by start in the row; active now
+    // Two edges whose x extents in a row are this far apart cannot cross there, even by the
+    // round-off of xAt (ulps of coordinates of at most 10⁸ px).
+    constexpr double kApartPx = 1e-7;
     for (int j = 0; j < H; ++j) {
         const auto& ids = rows[j];
         if (ids.empty()) continue;
@@ -99,15 +108,21 @@ void rasterizePolygons(const Polygons& polygons, CoverageImage& image) {
         // Sub-strip boundaries: end points inside the row and pairwise crossings, so that
         // between two cuts the edges keep their left-to-right order.
         cuts.assign({top, bottom});
+        extents.clear();
         for (int id : ids) {
             const Edge& e = edges[id];
             if (e.y0 > top) cuts.push_back(e.y0);
             if (e.y1 < bottom) cuts.push_back(e.y1);
+            double xa = e.xAt(std::max(top, e.y0)), xb = e.xAt(std::min(bottom, e.y1));
+            extents.push_back({std::min(xa, xb), std::max(xa, xb), id});
         }
-        for (std::size_t a = 0; a < ids.size(); ++a) {
-            const Edge& ea = edges[ids[a]];
-            for (std::size_t b = a + 1; b < ids.size(); ++b) {
-                const Edge& eb = edges[ids[b]];
+        // Only edges whose extents overlap can cross: a sweep in x finds every crossing that
+        // comparing all pairs would, and each cut is the same number whichever edge comes first.
+        std::sort(extents.begin(), extents.end(), [](const Extent& p, const Extent& q) { return p.xmin < q.xmin; });
+        for (std::size_t a = 0; a < extents.size(); ++a) {
+            const Edge& ea = edges[extents[a].id];
+            for (std::size_t b = a + 1; b < extents.size() && extents[b].xmin <= extents[a].xmax + kApartPx; ++b) {
+                const Edge& eb = edges[extents[b].id];
                 double lo = std::max({top, ea.y0, eb.y0}), hi = std::min({bottom, ea.y1, eb.y1});
                 if (hi <= lo) continue;
                 double d0 = ea.xAt(lo) - eb.xAt(lo), d1 = ea.xAt(hi) - eb.xAt(hi);
@@ -115,15 +130,25 @@ void rasterizePolygons(const Polygons& polygons, CoverageImage& image) {
             }
         }
         std::sort(cuts.begin(), cuts.end());
+        // The edges active in a sub-strip (y0 ≤ its middle ≤ y1), in the order of the row's list:
+        // the middles rise, so an edge joins once and leaves once.
+        byStart.resize(ids.size());
+        for (std::size_t i = 0; i < ids.size(); ++i) byStart[i] = static_cast<int>(i);
+        std::sort(byStart.begin(), byStart.end(), [&](int p, int q) { return edges[ids[p]].y0 < edges[ids[q]].y0; });
+        live.clear();
+        std::size_t next = 0;
         for (std::size_t k = 0; k + 1 < cuts.size(); ++k) {
             double s0 = cuts[k], s1 = cuts[k + 1];
             double h = s1 - s0;
             if (h <= 1e-15) continue;
             double sm = 0.5 * (s0 + s1);
+            for (; next < byStart.size() && edges[ids[byStart[next]]].y0 <= sm; ++next)
+                live.insert(std::upper_bound(live.begin(), live.end(), byStart[next]), byStart[next]);
+            live.erase(std::remove_if(live.begin(), live.end(), [&](int p) { return edges[ids[p]].y1 < sm; }), live.end());
             active.clear();
-            for (int id : ids) {
-                const Edge& e = edges[id];
-                if (e.y0 <= sm && e.y1 >= sm) active.push_back({e.xAt(s0), e.xAt(s1), e.xAt(sm), e.dir});
+            for (int p : live) {
+                const Edge& e = edges[ids[p]];
+                active.push_back({e.xAt(s0), e.xAt(s1), e.xAt(sm), e.dir});
             }
             std::sort(active.begin(), active.end(), [](const Active& p, const Active& q) { return p.xm < q.xm; });
             int winding = 0;
