@@ -35,14 +35,14 @@ int splitYMonotone(const QuadCurve& c, std::array<QuadCurve, 2>& pieces);
 /// Part of c between parameters t0 and t1, itself a quadratic.
 QuadCurve subCurve(const QuadCurve& c, double t0, double t1);
 
-struct CubicCurve {
-    Vec2 p0, p1, p2, p3;
-    Vec2 eval(double t) const;
-};
-/// Appends quadratics approximating the cubic within `tolerance` (same units), splitting adaptively.
-void cubicToQuadratics(const CubicCurve& c, double tolerance, std::vector<QuadCurve>& out);
+/// Appends quadratics approximating the cubic within `tolerance` (same units), splitting
+/// adaptively; returns the largest distance from the cubic to them, measured (the nearest point
+/// of its quadratic for 31 points along each piece), which is at most `tolerance`.
+double cubicToQuadratics(const CubicCurve& c, double tolerance, std::vector<QuadCurve>& out);
 
 /// Appends the points of a polyline within `tolerance` of c (excluding c.p0).
 void flattenCurve(const QuadCurve& c, double tolerance, std::vector<Vec2>& out);
+/// The same for a cubic, with steps that follow its curvature.
+void flattenCurve(const CubicCurve& c, double tolerance, std::vector<Vec2>& out);
 
 }  // namespace gs

@@ -5,6 +5,7 @@
 #include FT_OUTLINE_H
 #include FT_FONT_FORMATS_H
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <filesystem>
@@ -34,9 +35,11 @@ std::string ftErrorText(FT_Error e) {
 
 // Reads FreeType's outline points and tags into contours of quadratics, in em units, in
 // double precision. (FT_Outline_Decompose would compute TrueType's implied on-curve points as
-// integer midpoints in font units, off by half a unit: visible at large sizes.)
+// integer midpoints in font units, off by half a unit: visible at large sizes.) Where the glyph
+// has cubics, the same contours are also kept as the font defines them (Outline::cubicContours).
 Outline decomposeOutline(const FT_Outline& ft, double scale, double tolerance) {
     Outline outline;
+    bool hasCubics = false;
     int start = 0;
     for (int c = 0; c < ft.n_contours; ++c) {
         int end = ft.contours[c];
@@ -55,12 +58,16 @@ Outline decomposeOutline(const FT_Outline& ft, double scale, double tolerance) {
                 break;
             }
         Contour contour;
+        CubicContour exact;  // the same segments, quadratics and lines raised to cubics exactly
         Vec2 startPt = first >= 0 ? pt(first) : 0.5 * (pt(0) + pt(n - 1));
         Vec2 pen = startPt;
         std::vector<Vec2> pending;  // control points since the last on-curve point
         int pendingTag = FT_CURVE_TAG_ON;
         auto emitLine = [&](Vec2 to) {
-            if (to != pen) contour.curves.push_back({pen, 0.5 * (pen + to), to});
+            if (to != pen) {
+                contour.curves.push_back({pen, 0.5 * (pen + to), to});
+                exact.curves.push_back({pen, pen + (to - pen) / 3.0, to + (pen - to) / 3.0, to});
+            }
             pen = to;
         };
         auto flush = [&](Vec2 to) {
@@ -71,14 +78,19 @@ Outline decomposeOutline(const FT_Outline& ft, double scale, double tolerance) {
                 for (std::size_t k = 0; k < pending.size(); ++k) {
                     Vec2 next = k + 1 < pending.size() ? 0.5 * (pending[k] + pending[k + 1]) : to;
                     contour.curves.push_back({pen, pending[k], next});
+                    exact.curves.push_back({pen, pen + 2.0 / 3.0 * (pending[k] - pen), next + 2.0 / 3.0 * (pending[k] - next), next});
                     pen = next;
                 }
             } else {
                 Vec2 c1 = pending.size() > 0 ? pending[0] : pen;
                 Vec2 c2 = pending.size() > 1 ? pending[1] : c1;
                 CubicCurve cubic{pen, c1, c2, to};
-                if (cubic.p3 != cubic.p0 || cubic.p1 != cubic.p0 || cubic.p2 != cubic.p0)
-                    cubicToQuadratics(cubic, tolerance, contour.curves);
+                if (cubic.p3 != cubic.p0 || cubic.p1 != cubic.p0 || cubic.p2 != cubic.p0) {
+                    double distance = cubicToQuadratics(cubic, tolerance, contour.curves);
+                    outline.cubicErrorEm = std::max(outline.cubicErrorEm, distance);
+                    exact.curves.push_back(cubic);
+                    hasCubics = true;
+                }
                 pen = to;
             }
             pending.clear();
@@ -102,10 +114,14 @@ Outline decomposeOutline(const FT_Outline& ft, double scale, double tolerance) {
         // Remove a zero-length closing curve and make the contour exactly closed.
         if (!contour.curves.empty()) {
             contour.curves.back().p2 = contour.curves.front().p0;
+            exact.curves.back().p3 = exact.curves.front().p0;
             outline.contours.push_back(std::move(contour));
+            outline.cubicContours.push_back(std::move(exact));
         }
         start = end + 1;
     }
+    // A glyph of quadratics (TrueType) is its own exact outline.
+    if (!hasCubics) outline.cubicContours.clear();
     return outline;
 }
 

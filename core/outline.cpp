@@ -26,9 +26,20 @@ void Box::add(const Box& b) {
     add(b.hi);
 }
 
+Vec2 CubicCurve::eval(double t) const {
+    double s = 1.0 - t;
+    return s * s * s * p0 + 3.0 * s * s * t * p1 + 3.0 * s * t * t * p2 + t * t * t * p3;
+}
+
 std::size_t Outline::curveCount() const {
     std::size_t n = 0;
     for (const auto& c : contours) n += c.curves.size();
+    return n;
+}
+
+std::size_t Outline::cubicCount() const {
+    std::size_t n = 0;
+    for (const auto& c : cubicContours) n += c.curves.size();
     return n;
 }
 
@@ -53,6 +64,22 @@ Box Outline::bounds() const {
     return b;
 }
 
+namespace {
+
+// Finiteness and extent of one control point of contour `ci`; "" when it is fine.
+std::string pointProblem(const std::string& where, std::size_t ci, Vec2 p) {
+    if (!std::isfinite(p.x) || !std::isfinite(p.y))
+        return where + ": contour " + std::to_string(ci) + " has a non-finite point.";
+    if (std::abs(p.x) > kMaxOutlineEm || std::abs(p.y) > kMaxOutlineEm)
+        return where + ": contour " + std::to_string(ci) + " reaches " +
+               std::to_string(static_cast<long long>(std::max(std::abs(p.x), std::abs(p.y)))) +
+               " em from the origin; glyphs must stay within ±" + std::to_string(static_cast<int>(kMaxOutlineEm)) +
+               " em.";
+    return {};
+}
+
+}  // namespace
+
 Result<void> Outline::validate(const std::string& where) const {
     for (std::size_t ci = 0; ci < contours.size(); ++ci) {
         const auto& curves = contours[ci].curves;
@@ -60,17 +87,21 @@ Result<void> Outline::validate(const std::string& where) const {
         for (std::size_t i = 0; i < curves.size(); ++i) {
             const QuadCurve& c = curves[i];
             for (Vec2 p : {c.p0, c.p1, c.p2})
-                if (!std::isfinite(p.x) || !std::isfinite(p.y))
-                    return makeError(where + ": contour " + std::to_string(ci) + " has a non-finite point.");
-            for (Vec2 p : {c.p0, c.p1, c.p2})
-                if (std::abs(p.x) > kMaxOutlineEm || std::abs(p.y) > kMaxOutlineEm)
-                    return makeError(where + ": contour " + std::to_string(ci) + " reaches " +
-                                     std::to_string(static_cast<long long>(std::max(std::abs(p.x), std::abs(p.y)))) +
-                                     " em from the origin; glyphs must stay within ±" +
-                                     std::to_string(static_cast<int>(kMaxOutlineEm)) + " em.");
+                if (auto problem = pointProblem(where, ci, p); !problem.empty()) return makeError(problem);
             const QuadCurve& next = curves[(i + 1) % curves.size()];
             if (glm::length(c.p2 - next.p0) > 1e-9)
                 return makeError(where + ": contour " + std::to_string(ci) + " is not closed.");
+        }
+    }
+    for (std::size_t ci = 0; ci < cubicContours.size(); ++ci) {
+        const auto& curves = cubicContours[ci].curves;
+        if (curves.empty()) return makeError(where + ": cubic contour " + std::to_string(ci) + " is empty.");
+        for (std::size_t i = 0; i < curves.size(); ++i) {
+            const CubicCurve& c = curves[i];
+            for (Vec2 p : {c.p0, c.p1, c.p2, c.p3})
+                if (auto problem = pointProblem(where, ci, p); !problem.empty()) return makeError(problem);
+            if (glm::length(c.p3 - curves[(i + 1) % curves.size()].p0) > 1e-9)
+                return makeError(where + ": cubic contour " + std::to_string(ci) + " is not closed.");
         }
     }
     return {};
@@ -92,6 +123,13 @@ void Outline::reverse() {
     for (auto& contour : contours) {
         std::reverse(contour.curves.begin(), contour.curves.end());
         for (auto& c : contour.curves) std::swap(c.p0, c.p2);
+    }
+    for (auto& contour : cubicContours) {
+        std::reverse(contour.curves.begin(), contour.curves.end());
+        for (auto& c : contour.curves) {
+            std::swap(c.p0, c.p3);
+            std::swap(c.p1, c.p2);
+        }
     }
 }
 

@@ -1,5 +1,6 @@
 // The outline model shared by every generator: closed contours of quadratic Béziers
-// in em units, y up (font design space divided by units per em). No I/O, no GL.
+// in em units, y up (font design space divided by units per em), and beside them a CFF font's
+// own cubics, which only the exact reference draws. No I/O, no GL.
 #pragma once
 #include <glm/common.hpp>
 #include <glm/geometric.hpp>
@@ -26,6 +27,13 @@ struct QuadCurve {
     bool isLine() const;
 };
 
+/// A cubic Bézier p0 → p3 with control points p1, p2:
+/// C(t) = p0(1−t)³ + 3p1·t(1−t)² + 3p2·t²(1−t) + p3·t³ (thesis eq. 2.1, middle terms corrected).
+struct CubicCurve {
+    Vec2 p0, p1, p2, p3;
+    Vec2 eval(double t) const;
+};
+
 struct Box {
     Vec2 lo{std::numeric_limits<double>::infinity()};
     Vec2 hi{-std::numeric_limits<double>::infinity()};
@@ -40,22 +48,37 @@ struct Contour {
     std::vector<QuadCurve> curves;
 };
 
+/// One closed contour of a font's own curves: cubics, lines as cubics with controls at a third
+/// and two thirds of the chord (so they flatten to one segment).
+struct CubicContour {
+    std::vector<CubicCurve> curves;
+};
+
 /// Outlines must stay within ±kMaxOutlineEm of the glyph origin (Outline::validate). Real fonts
 /// stay within a few em; a glyph this large still fits a 16384-texel texture at 64 texels per em.
 constexpr double kMaxOutlineEm = 64.0;
 
 struct Outline {
-    std::vector<Contour> contours;
+    std::vector<Contour> contours;  // what every method draws
+    /// The font's own curves where they are cubics (CFF/OpenType): the same contours, in the same
+    /// order and orientation, of which `contours` is the approximation within
+    /// font.cubic_tolerance_em. Empty where `contours` are the font's own curves (TrueType,
+    /// synthetic shapes). The exact reference draws these, so it measures the approximation too.
+    std::vector<CubicContour> cubicContours;
+    /// Largest distance from a point of a cubic to its quadratics, em (0 without cubics).
+    double cubicErrorEm = 0;
 
     bool empty() const { return contours.empty(); }
-    std::size_t curveCount() const;
+    std::size_t curveCount() const;   // quadratics
+    std::size_t cubicCount() const;   // the font's cubics, lines included (0 without cubics)
     /// Exact bounds of the curves (extrema of each quadratic, not its control polygon).
     Box bounds() const;
-    /// Checks closure, finiteness, the ±kMaxOutlineEm extent and non-emptiness of each contour;
-    /// the message starts with `where` (font and glyph).
+    /// Checks closure, finiteness, the ±kMaxOutlineEm extent and non-emptiness of each contour
+    /// (the cubic ones too); the message starts with `where` (font and glyph).
     Result<void> validate(const std::string& where) const;
-    /// Signed area (positive = counter-clockwise in y-up space).
+    /// Signed area of the quadratics (positive = counter-clockwise in y-up space).
     double signedArea() const;
+    /// Reverses every contour, the cubic ones too.
     void reverse();
 };
 

@@ -12,18 +12,29 @@ PointTransform placeGlyph(Vec2 penPx, double sizePx) {
     return [penPx, sizePx](Vec2 p) { return Vec2(penPx.x + sizePx * p.x, penPx.y - sizePx * p.y); };
 }
 
-void appendFlattened(const Outline& outline, const PointTransform& transform, double pxPerEm,
-                     double tolerancePx, Polygons& out) {
+namespace {
+
+template <class ContourList>
+void flattenContours(const ContourList& contours, const PointTransform& transform, double toleranceEm, Polygons& out) {
     std::vector<Vec2> emPoints;
-    for (const auto& contour : outline.contours) {
+    for (const auto& contour : contours) {
         emPoints.clear();
         emPoints.push_back(contour.curves.front().p0);
-        for (const auto& c : contour.curves) flattenCurve(c, tolerancePx / pxPerEm, emPoints);
+        for (const auto& c : contour.curves) flattenCurve(c, toleranceEm, emPoints);
         std::vector<Vec2> poly;
         poly.reserve(emPoints.size());
         for (Vec2 p : emPoints) poly.push_back(transform(p));
         out.push_back(std::move(poly));
     }
+}
+
+}  // namespace
+
+void appendFlattened(const Outline& outline, const PointTransform& transform, double pxPerEm,
+                     double tolerancePx, Polygons& out) {
+    // The font's own curves: a CFF glyph's cubics, not the quadratics the methods draw.
+    if (!outline.cubicContours.empty()) flattenContours(outline.cubicContours, transform, tolerancePx / pxPerEm, out);
+    else flattenContours(outline.contours, transform, tolerancePx / pxPerEm, out);
 }
 
 namespace {
@@ -176,15 +187,20 @@ void rasterizeReference(const Outline& outline, const PointTransform& transform,
 
 void rasterizeSupersampled(const Outline& outline, Vec2 penPx, double sizePx, int n, CoverageImage& image) {
     std::fill(image.coverage.begin(), image.coverage.end(), 0.0);
+    // The font's own cubics, where it has them, as quadratics within the reference's bound.
+    std::vector<QuadCurve> curves;
+    if (outline.cubicContours.empty())
+        for (const auto& contour : outline.contours) curves.insert(curves.end(), contour.curves.begin(), contour.curves.end());
+    for (const auto& contour : outline.cubicContours)
+        for (const auto& c : contour.curves) cubicToQuadratics(c, kReferenceTolerancePx / sizePx, curves);
     std::vector<QuadCurve> pieces;
-    for (const auto& contour : outline.contours)
-        for (const auto& c : contour.curves) {
-            auto f = [&](Vec2 p) { return Vec2(penPx.x + sizePx * p.x, penPx.y - sizePx * p.y); };
-            QuadCurve q{f(c.p0), f(c.p1), f(c.p2)};
-            std::array<QuadCurve, 2> parts;
-            int k = splitYMonotone(q, parts);
-            for (int i = 0; i < k; ++i) pieces.push_back(parts[i]);
-        }
+    for (const auto& c : curves) {
+        auto f = [&](Vec2 p) { return Vec2(penPx.x + sizePx * p.x, penPx.y - sizePx * p.y); };
+        QuadCurve q{f(c.p0), f(c.p1), f(c.p2)};
+        std::array<QuadCurve, 2> parts;
+        int k = splitYMonotone(q, parts);
+        for (int i = 0; i < k; ++i) pieces.push_back(parts[i]);
+    }
     struct Crossing {
         double x;
         int dir;

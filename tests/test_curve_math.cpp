@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <random>
 
 #include "test_helpers.h"
@@ -97,7 +98,7 @@ TEST(CurveMath, CubicsSplitWithinToleranceOnRealCffGlyphs) {
     for (double tol : {1e-3, 1e-4}) {
         std::vector<QuadCurve> quads;
         CubicCurve cubic{{0, 0}, {0.1, 0.6}, {0.9, -0.4}, {1, 0.2}};
-        cubicToQuadratics(cubic, tol, quads);
+        double measured = cubicToQuadratics(cubic, tol, quads);
         double worst = 0;
         for (int i = 0; i <= 4000; ++i) {
             Vec2 p = cubic.eval(i / 4000.0);
@@ -107,6 +108,9 @@ TEST(CurveMath, CubicsSplitWithinToleranceOnRealCffGlyphs) {
         }
         EXPECT_LE(worst, tol) << "tolerance " << tol;
         EXPECT_GT(quads.size(), 1u);
+        // The distance it reports is the one a dense sampling finds, within 1%.
+        EXPECT_LE(measured, tol);
+        EXPECT_NEAR(measured, worst, 0.01 * worst) << "tolerance " << tol;
     }
     auto font = Font::load(test::fontPath("LinLibertine_R.otf"), 0, 1e-3);
     ASSERT_TRUE(font.ok()) << font.error();
@@ -129,6 +133,80 @@ TEST(CurveMath, CubicsSplitWithinToleranceOnRealCffGlyphs) {
                 }
         EXPECT_LE(worst, 1e-3 + 2e-6) << "glyph " << static_cast<char>(ch);
         EXPECT_GT(coarse.signedArea(), 0) << "orientation normalised";
+        EXPECT_GT(coarse.cubicErrorEm, 0.2e-3) << "glyph " << static_cast<char>(ch);
+        EXPECT_LE(coarse.cubicErrorEm, 1e-3);
+        EXPECT_LT(ref.cubicErrorEm, 1e-6);
+    }
+}
+
+namespace {
+
+// Distance from p to the polyline `pts`.
+double distanceToPolyline(const std::vector<Vec2>& pts, Vec2 p) {
+    double best = 1e300;
+    for (std::size_t i = 0; i + 1 < pts.size(); ++i) {
+        Vec2 d = pts[i + 1] - pts[i];
+        double t = glm::dot(d, d) > 0 ? std::clamp(glm::dot(p - pts[i], d) / glm::dot(d, d), 0.0, 1.0) : 0.0;
+        best = std::min(best, glm::length(p - (pts[i] + t * d)));
+    }
+    return best;
+}
+
+}  // namespace
+
+TEST(CurveMath, CubicsFlattenWithinToleranceInStepsThatFollowTheCurvature) {
+    // Nearly straight at the start, tight at the end.
+    CubicCurve c{{0, 0}, {0.4, 0}, {1, 0.1}, {1, 1}};
+    for (double tol : {1e-3, 1e-5}) {
+        std::vector<Vec2> pts{c.p0};
+        flattenCurve(c, tol, pts);
+        EXPECT_EQ(pts.back(), c.p3);
+        double worst = 0;
+        for (int i = 0; i <= 20000; ++i) worst = std::max(worst, distanceToPolyline(pts, c.eval(i / 20000.0)));
+        EXPECT_LE(worst, tol) << "tolerance " << tol;
+        EXPECT_GT(worst, 0.3 * tol) << "no finer than it needs";
+        // About as many points as the same curve as quadratics (within tol/100), flattened piece by
+        // piece; fewer than one uniform step sized by the largest |C''| would take.
+        std::vector<QuadCurve> quads;
+        cubicToQuadratics(c, tol / 100, quads);
+        std::vector<Vec2> viaQuads{c.p0};
+        for (const auto& q : quads) flattenCurve(q, tol, viaQuads);
+        EXPECT_LT(static_cast<double>(pts.size()), 1.2 * static_cast<double>(viaQuads.size())) << "tolerance " << tol;
+        Vec2 d1 = c.p0 - 2.0 * c.p1 + c.p2, d2 = c.p1 - 2.0 * c.p2 + c.p3;
+        double uniform = std::ceil(std::sqrt(6 * std::max(glm::length(d1), glm::length(d2)) / (8 * tol)));
+        EXPECT_LT(static_cast<double>(pts.size()), 0.9 * uniform) << "tolerance " << tol;
+    }
+    // A line given as a cubic is one segment.
+    std::vector<Vec2> line{Vec2(0, 0)};
+    flattenCurve(CubicCurve{{0, 0}, {1, 1}, {2, 2}, {3, 3}}, 1e-9, line);
+    EXPECT_EQ(line.size(), 2u);
+}
+
+TEST(Outline, CffGlyphsKeepTheirCubicsTrueTypeGlyphsNone) {
+    auto tt = test::loadFont("OpenSans-Regular.ttf");
+    auto cff = test::loadFont("LinLibertine_R.otf");
+    ASSERT_TRUE(tt && cff);
+    for (char32_t ch : {U'S', U'o', U'H', U'@'}) {
+        const Outline& t = tt->glyph(tt->glyphIndex(ch)).value()->outline;
+        EXPECT_TRUE(t.cubicContours.empty());
+        EXPECT_EQ(t.cubicErrorEm, 0.0);
+        const Outline& o = cff->glyph(cff->glyphIndex(ch)).value()->outline;
+        ASSERT_EQ(o.cubicContours.size(), o.contours.size()) << "glyph " << static_cast<char>(ch);
+        EXPECT_LE(o.cubicCount(), o.curveCount());
+        for (std::size_t k = 0; k < o.contours.size(); ++k) {
+            // Same start, same orientation (the loader reverses both together), closed.
+            const auto& cubics = o.cubicContours[k].curves;
+            EXPECT_EQ(cubics.front().p0, o.contours[k].curves.front().p0);
+            EXPECT_EQ(cubics.back().p3, cubics.front().p0);
+            Outline quads;
+            quads.contours.push_back(o.contours[k]);
+            std::vector<Vec2> pts{cubics.front().p0};
+            for (const auto& c : cubics) flattenCurve(c, 1e-6, pts);
+            double area = 0;
+            for (std::size_t i = 0; i + 1 < pts.size(); ++i) area += pts[i].x * pts[i + 1].y - pts[i + 1].x * pts[i].y;
+            EXPECT_GT(0.5 * area * quads.signedArea(), 0.0) << "glyph " << static_cast<char>(ch) << " contour " << k;
+            EXPECT_NEAR(0.5 * area, quads.signedArea(), 1e-3 * std::abs(quads.signedArea()));
+        }
     }
 }
 

@@ -68,3 +68,40 @@ TEST(ReferenceRasterizer, AgreesWithSupersamplerWithinItsError) {
         EXPECT_LT(std::sqrt(sum2 / exact.coverage.size()) * 255, 0.5) << "glyph " << static_cast<char>(ch);
     }
 }
+
+namespace {
+
+// Largest difference in grey levels between two images of the same size.
+double maxGreyDiff(const CoverageImage& a, const CoverageImage& b) {
+    double worst = 0;
+    for (std::size_t i = 0; i < a.coverage.size(); ++i) worst = std::max(worst, std::abs(a.coverage[i] - b.coverage[i]));
+    return 255 * worst;
+}
+
+}  // namespace
+
+TEST(ReferenceRasterizer, DrawsTheCffFontsCubicsNotTheQuadratics) {
+    // At 0.01 em the quadratics stray by up to 2 px at 200 px per em; the reference must not move.
+    auto coarse = Font::load(test::fontPath("LinLibertine_R.otf"), 0, 0.01);
+    auto fine = Font::load(test::fontPath("LinLibertine_R.otf"), 0, 1e-6);
+    ASSERT_TRUE(coarse.ok() && fine.ok());
+    const double size = 200;
+    for (char32_t ch : {U'Q', U'S'}) {
+        const Outline& c = coarse.value()->glyph(coarse.value()->glyphIndex(ch)).value()->outline;
+        const Outline& f = fine.value()->glyph(fine.value()->glyphIndex(ch)).value()->outline;
+        ASSERT_FALSE(c.cubicContours.empty());
+        const Vec2 pen{10.3, 190.6};
+        CoverageImage fromCoarse(180, 260), fromFine(180, 260), quadsOnly(180, 260), ss(180, 260);
+        rasterizeReference(c, placeGlyph(pen, size), size, fromCoarse);
+        rasterizeReference(f, placeGlyph(pen, size), size, fromFine);
+        // The 1e-6 em quadratics are 2e-4 px from the cubics: under 0.1 grey level anywhere.
+        EXPECT_LT(maxGreyDiff(fromCoarse, fromFine), 0.1) << "glyph " << static_cast<char>(ch);
+        Outline quads = c;
+        quads.cubicContours.clear();
+        rasterizeReference(quads, placeGlyph(pen, size), size, quadsOnly);
+        EXPECT_GT(maxGreyDiff(quadsOnly, fromFine), 50.0) << "the check would see the quadratics";
+        // The supersampler draws the cubics too: 8 × 8 samples resolve coverage to ~1/8 on an edge.
+        rasterizeSupersampled(c, pen, size, 8, ss);
+        EXPECT_LT(maxGreyDiff(ss, fromFine), 255.0 / 8 + 4) << "glyph " << static_cast<char>(ch);
+    }
+}

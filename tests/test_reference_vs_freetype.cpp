@@ -28,10 +28,11 @@ Compared compareGlyph(const Font& font, uint32_t index, double sizePx, Vec2 pen)
     CoverageImage exact(W, H);
     rasterizeReference(outline, placeGlyph(pen - Vec2(x0, y0), sizePx), sizePx, exact);
     // FreeType at k ≥ 16×, finer where the bitmap stays small (its curve flattening error shrinks
-    // with k: measured, '.' of Linux Libertine at 192 px needs 64×); k is a multiple of 16 so the
-    // pen (a multiple of 1/16 px) lands on the fine grid.
+    // with k: measured, '.' of Linux Libertine at 192 px needs 64×, its 'Q' and '@' at 400 px
+    // differ by up to 3.2 grey levels at 16× and 1.1 at 32×); k is a multiple of 16 so the pen
+    // (a multiple of 1/16 px) lands on the fine grid.
     double dimPx = std::max(W, H);
-    int k = dimPx <= 64 ? 64 : dimPx <= 220 ? 32 : 16;
+    int k = dimPx <= 64 ? 64 : dimPx <= 400 ? 32 : 16;
     auto ft = font.renderFreeType(index, sizePx * k, false, Vec2(0.0));
     EXPECT_TRUE(ft.ok()) << ft.error();
     const FreeTypeBitmap& bm = ft.value();
@@ -54,13 +55,18 @@ Compared compareGlyph(const Font& font, uint32_t index, double sizePx, Vec2 pen)
     return c;
 }
 
-void checkFont(const std::string& path, const std::vector<double>& sizes, double cubicTolEm) {
+// Checks every printable ASCII glyph the font has at each size, or only those of `chars`.
+void checkFont(const std::string& path, const std::vector<double>& sizes, double cubicTolEm = 0.001,
+               const std::u32string& chars = U"") {
     auto font = Font::load(path, 0, cubicTolEm);
     ASSERT_TRUE(font.ok()) << font.error();
     const Font& f = *font.value();
+    std::u32string set = chars;
+    if (set.empty())
+        for (char32_t c = 33; c <= 126; ++c) set.push_back(c);
     double worstRmse = 0, worstMax = 0;
     for (double size : sizes)
-        for (char32_t c = 33; c <= 126; ++c) {
+        for (char32_t c : set) {
             uint32_t g = f.glyphIndex(c);
             if (!g || f.glyph(g).value()->outline.empty()) continue;
             Compared r = compareGlyph(f, g, size, Vec2(3.3125, 2.0 + std::floor(1.1 * size) + 0.6875));
@@ -69,22 +75,29 @@ void checkFont(const std::string& path, const std::vector<double>& sizes, double
             EXPECT_LE(r.rmse, 0.15) << path << " '" << static_cast<char>(c) << "' at " << size << " px";
             EXPECT_LE(r.maxAbs, 2.0) << path << " '" << static_cast<char>(c) << "' at " << size << " px";
         }
-    std::printf("%s: worst RMSE %.3f, worst pixel %.2f grey levels\n", std::filesystem::path(path).filename().c_str(),
-                worstRmse, worstMax);
+    std::printf("%s (cubics split within %g em): worst RMSE %.3f, worst pixel %.2f grey levels\n",
+                std::filesystem::path(path).filename().c_str(), cubicTolEm, worstRmse, worstMax);
 }
 
 }  // namespace
 
-// The CFF outlines are split into quadratics within font.cubic_tolerance_em; FreeType draws the
-// cubics themselves, so the split must be finer than a grey level at 192 px for this check.
-constexpr double kFineCubicTolEm = 1e-6;
+// The reference draws a CFF font's own cubics, not the quadratics the methods draw
+// (font.cubic_tolerance_em), so it matches FreeType, which draws the cubics too, at any tolerance.
 
 TEST(ReferenceVsFreeType, OpenSansAsciiAt12_48_192) {
-    checkFont(test::fontPath("OpenSans-Regular.ttf"), {12, 48, 192}, 1e-3);
+    checkFont(test::fontPath("OpenSans-Regular.ttf"), {12, 48, 192});
 }
 
 TEST(ReferenceVsFreeType, LinuxLibertineCffAsciiAt12_48_192) {
-    checkFont(test::fontPath("LinLibertine_R.otf"), {12, 48, 192}, kFineCubicTolEm);
+    checkFont(test::fontPath("LinLibertine_R.otf"), {12, 48, 192});
+}
+
+TEST(ReferenceVsFreeType, CffCurvesAt150To400PxWhateverTheCubicTolerance) {
+    // Where the methods' quadratics stray by 0.15–0.4 px (the default tolerance) or by 1.5–4 px
+    // (0.01 em), the reference still draws the font's cubics.
+    checkFont(test::fontPath("LinLibertine_R.otf"), {150}, 0.001, U"QSg@");
+    checkFont(test::fontPath("LinLibertine_R.otf"), {400}, 0.001, U"Q@");
+    checkFont(test::fontPath("LinLibertine_R.otf"), {256}, 0.01, U"S");
 }
 
 TEST(ReferenceVsFreeType, UntunedFontsHoldTheSameBounds) {
@@ -94,6 +107,6 @@ TEST(ReferenceVsFreeType, UntunedFontsHoldTheSameBounds) {
                           "/usr/share/fonts/opentype/urw-base35/NimbusRoman-Regular.otf",
                           "/usr/share/fonts/opentype/cantarell/Cantarell-Regular.otf"}) {
         ASSERT_TRUE(std::filesystem::exists(p)) << p << " missing: test.sh installs it";
-        checkFont(p, {48}, kFineCubicTolEm);
+        checkFont(p, {48});
     }
 }
