@@ -326,6 +326,10 @@ nlohmann::json InspectorApp::screenshotJson(const std::string& image) const {
              {"gpu_bytes", p.stats.gpuBytes},
              {"draw_ms", p.drawMs},
              {"error_rmse", p.errorRmse},
+             {"curves", p.curves.quadratics},
+             {"cubics", p.curves.cubics},
+             {"cubic_error_em", p.curves.errorEm},
+             {"cubic_error_glyph", p.worstCurveGlyph},
              {"supports", [&] {
                   nlohmann::json a = nlohmann::json::array();
                   for (int v = 1; v < 4; ++v)

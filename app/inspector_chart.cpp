@@ -104,9 +104,13 @@ Result<void> ChartRun::run(const Step& s) {
         j["rmse_mean"] = q.value().rmse.mean;
         j["rmse_var"] = q.value().rmse.variance;
         j["rmse_max"] = q.value().rmse.max;
+        cli::addCurveApproximation(j, curveApproximation(*font_, glyphs), s.sizePx);
         nlohmann::json per = nlohmann::json::array();
-        for (const auto& g : q.value().glyphs)
-            per.push_back({{"codepoint", static_cast<uint32_t>(g.glyph.codepoint)}, {"rmse", g.error.rmse}});
+        for (const auto& g : q.value().glyphs) {
+            nlohmann::json pg = {{"codepoint", static_cast<uint32_t>(g.glyph.codepoint)}, {"rmse", g.error.rmse}};
+            cli::addCurveApproximation(pg, curveApproximation(*font_, {g.glyph.glyph}), s.sizePx);
+            per.push_back(pg);
+        }
         j["per_glyph"] = per;
         nlohmann::json skipped = nlohmann::json::array();
         for (char32_t c : set_.skipped) skipped.push_back(encodeUtf8(c));

@@ -138,6 +138,7 @@ void PaneView::finishJob(bool wanted) {
         status.label = methodLabel(jobWant_.method, jobWant_.settings);
         status.rebuildMs = 1000 * job->seconds();
         status.stats = renderer_->stats();
+        noteCurves();
         for (int i = 0; i < 4; ++i) status.supports[i] = renderer_->supports(static_cast<DebugView>(i));
         status.hasField = hasFieldView(*renderer_);
         status.hasSelector = hasSelectorView(*renderer_);
@@ -163,7 +164,15 @@ void PaneView::finishJob(bool wanted) {
     failedSceneKey_.clear();
     ++generation_;
     status.stats = renderer_->stats();
+    noteCurves();
     status.rebuildMs = 1000 * job->seconds();
+}
+
+void PaneView::noteCurves() {
+    std::vector<uint32_t> glyphs;
+    for (const auto& g : scene_->scene.glyphs) glyphs.push_back(g.glyph);
+    status.curves = curveApproximation(*builtFont_, glyphs);
+    status.worstCurveGlyph = status.curves.errorEm > 0 ? builtFont_->glyph(status.curves.worstGlyph).value()->name : "";
 }
 
 void PaneView::update(const ui::PaneState& want, const std::shared_ptr<const Font>& font, const std::string& text,

@@ -56,6 +56,8 @@ private:
                           double sizePx, const std::string& key);
     void startSceneJob(const std::string& text, double sizePx, const std::string& key);
     void finishJob(bool wanted);
+    /// status.curves of the built scene: the cubic → quadratic approximation of its glyphs.
+    void noteCurves();
     void failBuild(const std::string& key, const std::string& why);
     void drawDirect(const PaneFrame& f);
     void readTimer();

@@ -51,4 +51,23 @@ QualityCanvas qualityCanvas(const Font& font, const GlyphSet& set, double sizePx
     return c;
 }
 
+CurveApproximation curveApproximation(const Font& font, const std::vector<uint32_t>& glyphs) {
+    CurveApproximation a;
+    std::vector<uint32_t> unique = glyphs;
+    std::sort(unique.begin(), unique.end());
+    unique.erase(std::unique(unique.begin(), unique.end()), unique.end());
+    for (uint32_t g : unique) {
+        auto glyph = font.glyph(g);
+        if (!glyph.ok()) continue;
+        const Outline& o = glyph.value()->outline;
+        a.quadratics += o.curveCount();
+        a.cubics += o.cubicCount();
+        if (o.cubicErrorEm > a.errorEm) {
+            a.errorEm = o.cubicErrorEm;
+            a.worstGlyph = g;
+        }
+    }
+    return a;
+}
+
 }  // namespace gs

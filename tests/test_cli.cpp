@@ -1,6 +1,7 @@
 // The command-line contract of DESIGN.md: exit codes, one-line errors, JSON shape, .notdef.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <array>
 #include <cstdio>
 #include <filesystem>
@@ -84,6 +85,8 @@ TEST(Cli, UsageErrorsExitTwoAndNameTheParameter) {
         {"render --font " + f + " --method nosuch --out x.png", "nosuch"},
         {"render --font " + f + " --method sdf --text '' --out x.png", "--text"},
         {"quality --font " + f + " --methods sdf --sizes 12,abc --json x.json", "--sizes"},
+        {"quality --font " + f + " --methods slug --set font.cubic_tolerance_em=0.001,0.0001 --json x.json",
+         "font.cubic_tolerance_em"},
         {"render --font " + f + " --method sdf --bogus 1 --out x.png", "--bogus"},
         {"frobnicate", "frobnicate"},
     };
@@ -132,12 +135,43 @@ TEST(Cli, QualityJsonHasTheDesignShape) {
         EXPECT_EQ(res["glyph_count"], 2);
         EXPECT_EQ(res["per_glyph"].size(), 2u);
         EXPECT_TRUE(res["per_glyph"][0].contains("codepoint"));
+        // A quadratic font: its curves are drawn as they are.
+        EXPECT_EQ(res["cubics"], 0);
+        EXPECT_EQ(res["cubic_error_em"], 0.0);
+        EXPECT_GT(res["curves"].get<int>(), 10);
     }
     EXPECT_EQ(j["results"][1]["params"]["sdf.res"], 32);
     EXPECT_EQ(j["results"][2]["params"]["sdf.res"], 64);
     EXPECT_EQ(j["results"][1]["label"], "SDF (32 × 32)");
     // A coarser field is worse.
     EXPECT_GT(j["results"][1]["rmse_mean"].get<double>(), j["results"][2]["rmse_mean"].get<double>());
+}
+
+TEST(Cli, QualityJsonGivesTheCubicApproximationOfACffFont) {
+    std::string out = tmpPath("q-cff.json");
+    CmdResult r = run("glyphscope-bench", "quality --font " + font("LinLibertine_R.otf") +
+                                        " --methods sdf --sizes 24,400 --glyphs SQ --set font.cubic_tolerance_em=0.002 --json " + out);
+    ASSERT_EQ(r.code, 0) << r.err;
+    auto j = nlohmann::json::parse(std::ifstream(out));
+    ASSERT_EQ(j["results"].size(), 2u);
+    for (const auto& res : j["results"]) {
+        double size = res["size_px"].get<double>(), em = res["cubic_error_em"].get<double>();
+        EXPECT_GT(em, 0.5 * 0.002);
+        EXPECT_LE(em, 0.002);
+        EXPECT_NEAR(res["cubic_error_px"].get<double>(), em * size, 1e-9);
+        EXPECT_GT(res["cubics"].get<int>(), 10);
+        EXPECT_GE(res["curves"].get<int>(), res["cubics"].get<int>());
+        EXPECT_TRUE(res["cubic_error_glyph"] == "S" || res["cubic_error_glyph"] == "Q") << res["cubic_error_glyph"];
+        int curves = 0;
+        double worst = 0;
+        for (const auto& g : res["per_glyph"]) {
+            curves += g["curves"].get<int>();
+            worst = std::max(worst, g["cubic_error_em"].get<double>());
+            EXPECT_NEAR(g["cubic_error_px"].get<double>(), g["cubic_error_em"].get<double>() * size, 1e-9);
+        }
+        EXPECT_EQ(res["curves"].get<int>(), curves);
+        EXPECT_EQ(worst, em);
+    }
 }
 
 TEST(Cli, HelpVersionAndMethods) {

@@ -551,6 +551,27 @@ TEST_F(InspectorWindow, LoupeShowsRenderedAndReferenceCoverage) {
     EXPECT_NE(l["method_value"].get<std::string>().find("field distance +"), std::string::npos) << l["method_value"];
 }
 
+TEST_F(InspectorWindow, StatsGiveTheCubicApproximationOfTheScene) {
+    // Linux Libertine's cubics drawn as quadratics within 0.002 em; Open Sans is quadratic.
+    std::string cff = path("cff.png"), tt = path("tt.png");
+    ASSERT_EQ(inspector(std::string(kWindow) + " --method sdf --font " + std::string(GS_SOURCE_DIR) + "/fonts/LinLibertine_R.otf" +
+                        " --text SQ --set font.cubic_tolerance_em=0.002 --screenshot " + cff),
+              0)
+        << log();
+    json j = loadJson(cff + ".json");
+    const json& p = j["panes_status"][0];
+    EXPECT_GT(p["cubics"].get<int>(), 10);
+    EXPECT_GE(p["curves"].get<int>(), p["cubics"].get<int>());
+    EXPECT_GT(p["cubic_error_em"].get<double>(), 0.001);
+    EXPECT_LE(p["cubic_error_em"].get<double>(), 0.002);
+    EXPECT_TRUE(p["cubic_error_glyph"] == "S" || p["cubic_error_glyph"] == "Q") << p["cubic_error_glyph"];
+    ASSERT_EQ(inspector(std::string(kWindow) + " --method sdf --text SQ --screenshot " + tt), 0) << log();
+    const json q = loadJson(tt + ".json")["panes_status"][0];
+    EXPECT_EQ(q["cubics"], 0);
+    EXPECT_EQ(q["cubic_error_em"], 0.0);
+    EXPECT_GT(q["curves"].get<int>(), 10);
+}
+
 TEST_F(InspectorWindow, UsageErrorsExitWithTwo) {
     EXPECT_EQ(inspector("--method nosuch --screenshot " + path("x.png")), 2);
     EXPECT_EQ(inspector("--ui-script 'fly away' --screenshot " + path("x.png")), 2);

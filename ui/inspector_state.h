@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "method_renderer.h"
+#include "quality_protocol.h"
 #include "settings.h"
 
 namespace gs::ui {
@@ -93,6 +94,8 @@ struct PaneStatus {
     int buildFrames = 0;             // frames drawn while the last finished build ran
     int builds = 0;                  // renderers built so far (tests check the view was rebuilt)
     MethodStats stats;
+    CurveApproximation curves;       // the scene's glyphs: quadratics drawn against the font's cubics
+    std::string worstCurveGlyph;     // the glyph of curves.errorEm ("" when it is 0)
     double rebuildMs = 0;            // wall time of the last build job (prepare on the worker to upload), shaders excluded
     double drawMs = 0;               // smoothed time of the text draw
     bool supports[4] = {true, false, false, false};  // by DebugView

@@ -1,5 +1,6 @@
 // The stats panel: per pane, the time of the text draw (GPU timer query, or CPU time on a
-// software renderer, labelled so), glyph count, build time, GPU memory and draw calls.
+// software renderer, labelled so), glyph count, build time, GPU memory, draw calls, and how far
+// the quadratics drawn are from a CFF font's cubics.
 #pragma once
 #include "inspector_state.h"
 

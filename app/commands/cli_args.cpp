@@ -166,6 +166,10 @@ Result<std::vector<Variant>> expandVariants(const std::vector<std::string>& meth
             for (const auto& u : spec->methods) used = used || u == m;
         if (!used) return makeError("--set " + key + ": no requested method uses this key.");
         Sweep sw{key, splitList(s.substr(eq + 1))};
+        // Every variant of a run shares one font (and its references): a sweep of a font key
+        // would measure the first value under every label.
+        if (key.rfind("font.", 0) == 0 && sw.values.size() > 1)
+            return makeError("--set " + key + ": one value per run (the font is loaded once); run once per value.");
         // Validate every value now, so a bad one fails before any work.
         Settings probe;
         for (const auto& v : sw.values) {

@@ -70,15 +70,21 @@ int runQuality(const std::vector<std::string>& argv, const std::string& commandL
             r["rmse_mean"] = q.rmse.mean;
             r["rmse_var"] = q.rmse.variance;
             r["rmse_max"] = q.rmse.max;
+            // What the reference (the font's cubics) and the methods (quadratics) differ by.
+            CurveApproximation curves = curveApproximation(*s.font, glyphs);
+            addCurveApproximation(r, curves, size);
+            r["cubic_error_glyph"] = curves.errorEm > 0 ? s.font->glyph(curves.worstGlyph).value()->name : std::string();
             int speckles = 0;
             nlohmann::json per = nlohmann::json::array();
             for (const auto& g : q.glyphs) {
                 auto glyph = s.font->glyph(g.glyph.glyph);
-                per.push_back({{"glyph", glyph.ok() ? glyph.value()->name : std::string()},
-                               {"codepoint", static_cast<uint32_t>(g.glyph.codepoint)},
-                               {"rmse", g.error.rmse},
-                               {"max_abs", g.error.maxAbs},
-                               {"speckles", g.error.speckles}});
+                nlohmann::json pg = {{"glyph", glyph.ok() ? glyph.value()->name : std::string()},
+                                     {"codepoint", static_cast<uint32_t>(g.glyph.codepoint)},
+                                     {"rmse", g.error.rmse},
+                                     {"max_abs", g.error.maxAbs},
+                                     {"speckles", g.error.speckles}};
+                addCurveApproximation(pg, curveApproximation(*s.font, {g.glyph.glyph}), size);
+                per.push_back(pg);
                 speckles += g.error.speckles;
             }
             r["speckles"] = speckles;

@@ -41,6 +41,13 @@ nlohmann::json paramsJson(const std::string& method, const Settings& s) {
     return p;
 }
 
+void addCurveApproximation(nlohmann::json& j, const CurveApproximation& a, double sizePx) {
+    j["curves"] = a.quadratics;
+    j["cubics"] = a.cubics;
+    j["cubic_error_em"] = a.errorEm;
+    j["cubic_error_px"] = a.errorEm * sizePx;
+}
+
 Result<void> writeJson(const nlohmann::json& j, const std::string& path) {
     std::ofstream out(path);
     if (!out) return makeError(path + ": cannot be written.");

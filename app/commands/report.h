@@ -1,10 +1,12 @@
 // The JSON envelope every measuring command writes (DESIGN.md: kind, tool_version, command,
-// date, font, face, device, results) and the per-result parameter object.
+// date, font, face, device, results), the per-result parameter object and the cubic
+// approximation fields of `quality`.
 #pragma once
 #include <nlohmann/json.hpp>
 #include <string>
 
 #include "gl_context.h"
+#include "quality_protocol.h"
 #include "settings.h"
 
 namespace gs::cli {
@@ -13,6 +15,10 @@ nlohmann::json reportEnvelope(const std::string& kind, const std::string& comman
                               int face, const DeviceInfo& device);
 /// Every key the method uses → its value, numbers as numbers.
 nlohmann::json paramsJson(const std::string& method, const Settings& s);
+/// Adds `curves` (quadratics the methods draw), `cubics` (the font's own curves; 0 for a quadratic
+/// font), `cubic_error_em` and `cubic_error_px` (largest distance from a cubic to its quadratics,
+/// em and px at `sizePx`) to `j`, a result (over its glyph set) or one glyph of it.
+void addCurveApproximation(nlohmann::json& j, const CurveApproximation& a, double sizePx);
 /// Writes `j` to `path`; the error names the file.
 Result<void> writeJson(const nlohmann::json& j, const std::string& path);
 std::string isoDate();
