@@ -1,4 +1,4 @@
-// The command-line contract of DESIGN.md: exit codes, one-line errors, JSON shape, .notdef.
+// The command-line contract of docs/cli.md: exit codes, one-line errors, JSON shape, .notdef.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <nlohmann/json.hpp>
 #include <sstream>
 #include <unistd.h>
@@ -98,6 +99,23 @@ TEST(Cli, UsageErrorsExitTwoAndNameTheParameter) {
     }
 }
 
+TEST(Cli, UnknownMethodNamesTheOptionTyped) {
+    std::string f = font("OpenSans-Regular.ttf");
+    struct Case {
+        std::string args, message;
+    } cases[] = {
+        {"render --font " + f + " --method slugg --out x.png", "glyphscope: --method: unknown method 'slugg' (known: atlas,"},
+        {"render --font " + f + " --method all --out x.png", "glyphscope: --method: unknown method 'all' (known: atlas,"},
+        {"compare --font " + f + " --methods sdf,slugg --out x.png", "glyphscope: --methods: unknown method 'slugg' (known: atlas,"},
+    };
+    for (const auto& c : cases) {
+        CmdResult r = run("glyphscope", c.args);
+        EXPECT_EQ(r.code, 2) << c.args << ": " << r.err;
+        EXPECT_EQ(lines(r.err), 1) << c.args << ": " << r.err;
+        EXPECT_EQ(r.err.rfind(c.message, 0), 0u) << c.args << ": " << r.err;
+    }
+}
+
 TEST(Cli, MissingCharacterIsNotdefWithOneWarning) {
     std::string out = tmpPath("notdef.png");
     CmdResult r = run("glyphscope", "render --font " + font("EBGaramond-Initials.ttf") + " --method sdf --text 'AzzD' --out " + out);
@@ -174,6 +192,29 @@ TEST(Cli, QualityJsonGivesTheCubicApproximationOfACffFont) {
     }
 }
 
+TEST(Cli, ImageFilesNeedTheImageModuleBesideTheExecutable) {
+    // glyphscope opens glyphscope-imageio.so from its own directory on the first image write:
+    // a copy of the executable alone still runs every command but says why it writes no PNG.
+    std::string dir = tmpPath("lonely");
+    std::filesystem::create_directories(dir);
+    std::filesystem::copy_file(std::string(GS_BINARY_DIR) + "/glyphscope", dir + "/glyphscope",
+                               std::filesystem::copy_options::overwrite_existing);
+    std::string out = tmpPath("lonely.png");
+    std::string args = " reference --font " + font("OpenSans-Regular.ttf") + " --text A --size 12 --out " + out;
+    int status = std::system((dir + "/glyphscope" + args + " 2>" + tmpPath("lonely.txt")).c_str());
+    std::ifstream in(tmpPath("lonely.txt"));
+    std::string err((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    EXPECT_EQ(WEXITSTATUS(status), 1) << err;
+    EXPECT_EQ(lines(err), 1) << err;
+    EXPECT_NE(err.find("glyphscope-imageio.so"), std::string::npos) << err;
+    EXPECT_FALSE(std::filesystem::exists(out));
+    EXPECT_EQ(std::system((dir + "/glyphscope --help >/dev/null").c_str()), 0);
+    // Beside its module the same command writes the image.
+    CmdResult r = run("glyphscope", args);
+    EXPECT_EQ(r.code, 0) << r.err;
+    EXPECT_TRUE(std::filesystem::exists(out));
+}
+
 TEST(Cli, HelpVersionAndMethods) {
     EXPECT_EQ(run("glyphscope", "--version").code, 0);
     CmdResult h = run("glyphscope", "--help");
@@ -184,6 +225,26 @@ TEST(Cli, HelpVersionAndMethods) {
     auto j = nlohmann::json::parse(m.out);
     EXPECT_GE(j["methods"].size(), 2u);
     bool hasRes = false;
-    for (const auto& p : j["params"]) hasRes = hasRes || p["key"] == "sdf.res";
+    for (const auto& p : j["params"]) {
+        hasRes = hasRes || p["key"] == "sdf.res";
+        // The typed fields: an interval with its kind, or the choices; the default inside them.
+        ASSERT_TRUE(p.contains("kind")) << p["key"];
+        std::string kind = p["kind"], def = p["default"];
+        if (kind == "choice") {
+            auto choices = p["choices"].get<std::vector<std::string>>();
+            EXPECT_NE(std::find(choices.begin(), choices.end(), def), choices.end()) << p["key"];
+        } else if (def != "auto") {
+            double d = std::stod(def);
+            EXPECT_GE(d, p["lo"].get<double>()) << p["key"];
+            EXPECT_LE(d, p["hi"].get<double>()) << p["key"];
+            EXPECT_EQ(p["auto"].get<bool>(), kind.find("-or-auto") != std::string::npos) << p["key"];
+        }
+        if (p["key"] == "sdf.res") {
+            EXPECT_EQ(kind, "integer");
+            EXPECT_EQ(p["lo"], 4);
+            EXPECT_EQ(p["hi"], 1024);
+            EXPECT_EQ(p["range"], "4–1024");
+        }
+    }
     EXPECT_TRUE(hasRes);
 }

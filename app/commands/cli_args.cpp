@@ -68,30 +68,10 @@ Result<Args> parseArgs(const std::vector<std::string>& argv, const std::set<std:
     return a;
 }
 
-Result<double> parseDouble(const std::string& option, const std::string& text, double lo, double hi) {
-    double x = 0;
-    auto [p, ec] = std::from_chars(text.data(), text.data() + text.size(), x);
-    if (ec != std::errc() || p != text.data() + text.size() || !std::isfinite(x))
-        return makeError(option + ": '" + text + "' is not a number.");
-    if (x < lo || x > hi) {
-        char buf[200];
-        std::snprintf(buf, sizeof buf, "%s: %s is out of range [%g, %g].", option.c_str(), text.c_str(), lo, hi);
-        return makeError(buf);
-    }
-    return x;
-}
-
-Result<int> parseInt(const std::string& option, const std::string& text, int lo, int hi) {
-    auto x = parseDouble(option, text, lo, hi);
-    if (!x.ok()) return makeError(x.error());
-    if (x.value() != std::floor(x.value())) return makeError(option + ": '" + text + "' is not a whole number.");
-    return static_cast<int>(x.value());
-}
-
-Result<std::vector<double>> parseDoubleList(const std::string& option, const std::string& text, double lo, double hi) {
+Result<std::vector<double>> parseNumberList(const std::string& option, const std::string& text, double lo, double hi) {
     std::vector<double> out;
     for (const auto& part : splitList(text)) {
-        auto x = parseDouble(option, part, lo, hi);
+        auto x = parseNumber(option, part, lo, hi);
         if (!x.ok()) return makeError(x.error());
         out.push_back(x.value());
     }
@@ -104,7 +84,7 @@ Result<std::vector<double>> parseTuple(const std::string& option, const std::str
         return makeError(option + ": expected " + std::to_string(n) + " comma-separated numbers, got '" + text + "'.");
     std::vector<double> out;
     for (const auto& p : parts) {
-        auto x = parseDouble(option, p, -1e7, 1e7);
+        auto x = parseNumber(option, p, -1e7, 1e7);
         if (!x.ok()) return makeError(x.error());
         out.push_back(x.value());
     }
@@ -123,7 +103,7 @@ Result<std::vector<double>> parseColour(const std::string& option, const std::st
     if (parts.size() == 3) {
         std::vector<double> c;
         for (const auto& p : parts) {
-            auto x = parseDouble(option, p, 0, 255);
+            auto x = parseNumber(option, p, 0, 255);
             if (!x.ok()) return makeError(x.error());
             c.push_back(x.value() / 255.0);
         }
@@ -132,18 +112,22 @@ Result<std::vector<double>> parseColour(const std::string& option, const std::st
     return makeError(option + ": '" + text + "' is not a colour (rrggbb or r,g,b in 0–255).");
 }
 
-Result<std::vector<std::string>> parseMethods(const std::string& text) {
+Result<std::string> parseMethod(const std::string& text, const std::string& option) {
+    if (isMethod(text)) return text;
+    std::string known;
+    for (const auto& k : methodList()) known += (known.empty() ? "" : ", ") + k.id;
+    return makeError(option + ": unknown method '" + text + "' (known: " + known + ").");
+}
+
+Result<std::vector<std::string>> parseMethods(const std::string& text, const std::string& option) {
     std::vector<std::string> out;
     if (text == "all") {
         for (const auto& m : methodList()) out.push_back(m.id);
         return out;
     }
     for (const auto& m : splitList(text)) {
-        if (!isMethod(m)) {
-            std::string known;
-            for (const auto& k : methodList()) known += (known.empty() ? "" : ", ") + k.id;
-            return makeError("--methods: unknown method '" + m + "' (known: " + known + ").");
-        }
+        auto id = parseMethod(m, option);
+        if (!id.ok()) return makeError(id.error());
         if (std::find(out.begin(), out.end(), m) == out.end()) out.push_back(m);
     }
     return out;

@@ -1,5 +1,5 @@
 // Command-line parsing for the subcommands: `--name value` options, repeatable `--set`,
-// and the DESIGN.md error contract (one line on stderr, exit 2 for usage errors).
+// and the error contract of docs/cli.md (one line on stderr, exit 2 for usage errors).
 #pragma once
 #include <map>
 #include <optional>
@@ -34,16 +34,17 @@ struct Args {
 Result<Args> parseArgs(const std::vector<std::string>& argv, const std::set<std::string>& valued,
                        const std::set<std::string>& flags = {});
 
-Result<double> parseDouble(const std::string& option, const std::string& text, double lo, double hi);
-Result<int> parseInt(const std::string& option, const std::string& text, int lo, int hi);
-Result<std::vector<double>> parseDoubleList(const std::string& option, const std::string& text, double lo, double hi);
+// Numbers: parseNumber and parseInteger of settings.h, shared with the parameter registry.
+Result<std::vector<double>> parseNumberList(const std::string& option, const std::string& text, double lo, double hi);
 /// "X,Y" pairs and triples.
 Result<std::vector<double>> parseTuple(const std::string& option, const std::string& text, std::size_t n);
 /// "RGB" as hex rrggbb (or #rrggbb) or r,g,b in 0–255; result in 0–1.
 Result<std::vector<double>> parseColour(const std::string& option, const std::string& text);
 
-/// "all" or a comma list of method ids, each checked.
-Result<std::vector<std::string>> parseMethods(const std::string& text);
+/// "all" or a comma list of method ids, each checked; errors name `option`, the option typed.
+Result<std::vector<std::string>> parseMethods(const std::string& text, const std::string& option = "--methods");
+/// One method id (not "all"), checked; errors name `option`.
+Result<std::string> parseMethod(const std::string& text, const std::string& option = "--method");
 
 /// One settings variant of a method after expanding `--set key=v1,v2` sweeps.
 struct Variant {

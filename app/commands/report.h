@@ -1,4 +1,4 @@
-// The JSON envelope every measuring command writes (DESIGN.md: kind, tool_version, command,
+// The JSON envelope every measuring command writes (docs/cli.md: kind, tool_version, command,
 // date, font, face, device, results), the per-result parameter object and the cubic
 // approximation fields of `quality`.
 #pragma once
