@@ -16,9 +16,9 @@ struct Compared {
     double rmse = 0, maxAbs = 0;
 };
 
-// Renders glyph `index` both ways with the pen at `pen` (fractional, multiples of 1/16 px).
-Compared compareGlyph(const Font& font, uint32_t index, double sizePx, Vec2 pen) {
-    const Outline& outline = font.glyph(index).value()->outline;
+// Renders glyph `index` both ways with the pen at `pen` (fractional, multiples of 1/16 px): the
+// reference draws `outline`, FreeType the font's glyph.
+Compared compareGlyph(const Font& font, uint32_t index, const Outline& outline, double sizePx, Vec2 pen) {
     Box b = outline.bounds();
     int x0 = static_cast<int>(std::floor(pen.x + b.lo.x * sizePx)) - 2;
     int y0 = static_cast<int>(std::floor(pen.y - b.hi.y * sizePx)) - 2;
@@ -55,9 +55,11 @@ Compared compareGlyph(const Font& font, uint32_t index, double sizePx, Vec2 pen)
     return c;
 }
 
+Vec2 penAt(double sizePx) { return Vec2(3.3125, 2.0 + std::floor(1.1 * sizePx) + 0.6875); }
+
 // Checks every printable ASCII glyph the font has at each size, or only those of `chars`.
-void checkFont(const std::string& path, const std::vector<double>& sizes, double cubicTolEm = 0.001,
-               const std::u32string& chars = U"") {
+void checkFont(const std::string& path, const std::vector<double>& sizes,
+               double cubicTolEm = FontSettings{}.cubicToleranceEm, const std::u32string& chars = U"") {
     auto font = Font::load(path, 0, cubicTolEm);
     ASSERT_TRUE(font.ok()) << font.error();
     const Font& f = *font.value();
@@ -69,7 +71,7 @@ void checkFont(const std::string& path, const std::vector<double>& sizes, double
         for (char32_t c : set) {
             uint32_t g = f.glyphIndex(c);
             if (!g || f.glyph(g).value()->outline.empty()) continue;
-            Compared r = compareGlyph(f, g, size, Vec2(3.3125, 2.0 + std::floor(1.1 * size) + 0.6875));
+            Compared r = compareGlyph(f, g, f.glyph(g).value()->outline, size, penAt(size));
             worstRmse = std::max(worstRmse, r.rmse);
             worstMax = std::max(worstMax, r.maxAbs);
             EXPECT_LE(r.rmse, 0.15) << path << " '" << static_cast<char>(c) << "' at " << size << " px";
@@ -93,11 +95,29 @@ TEST(ReferenceVsFreeType, LinuxLibertineCffAsciiAt12_48_192) {
 }
 
 TEST(ReferenceVsFreeType, CffCurvesAt150To400PxWhateverTheCubicTolerance) {
-    // Where the methods' quadratics stray by 0.15–0.4 px (the default tolerance) or by 1.5–4 px
-    // (0.01 em), the reference still draws the font's cubics.
+    // Where the methods' quadratics stray by 0.15–0.4 px (10⁻³ em, twice the default) or by
+    // 1.5–4 px (0.01 em), the reference still draws the font's cubics.
     checkFont(test::fontPath("LinLibertine_R.otf"), {150}, 0.001, U"QSg@");
     checkFont(test::fontPath("LinLibertine_R.otf"), {400}, 0.001, U"Q@");
     checkFont(test::fontPath("LinLibertine_R.otf"), {256}, 0.01, U"S");
+}
+
+TEST(ReferenceVsFreeType, CffBoundsCatchTheQuadraticApproximation) {
+    // The bounds above can fail: the same glyphs drawn from the methods' quadratics (cubics
+    // dropped) exceed them, at the old default 10⁻³ em at 150 and 400 px and at 0.01 em.
+    struct Case { double tolEm, sizePx; char32_t c; };
+    for (Case k : {Case{0.001, 150, U'Q'}, Case{0.001, 400, U'@'}, Case{0.01, 256, U'S'}}) {
+        auto font = Font::load(test::fontPath("LinLibertine_R.otf"), 0, k.tolEm);
+        ASSERT_TRUE(font.ok()) << font.error();
+        uint32_t g = font.value()->glyphIndex(k.c);
+        Outline quadratics = font.value()->glyph(g).value()->outline;
+        ASSERT_FALSE(quadratics.cubicContours.empty());
+        quadratics.cubicContours.clear();
+        Compared r = compareGlyph(*font.value(), g, quadratics, k.sizePx, penAt(k.sizePx));
+        std::printf("'%c' at %g px, quadratics within %g em: RMSE %.3f, worst pixel %.2f grey levels\n",
+                    static_cast<char>(k.c), k.sizePx, k.tolEm, r.rmse, r.maxAbs);
+        EXPECT_GT(r.maxAbs, 2.0) << static_cast<char>(k.c) << " at " << k.sizePx << " px";
+    }
 }
 
 TEST(ReferenceVsFreeType, UntunedFontsHoldTheSameBounds) {
