@@ -11,6 +11,7 @@
 
 #include "outline.h"
 #include "result.h"
+#include "settings.h"
 
 namespace gs {
 
@@ -32,7 +33,7 @@ class Font {
 public:
     /// Opens face `face` of `path`; cubics are split into quadratics within `cubicToleranceEm`.
     static Result<std::shared_ptr<Font>> load(const std::string& path, int face = 0,
-                                              double cubicToleranceEm = 0.001);
+                                              double cubicToleranceEm = FontSettings{}.cubicToleranceEm);
     /// A font of given outlines (tests, torture shapes): glyph i answers code point `codepoints[i]`.
     /// Each outline is validated here; glyph() returns the error for one that fails.
     static std::shared_ptr<Font> synthetic(const std::string& name, std::vector<Glyph> glyphs,
@@ -68,7 +69,7 @@ private:
     std::string path_, fileName_;
     int faceIndex_ = 0;
     bool isCff_ = false;
-    double ascenderEm_ = 0, descenderEm_ = 0, lineHeightEm_ = 0, cubicToleranceEm_ = 0.001;
+    double ascenderEm_ = 0, descenderEm_ = 0, lineHeightEm_ = 0, cubicToleranceEm_ = FontSettings{}.cubicToleranceEm;
     int glyphCount_ = 0;
     mutable std::mutex mutex_;
     mutable std::map<uint32_t, std::unique_ptr<Glyph>> glyphs_;

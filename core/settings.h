@@ -15,7 +15,10 @@ enum class SlugAa { Avg, Ss, Wa };
 enum class AtlasSource { Reference, FreeType, FreeTypeHinted };
 
 struct FontSettings {
-    double cubicToleranceEm = 0.001;  // em, (0, 0.1]: max deviation when splitting cubics
+    // em, (0, 0.1]: max deviation when splitting cubics into the methods' quadratics. 5·10⁻⁴ by
+    // measurement (RESULTS.md, "Cubic tolerance"): the largest that adds at most 0.05 grey
+    // levels to Slug's RMSE at 192 px on Linux Libertine.
+    double cubicToleranceEm = 5e-4;
 };
 struct AtlasSettings {
     double px = 0;                    // px per em, 4–1024; 0 = auto (rasterize at the display size)
