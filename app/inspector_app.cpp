@@ -134,8 +134,9 @@ void InspectorApp::drawSidePanel(ui::UiRequests& req) {
     ImGuiIO& io = ImGui::GetIO();
     ImGui::SetNextWindowPos(ImVec2(0, 0), ImGuiCond_Always);
     ImGui::SetNextWindowSize(ImVec2(state_.panelWidth, io.DisplaySize.y), ImGuiCond_Once);
-    ImGui::SetNextWindowSizeConstraints(ImVec2(240, io.DisplaySize.y),
-                                        ImVec2(std::max(240.0f, io.DisplaySize.x - 64), io.DisplaySize.y));
+    const float minWidth = ui::uiPx(240);  // wider on a monitor of a larger scale, as the font is
+    ImGui::SetNextWindowSizeConstraints(ImVec2(minWidth, io.DisplaySize.y),
+                                        ImVec2(std::max(minWidth, io.DisplaySize.x - 64), io.DisplaySize.y));
     ImGui::Begin("Glyphscope inspector", nullptr, ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoCollapse);
     ui_.mark("panel");
     state_.panelWidth = ImGui::GetWindowWidth();
@@ -235,7 +236,7 @@ void InspectorApp::refreshStatus() {
     std::shared_ptr<const Font> font = paneFont(a);
     if (font)
         status_.command = renderCommand(state_, a, *font, panes_[a].status.width, panes_[a].status.height,
-                                        panes_[a].status.supports);
+                                        panes_[a].status.available);
 }
 
 void InspectorApp::frame() {
@@ -307,7 +308,7 @@ nlohmann::json InspectorApp::screenshotJson(const std::string& image) const {
         const ui::PaneStatus& p = panes_[i].status;
         std::string cmd;
         auto f = const_cast<InspectorApp*>(this)->paneFont(i);
-        if (f) cmd = renderCommand(state_, i, *f, p.width, p.height, p.supports);
+        if (f) cmd = renderCommand(state_, i, *f, p.width, p.height, p.available);
         j["panes_status"].push_back(
             {{"method", state_.panes[i].method},
              {"built_method", p.builtMethod},
@@ -332,8 +333,9 @@ nlohmann::json InspectorApp::screenshotJson(const std::string& image) const {
              {"cubic_error_glyph", p.worstCurveGlyph},
              {"supports", [&] {
                   nlohmann::json a = nlohmann::json::array();
-                  for (int v = 1; v < 4; ++v)
-                      if (p.supports[v]) a.push_back(debugViewName(static_cast<DebugView>(v)));
+                  for (const auto& o : overlayCatalogue())
+                      if (o.kind == OverlayKind::DebugView && p.available[static_cast<std::size_t>(o.id)])
+                          a.push_back(o.name);
                   return a;
               }()}});
     }

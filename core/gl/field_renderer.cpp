@@ -4,6 +4,7 @@
 #include <set>
 
 #include "glyph_atlas.h"
+#include "msdf_generator.h"
 #include "parallel.h"
 #include "stopwatch.h"
 
@@ -16,6 +17,16 @@ Result<std::unique_ptr<MethodRenderer>> FieldRenderer::create(FieldMethod method
     r->program_ = std::move(prog.value());
     r->method_ = std::move(method);
     return std::unique_ptr<MethodRenderer>(std::move(r));
+}
+
+FieldTexels FieldRenderer::fieldTexels(uint32_t glyph) const {
+    FieldTexels t;
+    const DistanceField* f = field(glyph);
+    if (!f || f->grid.width == 0) return t;
+    t.grid = &f->grid;
+    t.value = [f](int u, int v, int c) { return f->at(u, v, c) / 255.0; };
+    t.distanceTexels = [f](Vec2 p) { return reconstructTexels(*f, p); };
+    return t;
 }
 
 const DistanceField* FieldRenderer::field(uint32_t glyph) const {
@@ -109,7 +120,8 @@ Result<void> FieldRenderer::upload(const Scene& scene, std::shared_ptr<PreparedS
     // One or four bytes a texel: MSDF's three channels travel in RGBA8 (alpha = MTSDF or unused).
     int texelBytes = channels == 1 ? 1 : 4;
     std::vector<uint8_t> pixels(static_cast<std::size_t>(pack.width) * pack.height * texelBytes, 0);
-    std::map<uint32_t, AtlasRect> where;
+    std::map<uint32_t, AtlasRect>& where = rects_;
+    where.clear();
     for (std::size_t i = 0; i < order.size(); ++i) {
         const DistanceField& f = fields_[order[i]];
         const AtlasRect& r = pack.rects[i];
@@ -123,6 +135,7 @@ Result<void> FieldRenderer::upload(const Scene& scene, std::shared_ptr<PreparedS
     }
     atlasW_ = pack.width;
     atlasH_ = pack.height;
+    channels_ = channels;
     texture_ = makeTexture(GL_TEXTURE_2D);
     glTextureStorage2D(texture_.get(), 1, texelBytes == 1 ? GL_R8 : GL_RGBA8, pack.width, pack.height);
     glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
