@@ -8,7 +8,9 @@ namespace {
 
 std::string res(int r) { return " (" + std::to_string(r) + " × " + std::to_string(r) + ")"; }
 
-std::string slugLabel(SlugAa aa) { return aa == SlugAa::Avg ? "Slug" : aa == SlugAa::Ss ? "Slug + SS" : "Slug + WA"; }
+std::string slugLabel(SlugAa aa) {
+    return aa == SlugAa::Avg ? "Slug" : aa == SlugAa::Ss ? "Slug + SS" : aa == SlugAa::Wa ? "Slug + WA" : "Slug + exact";
+}
 
 // One row per method: id, thesis, description, family, the keys it reads, its corner threshold,
 // its debug views, its field views, its label.

@@ -181,7 +181,8 @@ ParamSpec choice(std::string key, std::vector<std::pair<std::string, T>> names, 
 }
 
 const std::vector<std::pair<std::string, bool>> kOffOn = {{"off", false}, {"on", true}};
-const std::vector<std::pair<std::string, SlugAa>> kSlugAa = {{"avg", SlugAa::Avg}, {"ss", SlugAa::Ss}, {"wa", SlugAa::Wa}};
+const std::vector<std::pair<std::string, SlugAa>> kSlugAa = {
+    {"avg", SlugAa::Avg}, {"ss", SlugAa::Ss}, {"wa", SlugAa::Wa}, {"exact", SlugAa::Exact}};
 
 std::vector<ParamSpec> buildRegistry() {
     using S = Settings;
@@ -220,8 +221,9 @@ std::vector<ParamSpec> buildRegistry() {
     // slug
     r.push_back(integerOrAuto("slug.hbands", "", 1, 32, "horizontal bands per glyph", &S::slug, &SlugSettings::hbands));
     r.push_back(integerOrAuto("slug.vbands", "", 1, 32, "vertical bands per glyph", &S::slug, &SlugSettings::vbands));
-    r.push_back(choice("slug.aa", kSlugAa, "anti-aliasing (thesis 4.2.1)", &S::slug, &SlugSettings::aa));
-    r.push_back(number("slug.ss_min_px", "px/em", 1, 1000, "smallest size drawn; ss bands widen by half its pixel",
+    r.push_back(choice("slug.aa", kSlugAa, "anti-aliasing (thesis 4.2.1; exact: the pixel's area, ours)", &S::slug,
+                       &SlugSettings::aa));
+    r.push_back(number("slug.ss_min_px", "px/em", 1, 1000, "smallest size drawn; ss and exact bands widen by half its pixel",
                        &S::slug, &SlugSettings::ssMinPx));
     r.push_back(choice("slug.precision", std::vector<std::pair<std::string, int>>{{"16", 16}, {"32", 32}},
                        "curve texture float bits", &S::slug, &SlugSettings::precision));

@@ -40,6 +40,7 @@ Result<void> SlugTextures::upload(const SlugData& d) {
     glTextureSubImage2D(inline_.get(), 0, 0, 0, kSlugTextureWidth, d.inlineRows, GL_RGBA_INTEGER, GL_UNSIGNED_INT,
                         d.inlineTexels.data());
     stride_ = d.precision == 32 ? 2 : 1;
+    growEm_ = d.expandEm;
     for (GLuint t : {curves_.get(), bands_.get(), inline_.get()}) {
         glTextureParameteri(t, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
         glTextureParameteri(t, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
@@ -58,6 +59,7 @@ void SlugTextures::bind(GLuint program, int curveUnit, int bandUnit) const {
     glUniform1i(glGetUniformLocation(program, "uSlugBands"), bandUnit);
     glUniform1i(glGetUniformLocation(program, "uSlugInline"), bandUnit + 1);
     glUniform1i(glGetUniformLocation(program, "uSlugInlineStride"), stride_);
+    glUniform1f(glGetUniformLocation(program, "uSlugGrowEm"), growEm_);
 }
 
 double slugAutoBudget() {
@@ -74,6 +76,7 @@ std::vector<std::string> slugDefines(SlugAa aa, bool evenOdd) {
     std::vector<std::string> d;
     if (aa == SlugAa::Ss) d.push_back("SLUG_AA_SS");
     if (aa == SlugAa::Wa) d.push_back("SLUG_AA_WA");
+    if (aa == SlugAa::Exact) d.push_back("SLUG_AA_EXACT");
     if (evenOdd) d.push_back("SLUG_EVEN_ODD");
     return d;
 }

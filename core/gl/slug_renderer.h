@@ -17,20 +17,22 @@ public:
     /// Uploads `data`; the error names the GPU limit it passes.
     Result<void> upload(const SlugData& data);
     /// Binds the textures to units `curveUnit`, `bandUnit` and `bandUnit` + 1, and sets
-    /// uSlugCurves, uSlugBands, uSlugInline and uSlugInlineStride of `program` (current).
+    /// uSlugCurves, uSlugBands, uSlugInline, uSlugInlineStride and uSlugGrowEm of `program` (current).
     void bind(GLuint program, int curveUnit = 0, int bandUnit = 1) const;
     std::size_t gpuBytes() const { return bytes_; }
 
 private:
     Texture curves_, bands_, inline_;
     int stride_ = 1;
+    float growEm_ = 0;
     std::size_t bytes_ = 0;
 };
 
 /// The auto band count's entry budget: kSlugAutoBudget, or GS_SLUG_AUTO_BUDGET (a developer
 /// experiment that changes speed, not coverage).
 double slugAutoBudget();
-/// The shader defines of the settings' AA mode and fill rule (SLUG_AA_SS, SLUG_AA_WA, SLUG_EVEN_ODD).
+/// The shader defines of the settings' AA mode and fill rule (SLUG_AA_SS, SLUG_AA_WA, SLUG_AA_EXACT,
+/// SLUG_EVEN_ODD).
 std::vector<std::string> slugDefines(SlugAa aa, bool evenOdd);
 
 class SlugRenderer : public MethodRenderer {
