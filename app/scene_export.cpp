@@ -131,6 +131,9 @@ bool usesSlug(const std::string& method) { return method == "slug" || method.rfi
 Result<ExportSummary> exportMethod(const ExportRequest& r, const std::shared_ptr<const Font>& font) {
     if (!isMethod(r.method)) return makeError("export: unknown method '" + r.method + "'.");
     if (r.method.rfind("hybrid-", 0) == 0) return makeError("export: " + r.method + " cannot be exported by this build yet.");
+    if (r.method == "mtsdf" || (r.method == "sdf" && r.settings.sdf.bits == 16) ||
+        (r.method == "msdf" && r.settings.msdf.bits == 16))
+        return makeError("export: " + r.method + " with 16-bit texels cannot be exported by this build yet.");
     if (const char* x = std::getenv("GS_SLUG_DEFINES"); x && *x && usesSlug(r.method))
         return makeError("export: GS_SLUG_DEFINES=" + std::string(x) +
                          " selects a Slug shader experiment, not the method; unset it to export " + r.method + ".");

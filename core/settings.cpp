@@ -183,6 +183,10 @@ ParamSpec choice(std::string key, std::vector<std::pair<std::string, T>> names, 
 const std::vector<std::pair<std::string, bool>> kOffOn = {{"off", false}, {"on", true}};
 const std::vector<std::pair<std::string, SlugAa>> kSlugAa = {
     {"avg", SlugAa::Avg}, {"ss", SlugAa::Ss}, {"wa", SlugAa::Wa}, {"exact", SlugAa::Exact}};
+const std::vector<std::pair<std::string, int>> kBits = {{"8", 8}, {"16", 16}};
+const std::vector<std::pair<std::string, FieldFilter>> kFilter = {{"gather", FieldFilter::Gather},
+                                                                  {"hardware", FieldFilter::Hardware}};
+const char* kFilterMeaning = "who filters: the shader in float from textureGather, or the texture unit in one fetch";
 
 std::vector<ParamSpec> buildRegistry() {
     using S = Settings;
@@ -208,6 +212,7 @@ std::vector<ParamSpec> buildRegistry() {
                        &SdfSettings::spreadTexels));
     r.push_back(choice("sdf.step", std::vector<std::pair<std::string, bool>>{{"linear", false}, {"smooth", true}},
                        "step function (thesis 3.3, Fig. 3.2)", &S::sdf, &SdfSettings::smoothStep));
+    r.push_back(choice("sdf.bits", kBits, "bits a distance: 8 (R8, thesis 3.3) or 16 (R16)", &S::sdf, &SdfSettings::bits));
     // msdf
     r.push_back(integer("msdf.res", "samples/em", 4, 1024, "MSDF samples per em", &S::msdf, &MsdfSettings::res));
     r.push_back(number("msdf.spread", "texels", 0.5, 64, "MSDF distance clamp", &S::msdf, &MsdfSettings::spreadTexels));
@@ -218,6 +223,27 @@ std::vector<ParamSpec> buildRegistry() {
                        &MsdfSettings::correction));
     r.push_back(choice("msdf.mode", std::vector<std::pair<std::string, bool>>{{"msdf", false}, {"mtsdf", true}},
                        "mtsdf: true distance in alpha", &S::msdf, &MsdfSettings::mtsdf));
+    r.push_back(choice("msdf.bits", kBits, "bits a channel: 8 (RGBA8) or 16 (RGBA16)", &S::msdf, &MsdfSettings::bits));
+    r.push_back(choice("msdf.filter", kFilter, kFilterMeaning, &S::msdf, &MsdfSettings::filter));
+    // mtsdf (ours); it reads msdf.angle and msdf.correction too
+    r.push_back(integer("mtsdf.res", "samples/em", 4, 1024, "MTSDF samples per em", &S::mtsdf, &MtsdfSettings::res));
+    r.push_back(number("mtsdf.spread", "texels", 0.5, 64, "MTSDF distance clamp", &S::mtsdf,
+                       &MtsdfSettings::spreadTexels));
+    r.push_back(choice("mtsdf.bits", kBits, "bits a channel: 8 (RGBA8) or 16 (RGBA16)", &S::mtsdf, &MtsdfSettings::bits));
+    r.push_back(choice("mtsdf.filter", kFilter, kFilterMeaning, &S::mtsdf, &MtsdfSettings::filter));
+    r.push_back(choice("mtsdf.step",
+                       std::vector<std::pair<std::string, FieldStep>>{
+                           {"linear", FieldStep::Linear}, {"smooth", FieldStep::Smooth}, {"box", FieldStep::Box}},
+                       "coverage from distance: step over a pixel, or the pixel square's area inside the edge",
+                       &S::mtsdf, &MtsdfSettings::step));
+    r.push_back(number("mtsdf.footprint_from", "texels/px", 0, 64,
+                       "texels per pixel from which a pixel takes 2 × 2 samples (mtsdf.step=box); 0: never", &S::mtsdf,
+                       &MtsdfSettings::footprintFromTexels));
+    r.push_back(number("mtsdf.blend_from", "texels/px", 0, 16,
+                       "texels per pixel where the true distance (alpha) starts to take over from the median",
+                       &S::mtsdf, &MtsdfSettings::blendFromTexels));
+    r.push_back(number("mtsdf.blend_width", "texels/px", 0, 16, "texels per pixel over which it takes over (0: a switch)",
+                       &S::mtsdf, &MtsdfSettings::blendWidthTexels));
     // slug
     r.push_back(integerOrAuto("slug.hbands", "", 1, 32, "horizontal bands per glyph", &S::slug, &SlugSettings::hbands));
     r.push_back(integerOrAuto("slug.vbands", "", 1, 32, "vertical bands per glyph", &S::slug, &SlugSettings::vbands));
@@ -267,6 +293,16 @@ const ParamSpec* findParam(const std::string& key) {
     for (const auto& p : paramRegistry())
         if (p.key == key) return &p;
     return nullptr;
+}
+
+MsdfSettings mtsdfGeneratorSettings(const Settings& s) {
+    MsdfSettings m = s.msdf;
+    m.res = s.mtsdf.res;
+    m.spreadTexels = s.mtsdf.spreadTexels;
+    m.bits = s.mtsdf.bits;
+    m.filter = s.mtsdf.filter;
+    m.mtsdf = true;
+    return m;
 }
 
 std::string toString(SlugAa aa) {

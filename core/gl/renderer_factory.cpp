@@ -2,6 +2,8 @@
 // that method's renderer from the settings; each method's settings are read here and in its
 // renderer, nowhere else. Also the standard transforms.
 #include <algorithm>
+#include <cstdlib>
+#include <string>
 
 #include <glm/gtc/matrix_transform.hpp>
 
@@ -20,23 +22,61 @@ std::vector<std::string> stepDefines(const Settings& s) {
     return s.sdf.smoothStep ? std::vector<std::string>{"SMOOTH_STEP"} : std::vector<std::string>{};
 }
 
+// GS_FIELD_QUADS=box|field: every field method draws dilated quads of the outline's box, or the
+// whole field's quad; unset, mtsdf draws box quads and sdf and msdf the field's (thesis 3.3).
+// An experiment of speed: the two draw the same pixels (test GpuMtsdf.BoxQuadsDrawTheFieldQuadsPixels).
+// Read once per process.
+Result<bool> boxQuads(bool byDefault) {
+    static const std::string value = [] {
+        const char* v = std::getenv("GS_FIELD_QUADS");
+        return std::string(v ? v : "");
+    }();
+    if (value.empty()) return byDefault;
+    if (value != "box" && value != "field") return makeError("GS_FIELD_QUADS: '" + value + "' is not one of box|field.");
+    return value == "box";
+}
+
+// msdf (msdf.mode=mtsdf hands over to the true distance from 1 to 2 texels a pixel, with the
+// linear step) and mtsdf (where, and with which step, its settings say).
+Result<std::unique_ptr<MethodRenderer>> multiChannel(const std::string& id, const Settings& s) {
+    const bool mt = id == "mtsdf";
+    MsdfSettings msdf = mt ? mtsdfGeneratorSettings(s) : s.msdf;
+    std::vector<std::string> defines;
+    float from = 1, width = 1, footprint = 0;
+    if (mt) {
+        from = static_cast<float>(s.mtsdf.blendFromTexels);
+        width = static_cast<float>(s.mtsdf.blendWidthTexels);
+        if (s.mtsdf.step == FieldStep::Smooth) defines.push_back("SMOOTH_STEP");
+        if (s.mtsdf.step == FieldStep::Box) {
+            defines.push_back("BOX_STEP");
+            footprint = static_cast<float>(s.mtsdf.footprintFromTexels);
+            if (footprint > 0) defines.push_back("FOOTPRINT");
+        }
+    } else {
+        defines = stepDefines(s);
+    }
+    if (msdf.mtsdf) defines.push_back("MTSDF");
+    if (msdf.filter == FieldFilter::Hardware) defines.push_back("HARDWARE_FILTER");
+    auto box = boxQuads(mt);
+    if (!box.ok()) return makeError(box.error());
+    return FieldRenderer::create({id, "msdf.frag", defines, [msdf](const Outline& o) { return generateMsdf(o, msdf); },
+                                  {{"uBlendFrom", from}, {"uBlendWidth", width}, {"uFootprintFrom", footprint}},
+                                  box.value()});
+}
+
 std::vector<RendererRow> builtInRenderers() {
     return {
         {"atlas", [](const Settings& s) { return AtlasRenderer::create(s); }},
         {"sdf",
-         [](const Settings& s) {
+         [](const Settings& s) -> Result<std::unique_ptr<MethodRenderer>> {
              SdfSettings sdf = s.sdf;
-             return FieldRenderer::create(
-                 {"sdf", "sdf.frag", stepDefines(s), [sdf](const Outline& o) { return generateSdf(o, sdf); }});
+             auto box = boxQuads(false);
+             if (!box.ok()) return makeError(box.error());
+             return FieldRenderer::create({"sdf", "sdf.frag", stepDefines(s),
+                                           [sdf](const Outline& o) { return generateSdf(o, sdf); }, {}, box.value()});
          }},
-        {"msdf",
-         [](const Settings& s) {
-             MsdfSettings msdf = s.msdf;
-             std::vector<std::string> defines = stepDefines(s);
-             if (msdf.mtsdf) defines.push_back("MTSDF");
-             return FieldRenderer::create(
-                 {"msdf", "msdf.frag", defines, [msdf](const Outline& o) { return generateMsdf(o, msdf); }});
-         }},
+        {"msdf", [](const Settings& s) { return multiChannel("msdf", s); }},
+        {"mtsdf", [](const Settings& s) { return multiChannel("mtsdf", s); }},
         {"slug", [](const Settings& s) { return SlugRenderer::create(s); }},
         {"hybrid-stencil", [](const Settings& s) { return HybridRenderer::create(HybridMode::Stencil, s); }},
         {"hybrid-tiles", [](const Settings& s) { return HybridRenderer::create(HybridMode::Tiles, s); }},

@@ -77,6 +77,8 @@ void drawAtlas(const Job& job) {
     setCommon(prog, job);
     glUniform2f(glGetUniformLocation(prog, "uAtlasSize"), W, H);
     if (!coverage) glUniform1f(glGetUniformLocation(prog, "uSpread"), atlas.at("distanceRange").get<float>() / 2);
+    const json fixed = job.manifest.at("method_data").value("uniforms", json::object());
+    for (const auto& [name, value] : fixed.items()) glUniform1f(glGetUniformLocation(prog, name.c_str()), value.get<float>());
     glBindTextureUnit(0, tex);
     glUniform1i(glGetUniformLocation(prog, coverage ? "uAtlas" : "uField"), 0);
     quads.draw();
