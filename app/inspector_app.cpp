@@ -380,6 +380,10 @@ nlohmann::json InspectorApp::screenshotJson(const std::string& image) const {
                       a.push_back({{"name", st.name}, {"built", st.built}, {"reused", st.reused}, {"ms", st.ms}});
                   return a;
               }()},
+             {"curves", p.curves.quadratics},
+             {"cubics", p.curves.cubics},
+             {"cubic_error_em", p.curves.errorEm},
+             {"cubic_error_glyph", p.worstCurveGlyph},
              {"supports", [&] {
                   nlohmann::json a = nlohmann::json::array();
                   for (const auto& o : overlayCatalogue())

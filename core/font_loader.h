@@ -12,6 +12,7 @@
 #include "font_variations.h"
 #include "outline.h"
 #include "result.h"
+#include "settings.h"
 
 struct hb_font_t;  // HarfBuzz's font (text_shaper)
 
@@ -38,7 +39,7 @@ public:
     /// advances and shaping; each instance is its own Font, so caches keyed by the font are
     /// keyed by the instance.
     static Result<std::shared_ptr<Font>> load(const std::string& path, int face = 0,
-                                              double cubicToleranceEm = 0.001,
+                                              double cubicToleranceEm = FontSettings{}.cubicToleranceEm,
                                               const std::vector<AxisValue>& variations = {});
     /// A font of given outlines (tests, torture shapes): glyph i answers code point `codepoints[i]`.
     /// Each outline is validated here; glyph() returns the error for one that fails.
@@ -89,7 +90,7 @@ private:
     std::string path_, fileName_;
     int faceIndex_ = 0;
     bool isCff_ = false;
-    double ascenderEm_ = 0, descenderEm_ = 0, lineHeightEm_ = 0, cubicToleranceEm_ = 0.001;
+    double ascenderEm_ = 0, descenderEm_ = 0, lineHeightEm_ = 0, cubicToleranceEm_ = FontSettings{}.cubicToleranceEm;
     double underlineYEm_ = 0, underlineThicknessEm_ = 0;
     std::string familyName_;
     int glyphCount_ = 0;
