@@ -1,6 +1,8 @@
-// The export of the atlas methods — `atlas` (coverage bitmaps), `sdf` and `msdf` (MSDF, MTSDF):
-// the atlas as PNG, its layout in msdf-atlas-gen's JSON (atlas.json) and as a BMFont text file
-// (atlas.fnt), and the shaders. README "Export" says where the layout differs from msdf-atlas-gen's.
+// The export of the atlas methods — `atlas` (coverage bitmaps), `sdf`, `msdf` (MSDF, MTSDF) and
+// `mtsdf`: the atlas as PNG (16 bits a channel where the texture has them), its layout in
+// msdf-atlas-gen's JSON (atlas.json) and as a BMFont text file (atlas.fnt), and the shaders.
+// README "Export" says where the layout differs from msdf-atlas-gen's.
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 
@@ -18,6 +20,9 @@ struct Placed {
     bool drawn = false;
     double left = 0, bottom = 0, right = 0, top = 0;        // planeBounds, em
     int atlasLeft = 0, atlasBottom = 0, atlasRight = 0, atlasTop = 0;
+    // Box quads (field_dilate.vert): the outline's box, em, and how far its corners may move out.
+    bool box = false;
+    double boxLeft = 0, boxBottom = 0, boxRight = 0, boxTop = 0, boxPadding = 0;
 };
 
 Json bounds(double l, double b, double r, double t) {
@@ -73,29 +78,50 @@ std::string bmfont(const ExportContext& c, const std::map<uint32_t, Placed>& pla
     return s;
 }
 
-ShaderNotes fieldNotes(bool coverageAtlas, bool mipmaps) {
+std::string quadLayout(bool coverageAtlas) {
+    return "8 floats a vertex, interleaved (32 bytes), GL_TRIANGLES, six vertices a glyph that has planeBounds: the "
+           "quad's corners top-left, top-right, bottom-right, top-left, bottom-right, bottom-left. aPos = (pen.x + left "
+           "· size, pen.y − top · size) and so on, in layout px with y down, where size is the px per em the text is "
+           "laid out at and pen the glyph's pen position (advance and kerning in atlas.json, both em). " +
+           std::string(coverageAtlas
+                           ? "aUv = atlasBounds ÷ (atlas.width, atlas.height): normalised, y from the top (yOrigin top), "
+                             "so the PNG's rows go up in their order, top row first."
+                           : "aUv = atlasBounds in texels, y from the bottom (yOrigin bottom): upload the PNG's rows "
+                             "bottom row first, as glTexImage2D expects.") +
+           " aExtra = 0.";
+}
+
+// field_dilate.vert's quads of the outline's box (FieldRenderer::addBoxQuad).
+const char* kBoxQuadLayout =
+    "8 floats a vertex, interleaved (32 bytes), GL_TRIANGLES, six vertices a glyph that has boxBounds (the outline's "
+    "box, em): its corners bottom-left, bottom-right, top-right, bottom-left, top-right, top-left. For a corner (x, y): "
+    "aPos = (pen.x + x · size, pen.y − y · size) in layout px with y down, where size is the px per em the text is "
+    "laid out at and pen the glyph's pen position (advance and kerning in atlas.json, both em); aUv = "
+    "(atlasBounds.left, atlasBounds.bottom) + ((x, y) − (planeBounds.left, planeBounds.bottom)) · atlas.size, field "
+    "texels from the bottom (yOrigin bottom: upload the PNG's rows bottom row first); aExtra = (dx, dy, boxPadding, 0) "
+    "with (dx, dy) the em directions away from the box (−1 left or bottom, +1 right or top). The vertex shader moves "
+    "each corner out by half a pixel on screen, never more than boxPadding em, so the quad covers the anti-aliased "
+    "fringe and its bilinear taps stay on the glyph's own texels.";
+
+ShaderNotes fieldNotes(bool coverageAtlas, bool mipmaps, bool boxQuads, bool wide) {
     ShaderNotes n;
-    n.vertexLayout =
-        "8 floats a vertex, interleaved (32 bytes), GL_TRIANGLES, six vertices a glyph that has planeBounds: the quad's "
-        "corners top-left, top-right, bottom-right, top-left, bottom-right, bottom-left. aPos = (pen.x + left · size, "
-        "pen.y − top · size) and so on, in layout px with y down, where size is the px per em the text is laid out at "
-        "and pen the glyph's pen position (advance and kerning in atlas.json, both em). " +
-        std::string(coverageAtlas
-                        ? "aUv = atlasBounds ÷ (atlas.width, atlas.height): normalised, y from the top (yOrigin top), "
-                          "so the PNG's rows go up in their order, top row first."
-                        : "aUv = atlasBounds in texels, y from the bottom (yOrigin bottom): upload the PNG's rows "
-                          "bottom row first, as glTexImage2D expects.") +
-        " aExtra = 0.";
+    n.vertexLayout = boxQuads ? kBoxQuadLayout : quadLayout(coverageAtlas);
     n.uniforms["uTransform"] = "layout px → clip space; for a W × H target with y down: x' = 2x/W − 1, y' = 1 − 2y/H.";
     n.uniforms["uColor"] = "the text colour, straight alpha; the output is premultiplied.";
     n.uniforms["uAtlasSize"] = "(atlas.width, atlas.height), texels.";
     n.uniforms["uSpread"] = "atlas.distanceRange / 2: the texels the encoded distance spans each side of the edge.";
+    n.uniforms["uViewport"] = "the target's size in px (the box quads are dilated by half a pixel on screen).";
+    n.uniforms["uSizePx"] = "layout px per em: the size the text is laid out at.";
+    n.uniforms["uFieldRes"] = "atlas.size: field texels per em.";
     n.uniforms["uAtlas"] = std::string("unit 0: atlas.png as GL_R8, GL_CLAMP_TO_EDGE, ") +
                            (mipmaps ? "mipmapped (glGenerateMipmap), GL_LINEAR_MIPMAP_LINEAR minification, GL_LINEAR "
                                       "magnification."
                                     : "GL_LINEAR filtering, no mipmaps.");
-    n.uniforms["uField"] = "unit 0: atlas.png as GL_R8 (one channel) or GL_RGBA8 (MSDF: alpha 255; MTSDF: the true "
-                           "distance in alpha), GL_LINEAR, GL_CLAMP_TO_EDGE, no mipmaps.";
+    n.uniforms["uField"] = wide ? "unit 0: atlas.png, 16 bits a channel, as GL_R16 (one channel) or GL_RGBA16 (MSDF: "
+                                  "alpha 65535; MTSDF: the true distance in alpha) from GL_UNSIGNED_SHORT texels, "
+                                  "GL_LINEAR, GL_CLAMP_TO_EDGE, no mipmaps."
+                                : "unit 0: atlas.png as GL_R8 (one channel) or GL_RGBA8 (MSDF: alpha 255; MTSDF: the "
+                                  "true distance in alpha), GL_LINEAR, GL_CLAMP_TO_EDGE, no mipmaps.";
     n.drawing = "glEnable(GL_BLEND), glBlendFunc(GL_ONE, GL_ONE_MINUS_SRC_ALPHA), every glyph's quad in one "
                 "glDrawArrays(GL_TRIANGLES), in text order.";
     return n;
@@ -119,25 +145,38 @@ Result<void> exportFieldMethod(ExportContext& c) {
         field = dynamic_cast<const FieldRenderer*>(&c.renderer);
         if (!field) return makeError("export: the " + method + " renderer is not the one this export reads.");
         tex = field->atlasTexture();
-        size = method == "sdf" ? c.request.settings.sdf.res : c.request.settings.msdf.res;
     }
-    const bool mtsdf = method == "msdf" && c.request.settings.msdf.mtsdf;
-    const double spread = method == "sdf" ? c.request.settings.sdf.spreadTexels : c.request.settings.msdf.spreadTexels;
+    const Settings& set = c.request.settings;
+    if (!coverage) size = method == "sdf" ? set.sdf.res : method == "msdf" ? set.msdf.res : set.mtsdf.res;
+    const bool mtsdf = method == "mtsdf" || (method == "msdf" && set.msdf.mtsdf);
+    const double spread = method == "sdf"    ? set.sdf.spreadTexels
+                          : method == "msdf" ? set.msdf.spreadTexels
+                                             : set.mtsdf.spreadTexels;
+    const bool boxQuads = field && field->drawsBoxQuads();
 
     // The image, upright: a coverage atlas holds rows top-down already, a field atlas bottom-up.
+    // 16-bit fields keep their 16 bits (a 16-bit PNG; the texels read back little-endian).
     auto texels = readTexture(tex);
     if (!texels.ok()) return makeError(texels.error());
-    const int inChannels = tex.internalFormat == GL_R8 ? 1 : 4;
+    const bool wide = tex.internalFormat == GL_R16 || tex.internalFormat == GL_RGBA16;
+    const int inChannels = tex.internalFormat == GL_R8 || tex.internalFormat == GL_R16 ? 1 : 4;
     const int outChannels = inChannels == 1 ? 1 : (mtsdf ? 4 : 3);
-    std::vector<uint8_t> png(static_cast<std::size_t>(tex.width) * tex.height * outChannels);
+    const std::vector<uint8_t>& t = texels.value();
+    const std::size_t count = static_cast<std::size_t>(tex.width) * tex.height * outChannels;
+    std::vector<uint8_t> png(wide ? 0 : count);
+    std::vector<uint16_t> png16(wide ? count : 0);
     for (int y = 0; y < tex.height; ++y) {
         const int row = coverage ? y : tex.height - 1 - y;
         for (int x = 0; x < tex.width; ++x)
-            for (int ch = 0; ch < outChannels; ++ch)
-                png[(static_cast<std::size_t>(y) * tex.width + x) * outChannels + ch] =
-                    texels.value()[(static_cast<std::size_t>(row) * tex.width + x) * inChannels + ch];
+            for (int ch = 0; ch < outChannels; ++ch) {
+                const std::size_t to = (static_cast<std::size_t>(y) * tex.width + x) * outChannels + ch;
+                const std::size_t from = (static_cast<std::size_t>(row) * tex.width + x) * inChannels + ch;
+                if (wide) png16[to] = static_cast<uint16_t>(t[2 * from] | (t[2 * from + 1] << 8));
+                else png[to] = t[from];
+            }
     }
-    auto w = writePng(c.folder.path("atlas.png"), tex.width, tex.height, outChannels, png);
+    auto w = wide ? writePng16(c.folder.path("atlas.png"), tex.width, tex.height, outChannels, png16)
+                  : writePng(c.folder.path("atlas.png"), tex.width, tex.height, outChannels, png);
     if (!w.ok()) return makeError("export: " + w.error());
 
     std::map<uint32_t, Placed> placed;
@@ -155,6 +194,14 @@ Result<void> exportFieldMethod(ExportContext& c) {
             const FieldGrid& fg = f->grid;
             Vec2 lo = fg.originEm, hi = fg.originEm + Vec2(fg.width, fg.height) / fg.res;
             p = {true, lo.x, lo.y, hi.x, hi.y, r->second.x, r->second.y, r->second.x + r->second.w, r->second.y + r->second.h};
+            if (boxQuads) {
+                // As FieldRenderer::addBoxQuad: a corner's bilinear taps stay on the field's own texels.
+                const Box& b = fg.boundsEm;
+                const double pad = std::min({b.lo.x - lo.x, b.lo.y - lo.y, hi.x - b.hi.x, hi.y - b.hi.y}) - 0.5 / fg.res;
+                p.box = true;
+                p.boxLeft = b.lo.x, p.boxBottom = b.lo.y, p.boxRight = b.hi.x, p.boxTop = b.hi.y;
+                p.boxPadding = std::max(pad, 0.0);
+            }
         }
         placed[g] = p;
     }
@@ -177,6 +224,10 @@ Result<void> exportFieldMethod(ExportContext& c) {
             g["planeBounds"] = bounds(p.left, p.bottom, p.right, p.top);
             g["atlasBounds"] = texelBounds(p.atlasLeft, p.atlasBottom, p.atlasRight, p.atlasTop);
         }
+        if (p.box) {
+            g["boxBounds"] = bounds(p.boxLeft, p.boxBottom, p.boxRight, p.boxTop);
+            g["boxPadding"] = p.boxPadding;
+        }
         j["glyphs"].push_back(g);
     }
     j["kerning"] = kerningJson(c);
@@ -187,11 +238,13 @@ Result<void> exportFieldMethod(ExportContext& c) {
     if (!wf.ok()) return wf;
     const bool mipmaps = coverage && c.request.settings.atlas.mipmaps;
     c.manifestExtra["texture"] = {{"file", "atlas.png"},
-                                  {"format", inChannels == 1 ? "GL_R8" : "GL_RGBA8"},
+                                  {"format", inChannels == 1 ? (wide ? "GL_R16" : "GL_R8") : (wide ? "GL_RGBA16" : "GL_RGBA8")},
+                                  {"bits", wide ? 16 : 8},
                                   {"filter", "GL_LINEAR"},
                                   {"mipmaps", mipmaps},
                                   {"upload_rows", coverage ? "the PNG's top row first" : "the PNG's bottom row first"}};
-    ShaderNotes notes = fieldNotes(coverage, mipmaps);
+    c.manifestExtra["quads"] = boxQuads ? "box" : "field";
+    ShaderNotes notes = fieldNotes(coverage, mipmaps, boxQuads, wide);
     // The uniforms the method's settings fix: their values travel in the manifest.
     c.manifestExtra["uniforms"] = Json::object();
     if (field)

@@ -119,7 +119,7 @@ namespace {
 /// of GS_SLUG_DEFINES are timing experiments (one of them deliberately wrong) and refused.
 Json environmentJson() {
     Json env = Json::object();
-    for (const char* k : {"GS_HYBRID_SELECTOR_TILES", "GS_HYBRID_SELECTOR_TILE_PX", "GS_SLUG_AUTO_BUDGET"})
+    for (const char* k : {"GS_HYBRID_SELECTOR_TILES", "GS_HYBRID_SELECTOR_TILE_PX", "GS_SLUG_AUTO_BUDGET", "GS_FIELD_QUADS"})
         if (const char* v = std::getenv(k); v && *v) env[k] = v;
     return env;
 }
@@ -130,9 +130,6 @@ bool usesSlug(const std::string& method) { return method == "slug" || method.rfi
 
 Result<ExportSummary> exportMethod(const ExportRequest& r, const std::shared_ptr<const Font>& font) {
     if (!isMethod(r.method)) return makeError("export: unknown method '" + r.method + "'.");
-    if (r.method == "mtsdf" || (r.method == "sdf" && r.settings.sdf.bits == 16) ||
-        (r.method == "msdf" && r.settings.msdf.bits == 16))
-        return makeError("export: " + r.method + " with 16-bit texels cannot be exported by this build yet.");
     if (const char* x = std::getenv("GS_SLUG_DEFINES"); x && *x && usesSlug(r.method))
         return makeError("export: GS_SLUG_DEFINES=" + std::string(x) +
                          " selects a Slug shader experiment, not the method; unset it to export " + r.method + ".");

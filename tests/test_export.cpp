@@ -127,6 +127,10 @@ TEST_F(Export, EveryMethodsLoaderImageMatchesRender) {
         {"sdf_smooth", "sdf", "--set sdf.step=smooth --set sdf.res=32 --set sdf.spread=3"},
         {"msdf", "msdf", ""},
         {"mtsdf", "msdf", "--set msdf.mode=mtsdf --set msdf.res=40"},
+        // 16-bit fields (16-bit PNG, GL_R16 / GL_RGBA16); the mtsdf method draws box quads (field_dilate.vert).
+        {"sdf16", "sdf", "--set sdf.bits=16"},
+        {"msdf16", "msdf", "--set msdf.bits=16"},
+        {"mtsdf_method", "mtsdf", ""},
         {"slug", "slug", ""},
         {"slug_wa32", "slug", "--set slug.aa=wa --set slug.precision=32"},
         {"slug_ss_auto", "slug", "--set slug.aa=ss --set slug.hbands=auto --set slug.vbands=5 --set slug.fill=evenodd",
@@ -179,6 +183,37 @@ TEST_F(Export, EveryMethodsLoaderImageMatchesRender) {
         if (c.method == "slug") {
             EXPECT_FLOAT_EQ(loadJson(path(c.name) + "/slug.json")["textures"]["growEm"].get<float>(),
                             static_cast<float>(c.growEm));
+        }
+        if (c.name == "sdf16" || c.name == "msdf16" || c.name == "mtsdf_method") {
+            // The PNG's IHDR bit depth (byte 24), and the layout of the method's own settings.
+            const std::string png = slurp(path(c.name) + "/atlas.png");
+            ASSERT_GT(png.size(), 25u);
+            EXPECT_EQ(static_cast<int>(png[24]), 16);
+            json atlas = loadJson(path(c.name) + "/atlas.json")["atlas"];
+            json m = loadJson(path(c.name) + "/manifest.json")["method_data"];
+            EXPECT_EQ(m["texture"]["format"], c.name == "sdf16" ? "GL_R16" : "GL_RGBA16");
+            EXPECT_EQ(m["quads"], c.method == "mtsdf" ? "box" : "field");
+            if (c.method == "mtsdf") {
+                gs::Settings d;
+                EXPECT_EQ(atlas["type"], "mtsdf");
+                EXPECT_EQ(atlas["size"].get<double>(), d.mtsdf.res);
+                EXPECT_EQ(atlas["distanceRange"].get<double>(), 2 * d.mtsdf.spreadTexels);
+                for (const char* u : {"uBlendFrom", "uBlendWidth", "uFootprintFrom"}) EXPECT_TRUE(m["uniforms"].contains(u)) << u;
+                // Box quads: the outline's box inside the field's, with room to dilate.
+                int boxes = 0;
+                const json glyphs = loadJson(path(c.name) + "/atlas.json")["glyphs"];
+                for (const auto& g : glyphs) {
+                    if (!g.contains("boxBounds")) continue;
+                    const json &box = g["boxBounds"], &pb = g["planeBounds"];
+                    EXPECT_GE(box["left"].get<double>(), pb["left"].get<double>());
+                    EXPECT_GE(box["bottom"].get<double>(), pb["bottom"].get<double>());
+                    EXPECT_LE(box["right"].get<double>(), pb["right"].get<double>());
+                    EXPECT_LE(box["top"].get<double>(), pb["top"].get<double>());
+                    EXPECT_GT(g["boxPadding"].get<double>(), 0.0);
+                    ++boxes;
+                }
+                EXPECT_EQ(boxes, 19) << "every inked glyph of the default text, Hamburgefonstiv 0123";
+            }
         }
         if (c.method.rfind("hybrid-", 0) == 0) {
             json h = loadJson(path(c.name) + "/hybrid.json");

@@ -42,6 +42,8 @@ public:
     }
     /// The float uniforms the method's settings fix, set at every draw (e.g. uBlendFrom).
     const std::vector<std::pair<std::string, float>>& fixedUniforms() const { return method_.uniforms; }
+    /// Whether glyphs are drawn as box quads (field_dilate.vert) rather than the whole field's quad.
+    bool drawsBoxQuads() const { return method_.boxQuads; }
     /// The last scene's atlas (GL_R8 or GL_R16 for one channel, GL_RGBA8 or GL_RGBA16 for more;
     /// rows bottom-up: a field's row v = 0 is its bottom).
     AtlasTexture atlasTexture() const {

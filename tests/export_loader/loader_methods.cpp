@@ -38,6 +38,21 @@ GLuint atlasTexture(const Image& img, const std::string& yOrigin, GLenum interna
 
 double b(const json& bounds, const char* side) { return bounds.at(side).get<double>(); }
 
+/// A glyph's quad of boxBounds for field_dilate.vert (the shader header's vertex layout): the
+/// corners bottom-left, bottom-right, top-right, bottom-left, top-right, top-left.
+void addBoxQuad(std::vector<float>& v, const Placed& p, double res, double size) {
+    const json &pb = p.glyph->at("planeBounds"), &ab = p.glyph->at("atlasBounds"), &box = p.glyph->at("boxBounds");
+    const float pad = p.glyph->at("boxPadding").get<float>();
+    auto corner = [&](const char* xs, const char* ys, float dx, float dy) {
+        const double x = b(box, xs), y = b(box, ys);
+        const double u = b(ab, "left") + (x - b(pb, "left")) * res, w = b(ab, "bottom") + (y - b(pb, "bottom")) * res;
+        v.insert(v.end(), {static_cast<float>(p.penX + x * size), static_cast<float>(p.penY - y * size),
+                           static_cast<float>(u), static_cast<float>(w), dx, dy, pad, 0});
+    };
+    corner("left", "bottom", -1, -1), corner("right", "bottom", 1, -1), corner("right", "top", 1, 1);
+    corner("left", "bottom", -1, -1), corner("right", "top", 1, 1), corner("left", "top", -1, 1);
+}
+
 }  // namespace
 
 GLuint programOf(const Job& job, const std::string& role) {
@@ -57,10 +72,17 @@ void drawAtlas(const Job& job) {
     const float W = atlas.at("width").get<float>(), H = atlas.at("height").get<float>();
     Image img = readPng(job.file("atlas.png"));
     const bool mipmaps = job.manifest.at("params").value("atlas.mipmaps", "off") == "on";
-    GLuint tex = atlasTexture(img, atlas.at("yOrigin").get<std::string>(), img.channels == 1 ? GL_R8 : GL_RGBA8, mipmaps);
+    const bool wide = img.bytesPerChannel == 2;  // a 16-bit field
+    GLuint tex = atlasTexture(img, atlas.at("yOrigin").get<std::string>(),
+                              img.channels == 1 ? (wide ? GL_R16 : GL_R8) : (wide ? GL_RGBA16 : GL_RGBA8), mipmaps);
+    const bool boxQuads = job.manifest.at("method_data").value("quads", "field") == "box";
     std::vector<float> v;
     for (const Placed& p : job.text) {
         if (!p.glyph->contains("planeBounds")) continue;
+        if (boxQuads) {
+            addBoxQuad(v, p, atlas.at("size").get<double>(), job.sizePx);
+            continue;
+        }
         const json &pb = p.glyph->at("planeBounds"), &ab = p.glyph->at("atlasBounds");
         const double s = job.sizePx;
         float x0 = static_cast<float>(p.penX + b(pb, "left") * s), x1 = static_cast<float>(p.penX + b(pb, "right") * s);
@@ -77,6 +99,7 @@ void drawAtlas(const Job& job) {
     setCommon(prog, job);
     glUniform2f(glGetUniformLocation(prog, "uAtlasSize"), W, H);
     if (!coverage) glUniform1f(glGetUniformLocation(prog, "uSpread"), atlas.at("distanceRange").get<float>() / 2);
+    if (boxQuads) glUniform1f(glGetUniformLocation(prog, "uFieldRes"), atlas.at("size").get<float>());
     const json fixed = job.manifest.at("method_data").value("uniforms", json::object());
     for (const auto& [name, value] : fixed.items()) glUniform1f(glGetUniformLocation(prog, name.c_str()), value.get<float>());
     glBindTextureUnit(0, tex);
