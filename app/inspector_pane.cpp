@@ -169,6 +169,7 @@ void PaneView::finishJob(bool wanted) {
         status.label = methodLabel(jobWant_.method, jobWant_.settings);
         status.rebuildMs = 1000 * job->seconds();
         status.stats = renderer_->stats();
+        noteCurves();
         if (const MethodInfo* m = findMethod(renderer_->id())) status.available = overlaysAvailable(*m);
         status.drawMs = 0;
         return;
@@ -192,7 +193,15 @@ void PaneView::finishJob(bool wanted) {
     failedSceneKey_.clear();
     ++generation_;
     status.stats = renderer_->stats();
+    noteCurves();
     status.rebuildMs = 1000 * job->seconds();
+}
+
+void PaneView::noteCurves() {
+    std::vector<uint32_t> glyphs;
+    for (const auto& g : scene_->scene.glyphs) glyphs.push_back(g.glyph);
+    status.curves = curveApproximation(*builtFont_, glyphs);
+    status.worstCurveGlyph = status.curves.errorEm > 0 ? builtFont_->glyph(status.curves.worstGlyph).value()->name : "";
 }
 
 void PaneView::update(const ui::PaneState& want, const std::shared_ptr<const Font>& font, const std::string& text,

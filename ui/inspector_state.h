@@ -10,6 +10,7 @@
 #include "font_variations.h"
 #include "method_renderer.h"
 #include "overlay_catalogue.h"
+#include "quality_protocol.h"
 #include "settings.h"
 #include "shaping_options.h"
 
@@ -91,6 +92,8 @@ struct PaneStatus {
     int buildFrames = 0;             // frames drawn while the last finished build ran
     int builds = 0;                  // renderers built so far (tests check the view was rebuilt)
     MethodStats stats;
+    CurveApproximation curves;       // the scene's glyphs: quadratics drawn against the font's cubics
+    std::string worstCurveGlyph;     // the glyph of curves.errorEm ("" when it is 0)
     double rebuildMs = 0;            // wall time of the last build job (prepare on the worker to upload), shaders excluded
     double drawMs = 0;               // smoothed time of the text draw
     OverlayAvailability available{};  // by Overlay: what the built method's row has
