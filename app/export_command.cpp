@@ -39,6 +39,14 @@ Result<Replay> readManifest(const std::string& path, Args& a) {
         a.values["--face"] = std::to_string(m.at("face").get<int>());
         a.values["--method"] = m.at("method").get<std::string>();
         a.values["--size"] = exactNumber(m.at("size_px").get<double>());
+        // Exports made before these were recorded: the default instance and shaping.
+        if (std::string v = m.value("variations", ""); !v.empty()) a.values["--variations"] = v;
+        if (m.contains("shaping")) {
+            const auto& sh = m.at("shaping");
+            for (const char* k : {"features", "script", "language"})
+                if (std::string v = sh.at(k).get<std::string>(); !v.empty()) a.values[std::string("--") + k] = v;
+            if (std::string d = sh.at("direction").get<std::string>(); d != "auto") a.values["--direction"] = d;
+        }
         r.charset = m.at("charset").get<std::string>();
         r.text = m.at("text").get<std::string>();
         for (const auto& cp : m.at("codepoints")) r.codepoints.push_back(cp.get<uint32_t>());
@@ -54,14 +62,15 @@ Result<Replay> readManifest(const std::string& path, Args& a) {
 }  // namespace
 
 int runExport(const std::vector<std::string>& argv, const std::string& commandLine) {
-    auto args = parseArgs(argv, {"--font", "--face", "--method", "--set", "--charset", "--text", "--size", "--out",
-                                 "--manifest"});
+    auto args = parseArgs(argv, withTextOptions({"--font", "--face", "--method", "--set", "--charset", "--text", "--size",
+                                                 "--out", "--manifest"}));
     if (!args.ok()) return fail(kExitUsage, args.error());
     Args a = args.value();
     if (!a.has("--out")) return fail(kExitUsage, "export: --out DIR is required.");
     std::optional<Replay> replay;
     if (a.has("--manifest")) {
-        for (const char* k : {"--face", "--method", "--charset", "--text", "--size"})
+        for (const char* k : {"--face", "--method", "--charset", "--text", "--size", "--variations", "--features",
+                              "--script", "--language", "--direction"})
             if (a.has(k))
                 return fail(kExitUsage, std::string("export: ") + k +
                                             " comes from the manifest; only --font may override it (the font's path).");
@@ -74,6 +83,10 @@ int runExport(const std::vector<std::string>& argv, const std::string& commandLi
         if (!a.has(k)) return fail(kExitUsage, std::string("export: ") + k + " is required.");
     if (a.has("--charset") && a.has("--text"))
         return fail(kExitUsage, "export: give --charset or --text, not both (--text exports the characters of a text).");
+    const bool fixedSet = replay ? !replay->charset.empty() : a.has("--charset");
+    for (const std::string& k : shapingOptionNames())
+        if (fixedSet && a.has(k))
+            return fail(kExitUsage, "export: " + k + " shapes a --text; a --charset exports characters, unshaped.");
     ExportRequest r;
     r.method = a.get("--method");
     if (!isMethod(r.method)) return fail(kExitUsage, parseMethods(r.method).error());
@@ -98,13 +111,18 @@ int runExport(const std::vector<std::string>& argv, const std::string& commandLi
         if (!cps.ok()) return fail(kExitUsage, cps.error());
         r.codepoints = cps.value();
     }
+    auto shaping = readShapingOptions(a);
+    if (!shaping.ok()) return fail(kExitUsage, shaping.error());
+    r.shaping = shaping.value();
+    auto variations = readVariations(a);
+    if (!variations.ok()) return fail(kExitUsage, variations.error());
+    r.variations = variations.value();
     r.fontPath = a.get("--font");
     r.outDir = a.get("--out");
     r.commandLine = commandLine;
 
-    // The default instance: export does not take --variations yet.
     std::unique_ptr<Session> session;
-    if (int rc = Session::open(r.fontPath, r.face, r.settings.font, {}, session)) return rc;
+    if (int rc = Session::open(r.fontPath, r.face, r.settings.font, r.variations, session)) return rc;
     auto summary = exportMethod(r, session->font);
     if (!summary.ok()) return fail(kExitRuntime, summary.error());
     for (char32_t c : summary.value().missing) {

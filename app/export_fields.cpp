@@ -51,8 +51,11 @@ std::string bmfont(const ExportContext& c, const std::map<uint32_t, Placed>& pla
          " pages=1 packed=0 alphaChnl=0 redChnl=0 greenChnl=0 blueChnl=0\n";
     s += "page id=0 file=\"atlas.png\"\n";
     if (!fieldType.empty()) s += "distanceField fieldType=" + fieldType + " distanceRange=" + fmtNumber(distanceRange) + "\n";
-    s += "chars count=" + std::to_string(c.chars.size()) + "\n";
+    // Characters only: BMFont has no entry for a glyph without a code point.
+    const auto characters = std::count_if(c.chars.begin(), c.chars.end(), [](const ExportChar& ch) { return ch.codepoint != 0; });
+    s += "chars count=" + std::to_string(characters) + "\n";
     for (const ExportChar& ch : c.chars) {
+        if (ch.codepoint == 0) continue;
         const Placed& p = placed.at(ch.glyph);
         long x = 0, y = 0, w = 0, h = 0, xoff = 0, yoff = 0;
         if (p.drawn) {
@@ -217,8 +220,7 @@ Result<void> exportFieldMethod(ExportContext& c) {
     j["metrics"] = metricsJson(c.font);
     j["glyphs"] = Json::array();
     for (const ExportChar& ch : c.chars) {
-        Json g = {{"unicode", static_cast<uint32_t>(ch.codepoint)}, {"index", ch.glyph},
-                            {"advance", advanceEm(c.font, ch.glyph)}};
+        Json g = glyphEntry(c.font, ch);
         const Placed& p = placed[ch.glyph];
         if (p.drawn) {
             g["planeBounds"] = bounds(p.left, p.bottom, p.right, p.top);

@@ -119,8 +119,7 @@ Result<void> exportHybridMethod(ExportContext& c) {
     j["metrics"] = metricsJson(c.font);
     j["glyphs"] = Json::array();
     for (const ExportChar& ch : c.chars) {
-        Json g = {{"unicode", static_cast<uint32_t>(ch.codepoint)}, {"index", ch.glyph},
-                            {"advance", advanceEm(c.font, ch.glyph)}};
+        Json g = glyphEntry(c.font, ch);
         const HybridRenderer::GlyphData* d = h->glyph(ch.glyph);
         const HybridPrimitives* prims = h->primitives(ch.glyph);
         auto rect = tex.rects.find(ch.glyph);

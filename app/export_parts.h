@@ -21,7 +21,9 @@ using Json = nlohmann::ordered_json;
 /// `v` as a JSON integer when it is whole (8, not 8.0: some msdf-atlas-gen readers take ints), else a double.
 Json number(double v);
 
-/// One exported character: its code point and the glyph drawn for it (0 = .notdef).
+/// One exported character: its code point and the glyph drawn for it (0 = .notdef). Code point
+/// 0: a glyph the shaped text draws that no exported character maps to (a ligature, a contextual
+/// form), written by its index alone, as msdf-atlas-gen writes glyphs in its glyph-index mode.
 struct ExportChar {
     char32_t codepoint = 0;
     uint32_t glyph = 0;
@@ -30,7 +32,7 @@ struct ExportChar {
 struct ExportContext {
     const ExportRequest& request;
     const Font& font;
-    std::vector<ExportChar> chars;      // ascending code points
+    std::vector<ExportChar> chars;      // ascending code points, then the shaped text's other glyphs (code point 0)
     std::vector<uint32_t> glyphs;       // the distinct glyphs of `chars`, ascending
     MethodRenderer& renderer;           // set to the scene of `glyphs`
     ExportFolder& folder;
@@ -44,6 +46,8 @@ Json metricsJson(const Font& font);
 Json kerningJson(const ExportContext& c);
 /// The glyph's advance in em.
 double advanceEm(const Font& font, uint32_t glyph);
+/// The start of a glyph's JSON entry: unicode (for a character), index and advance (em).
+Json glyphEntry(const Font& font, const ExportChar& ch);
 
 /// Level 0 of the texture, as GL holds it: rows as uploaded (row 0 first), tightly packed, 1 or
 /// 2 bytes a channel (little-endian).

@@ -98,8 +98,7 @@ Result<void> exportSlugMethod(ExportContext& c) {
     j["metrics"] = metricsJson(c.font);
     j["glyphs"] = Json::array();
     for (const ExportChar& ch : c.chars) {
-        Json g = {{"unicode", static_cast<uint32_t>(ch.codepoint)}, {"index", ch.glyph},
-                            {"advance", advanceEm(c.font, ch.glyph)}};
+        Json g = glyphEntry(c.font, ch);
         auto it = info.find(ch.glyph);
         const bool empty = it == info.end() || it->second->empty;
         g["empty"] = empty;

@@ -26,7 +26,7 @@ const char* kHelp = R"(glyphscope — inspect and measure GPU font rendering met
                        [--tests shimmer,rotation,tilt,scale,magnify,torture] [--quick]
                        [--target rgba32f|rgba8] [--magnify-em PX] --json OUT.json
   glyphscope export    --font F --method M [--face N] [--set key=value]... [--size PX]
-                       [--charset ascii|latin1|FILE|STRING | --text S] --out DIR
+                       [--charset ascii|latin1|FILE|STRING | --text S] [--variations ...] --out DIR
                        (or --manifest DIR/manifest.json [--font F] --out DIR2)
                                                    a method's textures, layout, shaders and manifest for an engine
   glyphscope chart     IN.json... --out OUT.png    one font's bench (+ quality, stability): time vs error
@@ -35,7 +35,8 @@ const char* kHelp = R"(glyphscope — inspect and measure GPU font rendering met
   glyphscope methods   [--json]                      the methods and the parameter registry
   glyphscope --help | --version
 
-Text (render, reference, compare, bench, stability and the inspector; quality takes --variations):
+Text (render, reference, compare, bench, stability, export --text and the inspector; quality and
+export take --variations):
   --features "kern=0,liga=0,smcp"   OpenType features, HarfBuzz's syntax (default: the font's)
   --script Arab                     ISO 15924 script of every run (default: detected per run)
   --language ar                     BCP 47 language (default: none)

@@ -76,11 +76,20 @@ double advanceEm(const Font& font, uint32_t glyph) {
     return g.ok() ? g.value()->advanceEm : 0.0;
 }
 
+Json glyphEntry(const Font& font, const ExportChar& ch) {
+    Json g = Json::object();
+    if (ch.codepoint != 0) g["unicode"] = static_cast<uint32_t>(ch.codepoint);
+    g["index"] = ch.glyph;
+    g["advance"] = advanceEm(font, ch.glyph);
+    return g;
+}
+
 Json kerningJson(const ExportContext& c) {
     Json out = Json::array();
     for (const ExportChar& a : c.chars) {
-        if (a.glyph == 0) continue;  // text_layout kerns only after a glyph the font has
+        if (a.glyph == 0 || a.codepoint == 0) continue;  // text_layout kerns only after a glyph the font has
         for (const ExportChar& b : c.chars) {
+            if (b.codepoint == 0) continue;
             double k = c.font.kerningEm(a.glyph, b.glyph);
             if (k != 0.0)
                 out.push_back({{"unicode1", static_cast<uint32_t>(a.codepoint)},
@@ -149,6 +158,20 @@ Result<ExportSummary> exportMethod(const ExportRequest& r, const std::shared_ptr
         chars.push_back({cp, g});
         distinct.insert(g);
     }
+    // A text's export holds the glyphs its shaping draws too (ligatures, contextual forms).
+    if (r.charset.empty()) {
+        auto laid = layoutText(*font, decodeUtf8(r.text), r.sizePx, Vec2(0.0), 0, r.shaping);
+        if (!laid.ok()) return makeError(laid.error());
+        std::set<uint32_t> shaped;
+        for (const PlacedGlyph& p : laid.value().glyphs)
+            if (!distinct.count(p.glyph)) shaped.insert(p.glyph);
+        for (uint32_t g : shaped) {
+            auto loaded = font->glyph(g);
+            if (!loaded.ok()) return makeError(loaded.error());
+            chars.push_back({0, g});
+            distinct.insert(g);
+        }
+    }
     std::vector<uint32_t> glyphs(distinct.begin(), distinct.end());
     summary.glyphs = static_cast<int>(glyphs.size());
 
@@ -178,6 +201,7 @@ Result<ExportSummary> exportMethod(const ExportRequest& r, const std::shared_ptr
     fs::path abs = fs::absolute(r.fontPath, ec);
     m["font_path"] = ec ? r.fontPath : abs.lexically_normal().string();
     m["face"] = r.face;
+    m["variations"] = formatVariations(r.variations);
     m["method"] = r.method;
     m["label"] = methodLabel(r.method, r.settings);
     m["params"] = Json::object();
@@ -189,6 +213,9 @@ Result<ExportSummary> exportMethod(const ExportRequest& r, const std::shared_ptr
     m["size_px"] = number(r.sizePx);
     m["charset"] = r.charset;
     m["text"] = r.charset.empty() ? r.text : "";
+    const ShapingOptions& sh = r.shaping;
+    m["shaping"] = {{"features", sh.features}, {"script", sh.script}, {"language", sh.language},
+                    {"direction", directionName(sh.direction)}};
     Json cps = Json::array();
     for (char32_t cp : r.codepoints) cps.push_back(static_cast<uint32_t>(cp));
     m["codepoints"] = cps;

@@ -10,20 +10,24 @@
 #include <vector>
 
 #include "font_loader.h"
+#include "font_variations.h"
 #include "result.h"
 #include "settings.h"
+#include "shaping_options.h"
 
 namespace gs::cli {
 
 struct ExportRequest {
     std::string fontPath;
     int face = 0;
+    std::vector<AxisValue> variations;  // the instance of a variable font (the font given is that instance)
     std::string method;
     Settings settings;                  // used as the manifest writes them (exportSettings)
     std::vector<char32_t> codepoints;   // the characters to export (exportCharset), ascending
     std::string charset;                // how they were asked for, for the manifest: "ascii", "latin1",
                                         // a file or the characters; empty: the characters of `text`
     std::string text;
+    ShapingOptions shaping;             // how `text` is shaped: its glyphs besides the characters'
     double sizePx = 48;                 // the intended size: atlas.px=auto's raster size, the hybrids' tiles
     std::string outDir;
     std::string commandLine;            // for the manifest

@@ -413,6 +413,56 @@ TEST_F(Export, TheManifestAloneReproducesTheExport) {
     }
 }
 
+// [SECTION] shaping and variations
+
+TEST_F(Export, ATextExportHoldsItsShapedGlyphsAndAVariableFontsInstance) {
+    const std::string libertine = font("LinLibertine_R.otf"), inter = font("Inter-roman.var.ttf");
+    const std::string sdf = " --method sdf --set sdf.res=16 --out ";
+    std::vector<std::string> lines = {
+        // Libertine draws "ffi" as one glyph (liga, on by default) that no character maps to.
+        "export --font " + libertine + " --text office" + sdf + path("liga"),
+        "export --font " + libertine + " --text office --features liga=0" + sdf + path("noliga"),
+        "export --font " + inter + " --text H" + sdf + path("regular"),
+        "export --font " + inter + " --text H --variations wght=700" + sdf + path("bold"),
+    };
+    std::vector<std::future<int>> jobs;
+    for (std::size_t i = 0; i < lines.size(); ++i) {
+        std::string l = line("glyphscope", lines[i], "job" + std::to_string(i));
+        jobs.push_back(std::async(std::launch::async, [l] { return std::system(l.c_str()); }));
+    }
+    for (std::size_t i = 0; i < lines.size(); ++i) {
+        Run r = result(jobs[i].get(), "job" + std::to_string(i));
+        ASSERT_EQ(r.code, 0) << lines[i] << "\n" << r.err;
+    }
+    auto indexOnly = [](const json& glyphs) {
+        int n = 0;
+        for (const auto& g : glyphs) n += !g.contains("unicode");
+        return n;
+    };
+    json liga = loadJson(path("liga") + "/atlas.json"), noliga = loadJson(path("noliga") + "/atlas.json");
+    EXPECT_EQ(liga["glyphs"].size(), 6u);  // c e f i o, and the ligature
+    EXPECT_EQ(indexOnly(liga["glyphs"]), 1) << liga["glyphs"].dump();
+    EXPECT_EQ(indexOnly(noliga["glyphs"]), 0);
+    for (const auto& g : liga["glyphs"]) {
+        if (g.contains("unicode")) continue;
+        EXPECT_NE(g["index"], 0);
+        EXPECT_TRUE(g.contains("atlasBounds")) << "the ligature is in the atlas";
+    }
+    std::map<std::string, std::string> header;
+    EXPECT_EQ(parseFnt(slurp(path("liga") + "/atlas.fnt"), header).size(), 5u) << "BMFont: the characters alone";
+    EXPECT_EQ(loadJson(path("noliga") + "/manifest.json")["shaping"]["features"], "liga=0");
+    // The instance: another advance and another field, recorded in the manifest and replayed.
+    json regular = loadJson(path("regular") + "/atlas.json"), bold = loadJson(path("bold") + "/atlas.json");
+    EXPECT_GT(bold["glyphs"][0]["advance"].get<double>(), regular["glyphs"][0]["advance"].get<double>());
+    EXPECT_NE(slurp(path("bold") + "/atlas.png"), slurp(path("regular") + "/atlas.png"));
+    json m = loadJson(path("bold") + "/manifest.json");
+    EXPECT_EQ(m["variations"], "wght=700");
+    Run replay = run("glyphscope", "export --manifest " + path("bold") + "/manifest.json --out " + path("again"));
+    ASSERT_EQ(replay.code, 0) << replay.err;
+    EXPECT_EQ(slurp(path("again") + "/atlas.png"), slurp(path("bold") + "/atlas.png"));
+    EXPECT_EQ(slurp(path("again") + "/atlas.json"), slurp(path("bold") + "/atlas.json"));
+}
+
 // [SECTION] bad input
 
 TEST_F(Export, BadInputIsOneLineWithTheContractsExitCode) {
@@ -427,6 +477,8 @@ TEST_F(Export, BadInputIsOneLineWithTheContractsExitCode) {
         {"export --font " + f + " --method nope --out " + path("x"), "nope", 2},
         {"export --font " + f + " --method sdf", "--out", 2},
         {"export --font " + f + " --method sdf --charset ascii --text Hi --out " + path("x"), "--charset", 2},
+        {"export --font " + f + " --method sdf --charset ascii --features liga=0 --out " + path("x"), "--features", 2},
+        {"export --font " + f + " --method sdf --variations wght=700 --out " + path("x"), "wght", 2},
         {"export --font " + f + " --method sdf --charset \"$(printf '\\t')\" --out " + path("x"), "--charset", 2},
         {"export --manifest " + path("none.json") + " --out " + path("x"), "none.json", 2},
         {"export --font " + path("missing.ttf") + " --method sdf --out " + path("x"), "missing.ttf", 1},

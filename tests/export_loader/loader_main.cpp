@@ -36,7 +36,9 @@ std::u32string utf8(const std::string& s) {
 std::vector<Placed> layoutText(const nlohmann::json& layout, const std::u32string& text, double size, double originX,
                                double originY) {
     std::map<uint32_t, const nlohmann::json*> glyphs;
-    for (const auto& g : layout.at("glyphs")) glyphs[g.at("unicode").get<uint32_t>()] = &g;
+    // By code point; the shaped text's glyphs without one (index only) are for a shaping engine.
+    for (const auto& g : layout.at("glyphs"))
+        if (g.contains("unicode")) glyphs[g.at("unicode").get<uint32_t>()] = &g;
     std::map<std::pair<uint32_t, uint32_t>, double> kerning;
     for (const auto& k : layout.at("kerning"))
         kerning[{k.at("unicode1").get<uint32_t>(), k.at("unicode2").get<uint32_t>()}] = k.at("advance").get<double>();
