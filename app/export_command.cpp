@@ -61,44 +61,44 @@ Result<Replay> readManifest(const std::string& path, Args& a) {
 
 }  // namespace
 
-int runExport(const std::vector<std::string>& argv, const std::string& commandLine) {
+Result<ExportRequest> readExportRequest(const std::vector<std::string>& argv, const std::string& commandLine) {
     auto args = parseArgs(argv, withTextOptions({"--font", "--face", "--method", "--set", "--charset", "--text", "--size",
                                                  "--out", "--manifest"}));
-    if (!args.ok()) return fail(kExitUsage, args.error());
+    if (!args.ok()) return makeError(args.error());
     Args a = args.value();
-    if (!a.has("--out")) return fail(kExitUsage, "export: --out DIR is required.");
+    if (!a.has("--out")) return makeError("export: --out DIR is required.");
     std::optional<Replay> replay;
     if (a.has("--manifest")) {
         for (const char* k : {"--face", "--method", "--charset", "--text", "--size", "--variations", "--features",
                               "--script", "--language", "--direction"})
             if (a.has(k))
-                return fail(kExitUsage, std::string("export: ") + k +
+                return makeError(std::string("export: ") + k +
                                             " comes from the manifest; only --font may override it (the font's path).");
-        if (!a.sets.empty()) return fail(kExitUsage, "export: --set comes from the manifest.");
+        if (!a.sets.empty()) return makeError("export: --set comes from the manifest.");
         auto m = readManifest(a.get("--manifest"), a);
-        if (!m.ok()) return fail(kExitUsage, m.error());
+        if (!m.ok()) return makeError(m.error());
         replay = m.value();
     }
     for (const char* k : {"--font", "--method"})
-        if (!a.has(k)) return fail(kExitUsage, std::string("export: ") + k + " is required.");
+        if (!a.has(k)) return makeError(std::string("export: ") + k + " is required.");
     if (a.has("--charset") && a.has("--text"))
-        return fail(kExitUsage, "export: give --charset or --text, not both (--text exports the characters of a text).");
+        return makeError("export: give --charset or --text, not both (--text exports the characters of a text).");
     const bool fixedSet = replay ? !replay->charset.empty() : a.has("--charset");
     for (const std::string& k : shapingOptionNames())
         if (fixedSet && a.has(k))
-            return fail(kExitUsage, "export: " + k + " shapes a --text; a --charset exports characters, unshaped.");
+            return makeError("export: " + k + " shapes a --text; a --charset exports characters, unshaped.");
     ExportRequest r;
     r.method = a.get("--method");
-    if (!isMethod(r.method)) return fail(kExitUsage, parseMethods(r.method).error());
+    if (!isMethod(r.method)) return makeError(parseMethods(r.method).error());
     auto v = expandVariants({r.method}, a.sets);
-    if (!v.ok()) return fail(kExitUsage, v.error());
-    if (v.value().size() != 1) return fail(kExitUsage, "--set: export writes one variant; give one value per key.");
+    if (!v.ok()) return makeError(v.error());
+    if (v.value().size() != 1) return makeError("--set: export writes one variant; give one value per key.");
     r.settings = exportSettings(r.method, v.value().front().settings);
     auto face = parseInteger("--face", a.get("--face", "0"), 0, 1 << 16);
-    if (!face.ok()) return fail(kExitUsage, face.error());
+    if (!face.ok()) return makeError(face.error());
     r.face = face.value();
     auto size = parseNumber("--size", a.get("--size", "48"), 1, 100000);
-    if (!size.ok()) return fail(kExitUsage, size.error());
+    if (!size.ok()) return makeError(size.error());
     r.sizePx = size.value();
     if (replay) {
         r.charset = replay->charset;
@@ -108,19 +108,25 @@ int runExport(const std::vector<std::string>& argv, const std::string& commandLi
         r.charset = a.get("--charset");
         r.text = r.charset.empty() ? a.get("--text", kDefaultText) : "";
         auto cps = exportCharset(r.charset, r.text);
-        if (!cps.ok()) return fail(kExitUsage, cps.error());
+        if (!cps.ok()) return makeError(cps.error());
         r.codepoints = cps.value();
     }
     auto shaping = readShapingOptions(a);
-    if (!shaping.ok()) return fail(kExitUsage, shaping.error());
+    if (!shaping.ok()) return makeError(shaping.error());
     r.shaping = shaping.value();
     auto variations = readVariations(a);
-    if (!variations.ok()) return fail(kExitUsage, variations.error());
+    if (!variations.ok()) return makeError(variations.error());
     r.variations = variations.value();
     r.fontPath = a.get("--font");
     r.outDir = a.get("--out");
     r.commandLine = commandLine;
+    return r;
+}
 
+int runExport(const std::vector<std::string>& argv, const std::string& commandLine) {
+    auto request = readExportRequest(argv, commandLine);
+    if (!request.ok()) return fail(kExitUsage, request.error());
+    const ExportRequest& r = request.value();
     std::unique_ptr<Session> session;
     if (int rc = Session::open(r.fontPath, r.face, r.settings.font, r.variations, session)) return rc;
     auto summary = exportMethod(r, session->font);

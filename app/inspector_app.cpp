@@ -199,6 +199,11 @@ void InspectorApp::handleRequests(const ui::UiRequests& req) {
         status_.chart.error = "cancelled";
     }
     if (req.saveChart) saveChart();
+    if (req.exportPane) {
+        auto r = exportActivePane(shotsDir_);
+        if (r.ok()) status_.lastExport = r.value();
+        else note(r.error());
+    }
     if (req.screenshot) {
         auto r = saveViewScreenshot(shotsDir_);
         if (r.ok()) {
@@ -343,6 +348,7 @@ nlohmann::json InspectorApp::screenshotJson(const std::string& image) const {
     j["render_command"] = status_.command;
     j["message"] = status_.message;
     j["last_screenshot"] = status_.lastScreenshot;
+    j["last_export"] = status_.lastExport;
     j["panes_status"] = nlohmann::json::array();
     for (int i = 0; i < state_.paneCount; ++i) {
         const ui::PaneStatus& p = panes_[i].status;

@@ -35,6 +35,9 @@ public:
     Result<std::string> saveViewScreenshot(const std::string& dir);
     /// The whole window (read from the back buffer) at `path`, with `path`.json.
     Result<void> saveWindowScreenshot(const std::string& path, int fbWidth, int fbHeight);
+    /// `glyphscope export` of the active pane into a new folder of `dir` (app/inspector_export.cpp);
+    /// the folder.
+    Result<std::string> exportActivePane(const std::string& dir);
     /// A dropped file: opened as the font.
     void dropFile(const std::string& path) { pendingFont_ = path; }
     /// Fits the text into the panes once it is laid out.

@@ -36,6 +36,28 @@ std::string hexColour(const std::array<float, 3>& c) {
     return b;
 }
 
+std::vector<std::string> exportArgs(const ui::InspectorState& s, int pane, const Font& font,
+                                    const ShapingOptions& shaping, const std::string& outDir) {
+    const ui::PaneState& p = s.panes[pane];
+    std::vector<std::string> a = {"--font", font.path()};
+    if (s.doc.face != 0) a.insert(a.end(), {"--face", std::to_string(s.doc.face)});
+    a.insert(a.end(), {"--method", p.method, "--size", num(s.doc.sizePx), "--text", s.doc.text});
+    if (!shaping.features.empty()) a.insert(a.end(), {"--features", shaping.features});
+    if (!shaping.script.empty()) a.insert(a.end(), {"--script", shaping.script});
+    if (!shaping.language.empty()) a.insert(a.end(), {"--language", shaping.language});
+    if (shaping.direction != TextDirection::Auto) a.insert(a.end(), {"--direction", directionName(shaping.direction)});
+    if (!s.doc.variations.empty()) a.insert(a.end(), {"--variations", formatVariations(s.doc.variations)});
+    for (const auto& [key, value] : ui::paneParams(p)) a.insert(a.end(), {"--set", key + "=" + value});
+    a.insert(a.end(), {"--out", outDir});
+    return a;
+}
+
+std::string exportCommandLine(const std::vector<std::string>& args) {
+    std::string c = "glyphscope export";
+    for (const auto& x : args) c += " " + shellQuote(x);
+    return c;
+}
+
 std::string renderCommand(const ui::InspectorState& s, int pane, const Font& font, int width, int height,
                           const OverlayAvailability& available, const std::string& out) {
     const ui::PaneState& p = s.panes[pane];

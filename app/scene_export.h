@@ -48,6 +48,11 @@ Result<std::vector<char32_t>> exportCharset(const std::string& charset, const st
 /// and read back, so that an export and its manifest cannot differ.
 Settings exportSettings(const std::string& method, const Settings& settings);
 
+/// `glyphscope export`'s arguments (those after the command's name) as a request, a manifest's
+/// (--manifest) read in; `commandLine` goes into the manifest. Every error is a usage error.
+/// The command and the inspector's Export button both read their request here.
+Result<ExportRequest> readExportRequest(const std::vector<std::string>& args, const std::string& commandLine);
+
 /// Writes the export of `request` with `font` (loaded from request.fontPath with its tolerance)
 /// into request.outDir; the folder appears whole or not at all. Every error is a runtime error
 /// naming the file, glyph or limit.

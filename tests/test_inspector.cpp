@@ -666,6 +666,80 @@ TEST_F(InspectorWindow, ShapingAndInstancePersistBetweenRuns) {
     EXPECT_EQ(j["font_axes"][0]["value"], 300);
 }
 
+// The Export button writes what `glyphscope export` writes for the command line its manifest
+// records: every file byte for byte, the manifest but for its date and command line.
+TEST_F(InspectorWindow, ExportButtonWritesTheCommandsFiles) {
+    const std::string fonts = std::string(GS_SOURCE_DIR) + "/fonts/";
+    struct Case {
+        std::string args;
+    };
+    // mtsdf (16-bit, box quads) on Libertine's shaped "office" (the ffi ligature) with a feature
+    // off; Slug on a variable font's instance.
+    const std::vector<Case> cases = {
+        {"--method mtsdf --set mtsdf.res=32 --font " + fonts + "LinLibertine_R.otf --text 'office Hi' --features kern=0"},
+        {"--method slug --font " + fonts + "GlyphscopeStrokes-VF.ttf --text HOX --variations wght=300"},
+    };
+    std::vector<std::string> lines;
+    for (std::size_t i = 0; i < cases.size(); ++i) {
+        std::string n = std::to_string(i);
+        lines.push_back(inspectorLine(std::string(kWindow) + " " + cases[i].args + " --shots-dir " + path("shots" + n) +
+                                          " --ui-script 'idle; wait 2; click export; wait 2' --screenshot " +
+                                          path("shot" + n + ".png"),
+                                      "log" + n + ".txt"));
+    }
+    std::vector<int> rcs = runAll(lines);
+    std::vector<std::string> cli;
+    std::vector<json> made;
+    for (std::size_t i = 0; i < cases.size(); ++i) {
+        std::string n = std::to_string(i);
+        ASSERT_EQ(rcs[i], 0) << log("log" + n + ".txt");
+        json j = loadJson(path("shot" + n + ".png") + ".json");
+        const std::string folder = j["last_export"];
+        ASSERT_FALSE(folder.empty()) << j["message"] << log("log" + n + ".txt");
+        EXPECT_EQ(fs::path(folder).parent_path(), fs::path(path("shots" + n)));
+        EXPECT_NE(j["message"].get<std::string>().find("exported"), std::string::npos) << j["message"];
+        json m = loadJson(folder + "/manifest.json");
+        ASSERT_TRUE(m.is_object()) << folder;
+        made.push_back(m);
+        // The command line, with another --out.
+        std::string command = m["command"], head = "glyphscope export ";
+        ASSERT_EQ(command.rfind(head, 0), 0u) << command;
+        auto out = command.rfind(" --out ");
+        ASSERT_NE(out, std::string::npos) << command;
+        cli.push_back(std::string(GS_BINARY_DIR) + "/glyphscope export " + command.substr(head.size(), out - head.size()) +
+                      " --out " + path("cli" + n) + " > " + path("cli" + n + ".log") + " 2>&1");
+    }
+    std::vector<int> cliRcs = runAll(cli);
+    for (std::size_t i = 0; i < cases.size(); ++i) {
+        std::string n = std::to_string(i);
+        SCOPED_TRACE(cases[i].args);
+        ASSERT_EQ(cliRcs[i], 0) << cli[i] << "\n" << log("cli" + n + ".log");
+        const std::string button = loadJson(path("shot" + n + ".png") + ".json")["last_export"], command = path("cli" + n);
+        json a = made[i], b = loadJson(command + "/manifest.json");
+        ASSERT_EQ(a["files"], b["files"]);
+        EXPECT_GT(a["files"].size(), 4u);
+        for (const auto& f : a["files"]) {
+            std::string name = f;
+            if (name == "manifest.json") continue;
+            std::ifstream x(button + "/" + name, std::ios::binary), y(command + "/" + name, std::ios::binary);
+            std::string bx((std::istreambuf_iterator<char>(x)), {}), by((std::istreambuf_iterator<char>(y)), {});
+            EXPECT_FALSE(bx.empty()) << name;
+            EXPECT_TRUE(bx == by) << name << " differs between the button's export and the command's";
+        }
+        for (json* m : {&a, &b}) m->erase("date"), m->erase("command");
+        EXPECT_EQ(a, b) << "the manifests, but for date and command";
+    }
+    // What the panes showed went into the exports: the shaping, the instance, the ligature.
+    EXPECT_EQ(made[0]["shaping"]["features"], "kern=0");
+    EXPECT_EQ(made[0]["method"], "mtsdf");
+    EXPECT_EQ(made[0]["params"]["mtsdf.res"], 32);
+    EXPECT_EQ(made[1]["variations"], "wght=300");
+    json layout = loadJson(loadJson(path("shot0.png") + ".json")["last_export"].get<std::string>() + "/atlas.json");
+    int ligatures = 0;
+    for (const auto& g : layout["glyphs"]) ligatures += !g.contains("unicode");
+    EXPECT_EQ(ligatures, 1) << "the ffi ligature, by index";
+}
+
 TEST_F(InspectorWindow, LoupeNamesTheGlyphAndItsCharacters) {
     // Linux Libertine's ffi ligature at 48 px: the loupe over it names one glyph for three characters.
     std::string shot = path("ffi.png");

@@ -156,6 +156,7 @@ struct InspectorStatus {
     std::string timerLabel;          // "GPU time (timer query)" or "CPU time (software renderer)"
     std::string device;
     std::string lastScreenshot;      // path of the last saved screenshot
+    std::string lastExport;          // the folder of the last export
     std::string command;             // the equivalent `glyphscope render` line of the active pane
     std::string message;             // a transient note (copied, saved, ...)
     LoupeData loupe;
@@ -172,6 +173,7 @@ struct UiRequests {
     bool startChart = false;         // run quality and bench for the chart
     bool cancelChart = false;
     bool saveChart = false;          // the chart PNG and its JSON into the screenshots folder
+    bool exportPane = false;         // `glyphscope export` of the active pane into the screenshots folder
 };
 
 /// The parameter values of a pane's method, registry order (key → value as typed).
