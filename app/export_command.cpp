@@ -39,6 +39,7 @@ Result<Replay> readManifest(const std::string& path, Args& a) {
         a.values["--face"] = std::to_string(m.at("face").get<int>());
         a.values["--method"] = m.at("method").get<std::string>();
         a.values["--size"] = exactNumber(m.at("size_px").get<double>());
+        if (std::string v = m.value("variations", ""); !v.empty()) a.values["--variations"] = v;
         r.charset = m.at("charset").get<std::string>();
         r.text = m.at("text").get<std::string>();
         for (const auto& cp : m.at("codepoints")) r.codepoints.push_back(cp.get<uint32_t>());
@@ -55,13 +56,13 @@ Result<Replay> readManifest(const std::string& path, Args& a) {
 
 int runExport(const std::vector<std::string>& argv, const std::string& commandLine) {
     auto args = parseArgs(argv, {"--font", "--face", "--method", "--set", "--charset", "--text", "--size", "--out",
-                                 "--manifest"});
+                                 "--manifest", "--variations"});
     if (!args.ok()) return fail(kExitUsage, args.error());
     Args a = args.value();
     if (!a.has("--out")) return fail(kExitUsage, "export: --out DIR is required.");
     std::optional<Replay> replay;
     if (a.has("--manifest")) {
-        for (const char* k : {"--face", "--method", "--charset", "--text", "--size"})
+        for (const char* k : {"--face", "--method", "--charset", "--text", "--size", "--variations"})
             if (a.has(k))
                 return fail(kExitUsage, std::string("export: ") + k +
                                             " comes from the manifest; only --font may override it (the font's path).");
@@ -102,9 +103,9 @@ int runExport(const std::vector<std::string>& argv, const std::string& commandLi
     r.outDir = a.get("--out");
     r.commandLine = commandLine;
 
-    // The default instance: export does not take --variations yet.
+    // A variable font's instance of --variations (the manifest records it).
     std::unique_ptr<Session> session;
-    if (int rc = Session::open(r.fontPath, r.face, r.settings.font, {}, session)) return rc;
+    if (int rc = Session::open(a, r.settings.font, session)) return rc;
     auto summary = exportMethod(r, session->font);
     if (!summary.ok()) return fail(kExitRuntime, summary.error());
     for (char32_t c : summary.value().missing) {

@@ -10,6 +10,7 @@
 
 #include "cli_args.h"
 #include "export_parts.h"
+#include "font_variations.h"
 #include "gl_objects.h"
 #include "report.h"
 #include "text_layout.h"
@@ -181,6 +182,7 @@ Result<ExportSummary> exportMethod(const ExportRequest& r, const std::shared_ptr
     fs::path abs = fs::absolute(r.fontPath, ec);
     m["font_path"] = ec ? r.fontPath : abs.lexically_normal().string();
     m["face"] = r.face;
+    m["variations"] = formatVariations(font->variations());  // "" for the default instance
     m["method"] = r.method;
     m["label"] = methodLabel(r.method, r.settings);
     m["params"] = Json::object();

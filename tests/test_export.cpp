@@ -378,6 +378,28 @@ TEST_F(Export, TheManifestAloneReproducesTheExport) {
     }
 }
 
+TEST_F(Export, AVariableFontExportsTheInstanceAskedForAndItsManifestReplaysIt) {
+    const std::string vf = std::string(GS_SOURCE_DIR) + "/fonts/GlyphscopeStrokes-VF.ttf";
+    std::string regular = path("vf_regular"), bold = path("vf_bold"), again = path("vf_again");
+    ASSERT_EQ(run("glyphscope", "export --font " + vf + " --method sdf --charset HI --out " + regular).code, 0);
+    Run r = run("glyphscope", "export --font " + vf + " --method sdf --charset HI --variations wght=900 --out " + bold);
+    ASSERT_EQ(r.code, 0) << r.err;
+    json m = loadJson(bold + "/manifest.json");
+    EXPECT_EQ(m["variations"], "wght=900");
+    EXPECT_EQ(loadJson(regular + "/manifest.json")["variations"], "");
+    // The heavier instance's fields differ and its advances are wider (the stems grow).
+    EXPECT_NE(slurp(regular + "/atlas.png"), slurp(bold + "/atlas.png"));
+    json lightGlyphs = loadJson(regular + "/atlas.json")["glyphs"], boldGlyphs = loadJson(bold + "/atlas.json")["glyphs"];
+    ASSERT_EQ(lightGlyphs.size(), boldGlyphs.size());
+    EXPECT_GT(boldGlyphs[0]["advance"].get<double>(), lightGlyphs[0]["advance"].get<double>());
+    // The manifest replays the instance, and --variations beside --manifest is refused.
+    r = run("glyphscope", "export --manifest " + bold + "/manifest.json --out " + again);
+    ASSERT_EQ(r.code, 0) << r.err;
+    EXPECT_EQ(slurp(bold + "/atlas.png"), slurp(again + "/atlas.png"));
+    EXPECT_EQ(run("glyphscope", "export --manifest " + bold + "/manifest.json --variations wght=100 --out " + path("vf_x")).code, 2);
+    EXPECT_EQ(run("glyphscope", "export --font " + vf + " --method sdf --variations wght=5000 --out " + path("vf_y")).code, 2);
+}
+
 // [SECTION] bad input
 
 TEST_F(Export, BadInputIsOneLineWithTheContractsExitCode) {
