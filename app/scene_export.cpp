@@ -10,6 +10,7 @@
 
 #include "cli_args.h"
 #include "export_parts.h"
+#include "font_variations.h"
 #include "gl_objects.h"
 #include "report.h"
 #include "text_layout.h"
@@ -119,7 +120,7 @@ namespace {
 /// of GS_SLUG_DEFINES are timing experiments (one of them deliberately wrong) and refused.
 Json environmentJson() {
     Json env = Json::object();
-    for (const char* k : {"GS_HYBRID_SELECTOR_TILES", "GS_HYBRID_SELECTOR_TILE_PX", "GS_SLUG_AUTO_BUDGET"})
+    for (const char* k : {"GS_HYBRID_SELECTOR_TILES", "GS_HYBRID_SELECTOR_TILE_PX", "GS_SLUG_AUTO_BUDGET", "GS_FIELD_QUADS"})
         if (const char* v = std::getenv(k); v && *v) env[k] = v;
     return env;
 }
@@ -130,9 +131,6 @@ bool usesSlug(const std::string& method) { return method == "slug" || method.rfi
 
 Result<ExportSummary> exportMethod(const ExportRequest& r, const std::shared_ptr<const Font>& font) {
     if (!isMethod(r.method)) return makeError("export: unknown method '" + r.method + "'.");
-    if (r.method == "mtsdf" || (r.method == "sdf" && r.settings.sdf.bits == 16) ||
-        (r.method == "msdf" && r.settings.msdf.bits == 16))
-        return makeError("export: " + r.method + " with 16-bit texels cannot be exported by this build yet.");
     if (const char* x = std::getenv("GS_SLUG_DEFINES"); x && *x && usesSlug(r.method))
         return makeError("export: GS_SLUG_DEFINES=" + std::string(x) +
                          " selects a Slug shader experiment, not the method; unset it to export " + r.method + ".");
@@ -181,6 +179,7 @@ Result<ExportSummary> exportMethod(const ExportRequest& r, const std::shared_ptr
     fs::path abs = fs::absolute(r.fontPath, ec);
     m["font_path"] = ec ? r.fontPath : abs.lexically_normal().string();
     m["face"] = r.face;
+    m["variations"] = formatVariations(font->variations());  // "" for the default instance
     m["method"] = r.method;
     m["label"] = methodLabel(r.method, r.settings);
     m["params"] = Json::object();
