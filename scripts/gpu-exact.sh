@@ -11,20 +11,8 @@
 #   variants:  bench, Slug wa,exact with GS_SLUG_DEFINES=SLUG_EXACT_GENERAL_ONLY (exact without its
 #              line and monotone shortcuts; shaders/slug_exact.glsl), Open Sans and the initials
 set -uo pipefail
-out=${1:?output folder}; parts=${2:-slug,hybrid,quality}; mode=${3:-full}
-mkdir -p "$out"
-frames=200; warmup=20; repeats=3; budget=1.5
-[ "$mode" = quick ] && frames=30 && warmup=5 && repeats=1
-timing="--frames $frames --warmup $warmup --repeats $repeats --budget $budget"
-has() { [[ ",$parts," == *",$1,"* ]]; }
-nvidia-smi --query-gpu=name,driver_version,clocks.sm,clocks.max.sm --format=csv > "$out/gpu.txt" 2>&1 || true
-fonts="OpenSans-Regular.ttf Blankenburg_UNZ1A.ttf EBGaramond-Initials.ttf"
-step() {  # name, limit in s, command...
-  local name=$1 limit=$2; shift 2
-  local t0=$SECONDS
-  timeout "$limit" "$@" 2> "$out/$name.log"
-  echo "$name rc=$? $((SECONDS - t0))s" >> "$out/status.txt"
-}
+GS_DEFAULT_PARTS=slug,hybrid,quality
+. "$(dirname "$0")/gpu-common.sh"
 for f in $fonts; do
   base=${f%.ttf}
   has slug && step "bench-slug-$base" 120 glyphscope-bench bench --font fonts/$f --methods slug \

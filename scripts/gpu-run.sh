@@ -7,20 +7,8 @@
 #   quality:   the RMSE protocol on the NVIDIA GPU, every method (SDF at 64 and 128), each font
 #   stability: the stability suite on the NVIDIA GPU, each font
 set -uo pipefail
-out=${1:?output folder}; parts=${2:-bench,auto,quality}; mode=${3:-full}
-mkdir -p "$out"
-frames=200; warmup=20; repeats=3; budget=1.5
-[ "$mode" = quick ] && frames=30 && warmup=5 && repeats=1
-timing="--frames $frames --warmup $warmup --repeats $repeats --budget $budget"
-has() { [[ ",$parts," == *",$1,"* ]]; }
-nvidia-smi --query-gpu=name,driver_version,clocks.sm,clocks.max.sm --format=csv > "$out/gpu.txt" 2>&1 || true
-fonts="OpenSans-Regular.ttf Blankenburg_UNZ1A.ttf EBGaramond-Initials.ttf"
-step() {  # name, limit in s, command...
-  local name=$1 limit=$2; shift 2
-  local t0=$SECONDS
-  timeout "$limit" "$@" 2> "$out/$name.log"
-  echo "$name rc=$? $((SECONDS - t0))s" >> "$out/status.txt"
-}
+GS_DEFAULT_PARTS=bench,auto,quality
+. "$(dirname "$0")/gpu-common.sh"
 for f in $fonts; do
   base=${f%.ttf}
   has bench && step "bench-$base" 170 glyphscope-bench bench --font fonts/$f --methods all \
