@@ -5,24 +5,17 @@
 # and quality of Slug and hybrid-error, at the old default 0.001, the default 0.0005, and 0.0001
 # and 0.00005 (what the rule chooses for slug.aa=exact at 16 and 32 bits).
 # A run loads its font once, so one tolerance per run.
-# Usage: scripts/gpu-cubic-tolerance.sh OUT_DIR [quick]   (after `. .gpu-bundle/env.sh`, see README)
+# Usage: scripts/gpu-cubic-tolerance.sh OUT_DIR [PARTS] [quick]   (after `. .gpu-bundle/env.sh`, see README)
+#   PARTS: comma-separated, any of bench,quality (default both)
 set -uo pipefail
-out=${1:?output folder}; mode=${2:-full}
-mkdir -p "$out"
-frames=40; warmup=10; repeats=3; budget=0.6
-[ "$mode" = quick ] && frames=5 && warmup=2 && repeats=1 && budget=0.1
-timing="--frames $frames --warmup $warmup --repeats $repeats --budget $budget"
-nvidia-smi --query-gpu=name,driver_version,clocks.sm,clocks.max.sm --format=csv > "$out/gpu.txt" 2>&1 || true
+GS_DEFAULT_PARTS=bench,quality
+. "$(dirname "$0")/gpu-common.sh"
 font=fonts/LinLibertine_R.otf
-step() {  # name, limit in s, command...
-  local name=$1 limit=$2; shift 2
-  local t0=$SECONDS
-  timeout "$limit" "$@" 2> "$out/$name.log"
-  echo "$name rc=$? $((SECONDS - t0))s" >> "$out/status.txt"
-}
 for tol in 0.001 0.0005 0.0001 0.00005; do
-  step "bench-$tol" 150 glyphscope-bench bench --font $font --methods atlas,slug,hybrid-combined,hybrid-error \
-    --set slug.aa=avg,wa,exact --set font.cubic_tolerance_em=$tol $timing --json "$out/bench-$tol.json"
-  step "quality-$tol" 300 glyphscope-bench quality --font $font --methods slug,hybrid-error --set slug.aa=avg,wa,exact \
-    --sizes 12,24,48,96,192,1024 --set font.cubic_tolerance_em=$tol --json "$out/quality-$tol.json"
+  has bench && step "bench-$tol" 300 glyphscope-bench bench --font $font \
+    --methods atlas,slug,hybrid-combined,hybrid-error --set slug.aa=avg,wa,exact \
+    --set font.cubic_tolerance_em=$tol $timing --json "$out/bench-$tol.json"
+  has quality && step "quality-$tol" 300 glyphscope-bench quality --font $font --methods slug,hybrid-error \
+    --set slug.aa=avg,wa,exact --sizes 12,24,48,96,192,1024 --set font.cubic_tolerance_em=$tol \
+    --json "$out/quality-$tol.json"
 done
