@@ -415,15 +415,13 @@ TEST_F(Export, TheManifestAloneReproducesTheExport) {
 
 // [SECTION] shaping and variations
 
-TEST_F(Export, ATextExportHoldsItsShapedGlyphsAndAVariableFontsInstance) {
-    const std::string libertine = font("LinLibertine_R.otf"), inter = font("Inter-roman.var.ttf");
+TEST_F(Export, ATextExportHoldsTheGlyphsItsShapingDraws) {
+    const std::string libertine = font("LinLibertine_R.otf");
     const std::string sdf = " --method sdf --set sdf.res=16 --out ";
     std::vector<std::string> lines = {
         // Libertine draws "ffi" as one glyph (liga, on by default) that no character maps to.
         "export --font " + libertine + " --text office" + sdf + path("liga"),
         "export --font " + libertine + " --text office --features liga=0" + sdf + path("noliga"),
-        "export --font " + inter + " --text H" + sdf + path("regular"),
-        "export --font " + inter + " --text H --variations wght=700" + sdf + path("bold"),
     };
     std::vector<std::future<int>> jobs;
     for (std::size_t i = 0; i < lines.size(); ++i) {
@@ -451,16 +449,32 @@ TEST_F(Export, ATextExportHoldsItsShapedGlyphsAndAVariableFontsInstance) {
     std::map<std::string, std::string> header;
     EXPECT_EQ(parseFnt(slurp(path("liga") + "/atlas.fnt"), header).size(), 5u) << "BMFont: the characters alone";
     EXPECT_EQ(loadJson(path("noliga") + "/manifest.json")["shaping"]["features"], "liga=0");
-    // The instance: another advance and another field, recorded in the manifest and replayed.
-    json regular = loadJson(path("regular") + "/atlas.json"), bold = loadJson(path("bold") + "/atlas.json");
-    EXPECT_GT(bold["glyphs"][0]["advance"].get<double>(), regular["glyphs"][0]["advance"].get<double>());
-    EXPECT_NE(slurp(path("bold") + "/atlas.png"), slurp(path("regular") + "/atlas.png"));
-    json m = loadJson(path("bold") + "/manifest.json");
-    EXPECT_EQ(m["variations"], "wght=700");
-    Run replay = run("glyphscope", "export --manifest " + path("bold") + "/manifest.json --out " + path("again"));
+    // The manifest shapes the text again: the ligature comes back.
+    Run replay = run("glyphscope", "export --manifest " + path("liga") + "/manifest.json --out " + path("again"));
     ASSERT_EQ(replay.code, 0) << replay.err;
-    EXPECT_EQ(slurp(path("again") + "/atlas.png"), slurp(path("bold") + "/atlas.png"));
-    EXPECT_EQ(slurp(path("again") + "/atlas.json"), slurp(path("bold") + "/atlas.json"));
+    EXPECT_EQ(slurp(path("again") + "/atlas.json"), slurp(path("liga") + "/atlas.json"));
+}
+
+TEST_F(Export, AVariableFontExportsTheInstanceAskedForAndItsManifestReplaysIt) {
+    const std::string vf = std::string(GS_SOURCE_DIR) + "/fonts/GlyphscopeStrokes-VF.ttf";
+    std::string regular = path("vf_regular"), bold = path("vf_bold"), again = path("vf_again");
+    ASSERT_EQ(run("glyphscope", "export --font " + vf + " --method sdf --charset HI --out " + regular).code, 0);
+    Run r = run("glyphscope", "export --font " + vf + " --method sdf --charset HI --variations wght=900 --out " + bold);
+    ASSERT_EQ(r.code, 0) << r.err;
+    json m = loadJson(bold + "/manifest.json");
+    EXPECT_EQ(m["variations"], "wght=900");
+    EXPECT_EQ(loadJson(regular + "/manifest.json")["variations"], "");
+    // The heavier instance's fields differ and its advances are wider (the stems grow).
+    EXPECT_NE(slurp(regular + "/atlas.png"), slurp(bold + "/atlas.png"));
+    json lightGlyphs = loadJson(regular + "/atlas.json")["glyphs"], boldGlyphs = loadJson(bold + "/atlas.json")["glyphs"];
+    ASSERT_EQ(lightGlyphs.size(), boldGlyphs.size());
+    EXPECT_GT(boldGlyphs[0]["advance"].get<double>(), lightGlyphs[0]["advance"].get<double>());
+    // The manifest replays the instance, and --variations beside --manifest is refused.
+    r = run("glyphscope", "export --manifest " + bold + "/manifest.json --out " + again);
+    ASSERT_EQ(r.code, 0) << r.err;
+    EXPECT_EQ(slurp(bold + "/atlas.png"), slurp(again + "/atlas.png"));
+    EXPECT_EQ(run("glyphscope", "export --manifest " + bold + "/manifest.json --variations wght=100 --out " + path("vf_x")).code, 2);
+    EXPECT_EQ(run("glyphscope", "export --font " + vf + " --method sdf --variations wght=5000 --out " + path("vf_y")).code, 2);
 }
 
 // [SECTION] bad input
