@@ -217,13 +217,16 @@ Result<void> exportFieldMethod(ExportContext& c) {
     j["atlas"]["height"] = tex.height;
     j["atlas"]["yOrigin"] = coverage ? "top" : "bottom";
     j["name"] = c.font.familyName();
-    j["metrics"] = metricsJson(c.font);
+    // yOrigin top (the coverage atlas, whose rows are stored top-down) holds for every y of the
+    // file, as msdf-atlas-gen -yorigin top writes them: planeBounds and the metrics' heights too.
+    j["metrics"] = metricsJson(c.font, coverage);
     j["glyphs"] = Json::array();
     for (const ExportChar& ch : c.chars) {
         Json g = glyphEntry(c.font, ch);
         const Placed& p = placed[ch.glyph];
         if (p.drawn) {
-            g["planeBounds"] = bounds(p.left, p.bottom, p.right, p.top);
+            const double up = coverage ? -1 : 1;  // yOrigin top: y downwards
+            g["planeBounds"] = bounds(p.left, up * p.bottom, p.right, up * p.top);
             g["atlasBounds"] = texelBounds(p.atlasLeft, p.atlasBottom, p.atlasRight, p.atlasTop);
         }
         if (p.box) {

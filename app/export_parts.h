@@ -39,8 +39,9 @@ struct ExportContext {
     Json manifestExtra = Json::object();  // method facts for the manifest
 };
 
-/// msdf-atlas-gen's "metrics" object: emSize 1, the rest in em.
-Json metricsJson(const Font& font);
+/// msdf-atlas-gen's "metrics" object: emSize 1, the rest in em; `yDown` (yOrigin top) negates
+/// the heights (ascender, descender, underlineY) as msdf-atlas-gen -yorigin top does.
+Json metricsJson(const Font& font, bool yDown = false);
 /// msdf-atlas-gen's "kerning": every pair of exported characters whose glyphs kern, in em, as
 /// text_layout applies it (left glyph not .notdef).
 Json kerningJson(const ExportContext& c);

@@ -63,12 +63,13 @@ Json number(double v) {
     return v;
 }
 
-Json metricsJson(const Font& font) {
+Json metricsJson(const Font& font, bool yDown) {
+    const double s = yDown ? -1 : 1;
     return {{"emSize", 1},
             {"lineHeight", font.lineHeightEm()},
-            {"ascender", font.ascenderEm()},
-            {"descender", font.descenderEm()},
-            {"underlineY", font.underlineYEm()},
+            {"ascender", s * font.ascenderEm()},
+            {"descender", s * font.descenderEm()},
+            {"underlineY", s * font.underlineYEm()},
             {"underlineThickness", font.underlineThicknessEm()}};
 }
 

@@ -307,6 +307,8 @@ TEST_F(Export, AtlasJsonAgreesWithFreeTypeTheImageAndTheBmfontFile) {
         const int W = atlas["width"], H = atlas["height"];
         EXPECT_EQ(atlas["yOrigin"], f.method == "atlas" ? "top" : "bottom");
         EXPECT_EQ(j["metrics"]["emSize"], 1);
+        // The metrics' heights follow yOrigin too: the ascender is above the baseline.
+        EXPECT_GT((atlas["yOrigin"] == "top" ? -1 : 1) * j["metrics"]["ascender"].get<double>(), 0.5);
         ASSERT_EQ(j["glyphs"].size(), 95u);  // U+0020–U+007E
         auto ft = freetypeMetrics(font(), j["glyphs"]);
         int img = 0, h = 0, n = 0;
@@ -322,16 +324,22 @@ TEST_F(Export, AtlasJsonAgreesWithFreeTypeTheImageAndTheBmfontFile) {
             EXPECT_NEAR(g["advance"].get<double>(), m.advance, 1e-12);
             ASSERT_EQ(g.contains("planeBounds"), m.ink);
             if (!m.ink) continue;
-            const json &pb = g["planeBounds"], &ab = g["atlasBounds"];
+            const json &plane = g["planeBounds"], &ab = g["atlasBounds"];
+            // yOrigin top (the coverage atlas): planeBounds' y grows downwards, as msdf-atlas-gen -yorigin top.
+            const double up = atlas["yOrigin"] == "top" ? -1 : 1;
+            struct {
+                double left, bottom, right, top;
+            } pb{plane["left"].get<double>(), up * plane["bottom"].get<double>(), plane["right"].get<double>(),
+                 up * plane["top"].get<double>()};
             // planeBounds hold the outline and reach past it by at most the method's margin.
-            EXPECT_LE(pb["left"].get<double>(), m.left);
-            EXPECT_LE(pb["bottom"].get<double>(), m.bottom);
-            EXPECT_GE(pb["right"].get<double>(), m.right);
-            EXPECT_GE(pb["top"].get<double>(), m.top);
-            EXPECT_GE(pb["left"].get<double>(), m.left - f.marginEm);
-            EXPECT_GE(pb["bottom"].get<double>(), m.bottom - f.marginEm);
-            EXPECT_LE(pb["right"].get<double>(), m.right + f.marginEm);
-            EXPECT_LE(pb["top"].get<double>(), m.top + f.marginEm);
+            EXPECT_LE(pb.left, m.left);
+            EXPECT_LE(pb.bottom, m.bottom);
+            EXPECT_GE(pb.right, m.right);
+            EXPECT_GE(pb.top, m.top);
+            EXPECT_GE(pb.left, m.left - f.marginEm);
+            EXPECT_GE(pb.bottom, m.bottom - f.marginEm);
+            EXPECT_LE(pb.right, m.right + f.marginEm);
+            EXPECT_LE(pb.top, m.top + f.marginEm);
             // atlasBounds lie in the image and are planeBounds at `size` texels per em.
             const double size = atlas["size"];
             int l = ab["left"], right = ab["right"], b = ab["bottom"], t = ab["top"];
@@ -340,8 +348,8 @@ TEST_F(Export, AtlasJsonAgreesWithFreeTypeTheImageAndTheBmfontFile) {
             EXPECT_LE(right, W);
             EXPECT_GE(top, 0);
             EXPECT_LE(bottom, H);
-            EXPECT_NEAR(right - l, (pb["right"].get<double>() - pb["left"].get<double>()) * size, 1e-9);
-            EXPECT_NEAR(bottom - top, (pb["top"].get<double>() - pb["bottom"].get<double>()) * size, 1e-9);
+            EXPECT_NEAR(right - l, (pb.right - pb.left) * size, 1e-9);
+            EXPECT_NEAR(bottom - top, (pb.top - pb.bottom) * size, 1e-9);
             // The box holds ink: coverage, or a texel inside the outline (above 127).
             int inside = 0;
             for (int y = top; y < bottom; ++y)

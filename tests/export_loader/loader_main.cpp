@@ -94,7 +94,10 @@ int main(int argc, char** argv) {
         const std::string method = job.manifest.at("method").get<std::string>();
         const std::string layoutFile = method == "slug" ? "slug.json" : method.rfind("hybrid-", 0) == 0 ? "hybrid.json" : "atlas.json";
         nlohmann::json layout = readJson(job.file(layoutFile));
-        if (oy < 0) oy = 8 + layout.at("metrics").at("ascender").get<double>() * job.sizePx;
+        if (oy < 0) {
+            const bool yDown = layout.contains("atlas") && layout.at("atlas").at("yOrigin").get<std::string>() == "top";
+            oy = 8 + (yDown ? -1 : 1) * layout.at("metrics").at("ascender").get<double>() * job.sizePx;
+        }
         job.text = layoutText(layout, utf8(text), job.sizePx, ox, oy);
         // Layout px (y down) → clip space.
         job.transform[0] = static_cast<float>(2.0 / job.width);

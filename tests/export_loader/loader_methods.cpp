@@ -85,8 +85,11 @@ void drawAtlas(const Job& job) {
         }
         const json &pb = p.glyph->at("planeBounds"), &ab = p.glyph->at("atlasBounds");
         const double s = job.sizePx;
+        // yOrigin top: every y of the file grows downwards, planeBounds' too.
+        const double up = atlas.at("yOrigin").get<std::string>() == "top" ? -1 : 1;
         float x0 = static_cast<float>(p.penX + b(pb, "left") * s), x1 = static_cast<float>(p.penX + b(pb, "right") * s);
-        float y0 = static_cast<float>(p.penY - b(pb, "top") * s), y1 = static_cast<float>(p.penY - b(pb, "bottom") * s);
+        float y0 = static_cast<float>(p.penY - up * b(pb, "top") * s);
+        float y1 = static_cast<float>(p.penY - up * b(pb, "bottom") * s);
         float u0 = static_cast<float>(b(ab, "left")), u1 = static_cast<float>(b(ab, "right"));
         float v0 = static_cast<float>(b(ab, "top")), v1 = static_cast<float>(b(ab, "bottom"));
         if (coverage) u0 /= W, u1 /= W, v0 /= H, v1 /= H;
