@@ -39,6 +39,14 @@ Result<Replay> readManifest(const std::string& path, Args& a) {
         a.values["--face"] = std::to_string(m.at("face").get<int>());
         a.values["--method"] = m.at("method").get<std::string>();
         a.values["--size"] = exactNumber(m.at("size_px").get<double>());
+        // Exports made before these were recorded: the default instance and shaping.
+        if (std::string v = m.value("variations", ""); !v.empty()) a.values["--variations"] = v;
+        if (m.contains("shaping")) {
+            const auto& sh = m.at("shaping");
+            for (const char* k : {"features", "script", "language"})
+                if (std::string v = sh.at(k).get<std::string>(); !v.empty()) a.values[std::string("--") + k] = v;
+            if (std::string d = sh.at("direction").get<std::string>(); d != "auto") a.values["--direction"] = d;
+        }
         r.charset = m.at("charset").get<std::string>();
         r.text = m.at("text").get<std::string>();
         for (const auto& cp : m.at("codepoints")) r.codepoints.push_back(cp.get<uint32_t>());
@@ -53,39 +61,44 @@ Result<Replay> readManifest(const std::string& path, Args& a) {
 
 }  // namespace
 
-int runExport(const std::vector<std::string>& argv, const std::string& commandLine) {
-    auto args = parseArgs(argv, {"--font", "--face", "--method", "--set", "--charset", "--text", "--size", "--out",
-                                 "--manifest"});
-    if (!args.ok()) return fail(kExitUsage, args.error());
+Result<ExportRequest> readExportRequest(const std::vector<std::string>& argv, const std::string& commandLine) {
+    auto args = parseArgs(argv, withTextOptions({"--font", "--face", "--method", "--set", "--charset", "--text", "--size",
+                                                 "--out", "--manifest"}));
+    if (!args.ok()) return makeError(args.error());
     Args a = args.value();
-    if (!a.has("--out")) return fail(kExitUsage, "export: --out DIR is required.");
+    if (!a.has("--out")) return makeError("export: --out DIR is required.");
     std::optional<Replay> replay;
     if (a.has("--manifest")) {
-        for (const char* k : {"--face", "--method", "--charset", "--text", "--size"})
+        for (const char* k : {"--face", "--method", "--charset", "--text", "--size", "--variations", "--features",
+                              "--script", "--language", "--direction"})
             if (a.has(k))
-                return fail(kExitUsage, std::string("export: ") + k +
+                return makeError(std::string("export: ") + k +
                                             " comes from the manifest; only --font may override it (the font's path).");
-        if (!a.sets.empty()) return fail(kExitUsage, "export: --set comes from the manifest.");
+        if (!a.sets.empty()) return makeError("export: --set comes from the manifest.");
         auto m = readManifest(a.get("--manifest"), a);
-        if (!m.ok()) return fail(kExitUsage, m.error());
+        if (!m.ok()) return makeError(m.error());
         replay = m.value();
     }
     for (const char* k : {"--font", "--method"})
-        if (!a.has(k)) return fail(kExitUsage, std::string("export: ") + k + " is required.");
+        if (!a.has(k)) return makeError(std::string("export: ") + k + " is required.");
     if (a.has("--charset") && a.has("--text"))
-        return fail(kExitUsage, "export: give --charset or --text, not both (--text exports the characters of a text).");
+        return makeError("export: give --charset or --text, not both (--text exports the characters of a text).");
+    const bool fixedSet = replay ? !replay->charset.empty() : a.has("--charset");
+    for (const std::string& k : shapingOptionNames())
+        if (fixedSet && a.has(k))
+            return makeError("export: " + k + " shapes a --text; a --charset exports characters, unshaped.");
     ExportRequest r;
     r.method = a.get("--method");
-    if (!isMethod(r.method)) return fail(kExitUsage, parseMethods(r.method).error());
+    if (!isMethod(r.method)) return makeError(parseMethods(r.method).error());
     auto v = expandVariants({r.method}, a.sets);
-    if (!v.ok()) return fail(kExitUsage, v.error());
-    if (v.value().size() != 1) return fail(kExitUsage, "--set: export writes one variant; give one value per key.");
+    if (!v.ok()) return makeError(v.error());
+    if (v.value().size() != 1) return makeError("--set: export writes one variant; give one value per key.");
     r.settings = exportSettings(r.method, v.value().front().settings);
     auto face = parseInteger("--face", a.get("--face", "0"), 0, 1 << 16);
-    if (!face.ok()) return fail(kExitUsage, face.error());
+    if (!face.ok()) return makeError(face.error());
     r.face = face.value();
     auto size = parseNumber("--size", a.get("--size", "48"), 1, 100000);
-    if (!size.ok()) return fail(kExitUsage, size.error());
+    if (!size.ok()) return makeError(size.error());
     r.sizePx = size.value();
     if (replay) {
         r.charset = replay->charset;
@@ -95,16 +108,27 @@ int runExport(const std::vector<std::string>& argv, const std::string& commandLi
         r.charset = a.get("--charset");
         r.text = r.charset.empty() ? a.get("--text", kDefaultText) : "";
         auto cps = exportCharset(r.charset, r.text);
-        if (!cps.ok()) return fail(kExitUsage, cps.error());
+        if (!cps.ok()) return makeError(cps.error());
         r.codepoints = cps.value();
     }
+    auto shaping = readShapingOptions(a);
+    if (!shaping.ok()) return makeError(shaping.error());
+    r.shaping = shaping.value();
+    auto variations = readVariations(a);
+    if (!variations.ok()) return makeError(variations.error());
+    r.variations = variations.value();
     r.fontPath = a.get("--font");
     r.outDir = a.get("--out");
     r.commandLine = commandLine;
+    return r;
+}
 
-    // The default instance: export does not take --variations yet.
+int runExport(const std::vector<std::string>& argv, const std::string& commandLine) {
+    auto request = readExportRequest(argv, commandLine);
+    if (!request.ok()) return fail(kExitUsage, request.error());
+    const ExportRequest& r = request.value();
     std::unique_ptr<Session> session;
-    if (int rc = Session::open(r.fontPath, r.face, r.settings.font, {}, session)) return rc;
+    if (int rc = Session::open(r.fontPath, r.face, r.settings.font, r.variations, session)) return rc;
     auto summary = exportMethod(r, session->font);
     if (!summary.ok()) return fail(kExitRuntime, summary.error());
     for (char32_t c : summary.value().missing) {

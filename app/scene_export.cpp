@@ -10,6 +10,7 @@
 
 #include "cli_args.h"
 #include "export_parts.h"
+#include "font_variations.h"
 #include "gl_objects.h"
 #include "report.h"
 #include "text_layout.h"
@@ -62,12 +63,13 @@ Json number(double v) {
     return v;
 }
 
-Json metricsJson(const Font& font) {
+Json metricsJson(const Font& font, bool yDown) {
+    const double s = yDown ? -1 : 1;
     return {{"emSize", 1},
             {"lineHeight", font.lineHeightEm()},
-            {"ascender", font.ascenderEm()},
-            {"descender", font.descenderEm()},
-            {"underlineY", font.underlineYEm()},
+            {"ascender", s * font.ascenderEm()},
+            {"descender", s * font.descenderEm()},
+            {"underlineY", s * font.underlineYEm()},
             {"underlineThickness", font.underlineThicknessEm()}};
 }
 
@@ -76,11 +78,20 @@ double advanceEm(const Font& font, uint32_t glyph) {
     return g.ok() ? g.value()->advanceEm : 0.0;
 }
 
+Json glyphEntry(const Font& font, const ExportChar& ch) {
+    Json g = Json::object();
+    if (ch.codepoint != 0) g["unicode"] = static_cast<uint32_t>(ch.codepoint);
+    g["index"] = ch.glyph;
+    g["advance"] = advanceEm(font, ch.glyph);
+    return g;
+}
+
 Json kerningJson(const ExportContext& c) {
     Json out = Json::array();
     for (const ExportChar& a : c.chars) {
-        if (a.glyph == 0) continue;  // text_layout kerns only after a glyph the font has
+        if (a.glyph == 0 || a.codepoint == 0) continue;  // text_layout kerns only after a glyph the font has
         for (const ExportChar& b : c.chars) {
+            if (b.codepoint == 0) continue;
             double k = c.font.kerningEm(a.glyph, b.glyph);
             if (k != 0.0)
                 out.push_back({{"unicode1", static_cast<uint32_t>(a.codepoint)},
@@ -119,7 +130,7 @@ namespace {
 /// of GS_SLUG_DEFINES are timing experiments (one of them deliberately wrong) and refused.
 Json environmentJson() {
     Json env = Json::object();
-    for (const char* k : {"GS_HYBRID_SELECTOR_TILES", "GS_HYBRID_SELECTOR_TILE_PX", "GS_SLUG_AUTO_BUDGET"})
+    for (const char* k : {"GS_HYBRID_SELECTOR_TILES", "GS_HYBRID_SELECTOR_TILE_PX", "GS_SLUG_AUTO_BUDGET", "GS_FIELD_QUADS"})
         if (const char* v = std::getenv(k); v && *v) env[k] = v;
     return env;
 }
@@ -130,9 +141,6 @@ bool usesSlug(const std::string& method) { return method == "slug" || method.rfi
 
 Result<ExportSummary> exportMethod(const ExportRequest& r, const std::shared_ptr<const Font>& font) {
     if (!isMethod(r.method)) return makeError("export: unknown method '" + r.method + "'.");
-    if (r.method == "mtsdf" || (r.method == "sdf" && r.settings.sdf.bits == 16) ||
-        (r.method == "msdf" && r.settings.msdf.bits == 16))
-        return makeError("export: " + r.method + " with 16-bit texels cannot be exported by this build yet.");
     if (const char* x = std::getenv("GS_SLUG_DEFINES"); x && *x && usesSlug(r.method))
         return makeError("export: GS_SLUG_DEFINES=" + std::string(x) +
                          " selects a Slug shader experiment, not the method; unset it to export " + r.method + ".");
@@ -151,6 +159,20 @@ Result<ExportSummary> exportMethod(const ExportRequest& r, const std::shared_ptr
         if (!loaded.ok()) return makeError(loaded.error());
         chars.push_back({cp, g});
         distinct.insert(g);
+    }
+    // A text's export holds the glyphs its shaping draws too (ligatures, contextual forms).
+    if (r.charset.empty()) {
+        auto laid = layoutText(*font, decodeUtf8(r.text), r.sizePx, Vec2(0.0), 0, r.shaping);
+        if (!laid.ok()) return makeError(laid.error());
+        std::set<uint32_t> shaped;
+        for (const PlacedGlyph& p : laid.value().glyphs)
+            if (!distinct.count(p.glyph)) shaped.insert(p.glyph);
+        for (uint32_t g : shaped) {
+            auto loaded = font->glyph(g);
+            if (!loaded.ok()) return makeError(loaded.error());
+            chars.push_back({0, g});
+            distinct.insert(g);
+        }
     }
     std::vector<uint32_t> glyphs(distinct.begin(), distinct.end());
     summary.glyphs = static_cast<int>(glyphs.size());
@@ -181,6 +203,7 @@ Result<ExportSummary> exportMethod(const ExportRequest& r, const std::shared_ptr
     fs::path abs = fs::absolute(r.fontPath, ec);
     m["font_path"] = ec ? r.fontPath : abs.lexically_normal().string();
     m["face"] = r.face;
+    m["variations"] = formatVariations(font->variations());  // "" for the default instance
     m["method"] = r.method;
     m["label"] = methodLabel(r.method, r.settings);
     m["params"] = Json::object();
@@ -192,6 +215,9 @@ Result<ExportSummary> exportMethod(const ExportRequest& r, const std::shared_ptr
     m["size_px"] = number(r.sizePx);
     m["charset"] = r.charset;
     m["text"] = r.charset.empty() ? r.text : "";
+    const ShapingOptions& sh = r.shaping;
+    m["shaping"] = {{"features", sh.features}, {"script", sh.script}, {"language", sh.language},
+                    {"direction", directionName(sh.direction)}};
     Json cps = Json::array();
     for (char32_t cp : r.codepoints) cps.push_back(static_cast<uint32_t>(cp));
     m["codepoints"] = cps;

@@ -10,20 +10,24 @@
 #include <vector>
 
 #include "font_loader.h"
+#include "font_variations.h"
 #include "result.h"
 #include "settings.h"
+#include "shaping_options.h"
 
 namespace gs::cli {
 
 struct ExportRequest {
     std::string fontPath;
     int face = 0;
+    std::vector<AxisValue> variations;  // the instance of a variable font (the font given is that instance)
     std::string method;
     Settings settings;                  // used as the manifest writes them (exportSettings)
     std::vector<char32_t> codepoints;   // the characters to export (exportCharset), ascending
     std::string charset;                // how they were asked for, for the manifest: "ascii", "latin1",
                                         // a file or the characters; empty: the characters of `text`
     std::string text;
+    ShapingOptions shaping;             // how `text` is shaped: its glyphs besides the characters'
     double sizePx = 48;                 // the intended size: atlas.px=auto's raster size, the hybrids' tiles
     std::string outDir;
     std::string commandLine;            // for the manifest
@@ -43,6 +47,11 @@ Result<std::vector<char32_t>> exportCharset(const std::string& charset, const st
 /// `settings` as the manifest records them: every parameter of `method` written by the registry
 /// and read back, so that an export and its manifest cannot differ.
 Settings exportSettings(const std::string& method, const Settings& settings);
+
+/// `glyphscope export`'s arguments (those after the command's name) as a request, a manifest's
+/// (--manifest) read in; `commandLine` goes into the manifest. Every error is a usage error.
+/// The command and the inspector's Export button both read their request here.
+Result<ExportRequest> readExportRequest(const std::vector<std::string>& args, const std::string& commandLine);
 
 /// Writes the export of `request` with `font` (loaded from request.fontPath with its tolerance)
 /// into request.outDir; the folder appears whole or not at all. Every error is a runtime error

@@ -127,6 +127,10 @@ TEST_F(Export, EveryMethodsLoaderImageMatchesRender) {
         {"sdf_smooth", "sdf", "--set sdf.step=smooth --set sdf.res=32 --set sdf.spread=3"},
         {"msdf", "msdf", ""},
         {"mtsdf", "msdf", "--set msdf.mode=mtsdf --set msdf.res=40"},
+        // 16-bit fields (16-bit PNG, GL_R16 / GL_RGBA16); the mtsdf method draws box quads (field_dilate.vert).
+        {"sdf16", "sdf", "--set sdf.bits=16"},
+        {"msdf16", "msdf", "--set msdf.bits=16"},
+        {"mtsdf_method", "mtsdf", ""},
         {"slug", "slug", ""},
         {"slug_wa32", "slug", "--set slug.aa=wa --set slug.precision=32"},
         {"slug_ss_auto", "slug", "--set slug.aa=ss --set slug.hbands=auto --set slug.vbands=5 --set slug.fill=evenodd",
@@ -179,6 +183,37 @@ TEST_F(Export, EveryMethodsLoaderImageMatchesRender) {
         if (c.method == "slug") {
             EXPECT_FLOAT_EQ(loadJson(path(c.name) + "/slug.json")["textures"]["growEm"].get<float>(),
                             static_cast<float>(c.growEm));
+        }
+        if (c.name == "sdf16" || c.name == "msdf16" || c.name == "mtsdf_method") {
+            // The PNG's IHDR bit depth (byte 24), and the layout of the method's own settings.
+            const std::string png = slurp(path(c.name) + "/atlas.png");
+            ASSERT_GT(png.size(), 25u);
+            EXPECT_EQ(static_cast<int>(png[24]), 16);
+            json atlas = loadJson(path(c.name) + "/atlas.json")["atlas"];
+            json m = loadJson(path(c.name) + "/manifest.json")["method_data"];
+            EXPECT_EQ(m["texture"]["format"], c.name == "sdf16" ? "GL_R16" : "GL_RGBA16");
+            EXPECT_EQ(m["quads"], c.method == "mtsdf" ? "box" : "field");
+            if (c.method == "mtsdf") {
+                gs::Settings d;
+                EXPECT_EQ(atlas["type"], "mtsdf");
+                EXPECT_EQ(atlas["size"].get<double>(), d.mtsdf.res);
+                EXPECT_EQ(atlas["distanceRange"].get<double>(), 2 * d.mtsdf.spreadTexels);
+                for (const char* u : {"uBlendFrom", "uBlendWidth", "uFootprintFrom"}) EXPECT_TRUE(m["uniforms"].contains(u)) << u;
+                // Box quads: the outline's box inside the field's, with room to dilate.
+                int boxes = 0;
+                const json glyphs = loadJson(path(c.name) + "/atlas.json")["glyphs"];
+                for (const auto& g : glyphs) {
+                    if (!g.contains("boxBounds")) continue;
+                    const json &box = g["boxBounds"], &pb = g["planeBounds"];
+                    EXPECT_GE(box["left"].get<double>(), pb["left"].get<double>());
+                    EXPECT_GE(box["bottom"].get<double>(), pb["bottom"].get<double>());
+                    EXPECT_LE(box["right"].get<double>(), pb["right"].get<double>());
+                    EXPECT_LE(box["top"].get<double>(), pb["top"].get<double>());
+                    EXPECT_GT(g["boxPadding"].get<double>(), 0.0);
+                    ++boxes;
+                }
+                EXPECT_EQ(boxes, 19) << "every inked glyph of the default text, Hamburgefonstiv 0123";
+            }
         }
         if (c.method.rfind("hybrid-", 0) == 0) {
             json h = loadJson(path(c.name) + "/hybrid.json");
@@ -272,6 +307,8 @@ TEST_F(Export, AtlasJsonAgreesWithFreeTypeTheImageAndTheBmfontFile) {
         const int W = atlas["width"], H = atlas["height"];
         EXPECT_EQ(atlas["yOrigin"], f.method == "atlas" ? "top" : "bottom");
         EXPECT_EQ(j["metrics"]["emSize"], 1);
+        // The metrics' heights follow yOrigin too: the ascender is above the baseline.
+        EXPECT_GT((atlas["yOrigin"] == "top" ? -1 : 1) * j["metrics"]["ascender"].get<double>(), 0.5);
         ASSERT_EQ(j["glyphs"].size(), 95u);  // U+0020–U+007E
         auto ft = freetypeMetrics(font(), j["glyphs"]);
         int img = 0, h = 0, n = 0;
@@ -287,16 +324,22 @@ TEST_F(Export, AtlasJsonAgreesWithFreeTypeTheImageAndTheBmfontFile) {
             EXPECT_NEAR(g["advance"].get<double>(), m.advance, 1e-12);
             ASSERT_EQ(g.contains("planeBounds"), m.ink);
             if (!m.ink) continue;
-            const json &pb = g["planeBounds"], &ab = g["atlasBounds"];
+            const json &plane = g["planeBounds"], &ab = g["atlasBounds"];
+            // yOrigin top (the coverage atlas): planeBounds' y grows downwards, as msdf-atlas-gen -yorigin top.
+            const double up = atlas["yOrigin"] == "top" ? -1 : 1;
+            struct {
+                double left, bottom, right, top;
+            } pb{plane["left"].get<double>(), up * plane["bottom"].get<double>(), plane["right"].get<double>(),
+                 up * plane["top"].get<double>()};
             // planeBounds hold the outline and reach past it by at most the method's margin.
-            EXPECT_LE(pb["left"].get<double>(), m.left);
-            EXPECT_LE(pb["bottom"].get<double>(), m.bottom);
-            EXPECT_GE(pb["right"].get<double>(), m.right);
-            EXPECT_GE(pb["top"].get<double>(), m.top);
-            EXPECT_GE(pb["left"].get<double>(), m.left - f.marginEm);
-            EXPECT_GE(pb["bottom"].get<double>(), m.bottom - f.marginEm);
-            EXPECT_LE(pb["right"].get<double>(), m.right + f.marginEm);
-            EXPECT_LE(pb["top"].get<double>(), m.top + f.marginEm);
+            EXPECT_LE(pb.left, m.left);
+            EXPECT_LE(pb.bottom, m.bottom);
+            EXPECT_GE(pb.right, m.right);
+            EXPECT_GE(pb.top, m.top);
+            EXPECT_GE(pb.left, m.left - f.marginEm);
+            EXPECT_GE(pb.bottom, m.bottom - f.marginEm);
+            EXPECT_LE(pb.right, m.right + f.marginEm);
+            EXPECT_LE(pb.top, m.top + f.marginEm);
             // atlasBounds lie in the image and are planeBounds at `size` texels per em.
             const double size = atlas["size"];
             int l = ab["left"], right = ab["right"], b = ab["bottom"], t = ab["top"];
@@ -305,8 +348,8 @@ TEST_F(Export, AtlasJsonAgreesWithFreeTypeTheImageAndTheBmfontFile) {
             EXPECT_LE(right, W);
             EXPECT_GE(top, 0);
             EXPECT_LE(bottom, H);
-            EXPECT_NEAR(right - l, (pb["right"].get<double>() - pb["left"].get<double>()) * size, 1e-9);
-            EXPECT_NEAR(bottom - top, (pb["top"].get<double>() - pb["bottom"].get<double>()) * size, 1e-9);
+            EXPECT_NEAR(right - l, (pb.right - pb.left) * size, 1e-9);
+            EXPECT_NEAR(bottom - top, (pb.top - pb.bottom) * size, 1e-9);
             // The box holds ink: coverage, or a texel inside the outline (above 127).
             int inside = 0;
             for (int y = top; y < bottom; ++y)
@@ -378,6 +421,70 @@ TEST_F(Export, TheManifestAloneReproducesTheExport) {
     }
 }
 
+// [SECTION] shaping and variations
+
+TEST_F(Export, ATextExportHoldsTheGlyphsItsShapingDraws) {
+    const std::string libertine = font("LinLibertine_R.otf");
+    const std::string sdf = " --method sdf --set sdf.res=16 --out ";
+    std::vector<std::string> lines = {
+        // Libertine draws "ffi" as one glyph (liga, on by default) that no character maps to.
+        "export --font " + libertine + " --text office" + sdf + path("liga"),
+        "export --font " + libertine + " --text office --features liga=0" + sdf + path("noliga"),
+    };
+    std::vector<std::future<int>> jobs;
+    for (std::size_t i = 0; i < lines.size(); ++i) {
+        std::string l = line("glyphscope", lines[i], "job" + std::to_string(i));
+        jobs.push_back(std::async(std::launch::async, [l] { return std::system(l.c_str()); }));
+    }
+    for (std::size_t i = 0; i < lines.size(); ++i) {
+        Run r = result(jobs[i].get(), "job" + std::to_string(i));
+        ASSERT_EQ(r.code, 0) << lines[i] << "\n" << r.err;
+    }
+    auto indexOnly = [](const json& glyphs) {
+        int n = 0;
+        for (const auto& g : glyphs) n += !g.contains("unicode");
+        return n;
+    };
+    json liga = loadJson(path("liga") + "/atlas.json"), noliga = loadJson(path("noliga") + "/atlas.json");
+    EXPECT_EQ(liga["glyphs"].size(), 6u);  // c e f i o, and the ligature
+    EXPECT_EQ(indexOnly(liga["glyphs"]), 1) << liga["glyphs"].dump();
+    EXPECT_EQ(indexOnly(noliga["glyphs"]), 0);
+    for (const auto& g : liga["glyphs"]) {
+        if (g.contains("unicode")) continue;
+        EXPECT_NE(g["index"], 0);
+        EXPECT_TRUE(g.contains("atlasBounds")) << "the ligature is in the atlas";
+    }
+    std::map<std::string, std::string> header;
+    EXPECT_EQ(parseFnt(slurp(path("liga") + "/atlas.fnt"), header).size(), 5u) << "BMFont: the characters alone";
+    EXPECT_EQ(loadJson(path("noliga") + "/manifest.json")["shaping"]["features"], "liga=0");
+    // The manifest shapes the text again: the ligature comes back.
+    Run replay = run("glyphscope", "export --manifest " + path("liga") + "/manifest.json --out " + path("again"));
+    ASSERT_EQ(replay.code, 0) << replay.err;
+    EXPECT_EQ(slurp(path("again") + "/atlas.json"), slurp(path("liga") + "/atlas.json"));
+}
+
+TEST_F(Export, AVariableFontExportsTheInstanceAskedForAndItsManifestReplaysIt) {
+    const std::string vf = std::string(GS_SOURCE_DIR) + "/fonts/GlyphscopeStrokes-VF.ttf";
+    std::string regular = path("vf_regular"), bold = path("vf_bold"), again = path("vf_again");
+    ASSERT_EQ(run("glyphscope", "export --font " + vf + " --method sdf --charset HI --out " + regular).code, 0);
+    Run r = run("glyphscope", "export --font " + vf + " --method sdf --charset HI --variations wght=900 --out " + bold);
+    ASSERT_EQ(r.code, 0) << r.err;
+    json m = loadJson(bold + "/manifest.json");
+    EXPECT_EQ(m["variations"], "wght=900");
+    EXPECT_EQ(loadJson(regular + "/manifest.json")["variations"], "");
+    // The heavier instance's fields differ and its advances are wider (the stems grow).
+    EXPECT_NE(slurp(regular + "/atlas.png"), slurp(bold + "/atlas.png"));
+    json lightGlyphs = loadJson(regular + "/atlas.json")["glyphs"], boldGlyphs = loadJson(bold + "/atlas.json")["glyphs"];
+    ASSERT_EQ(lightGlyphs.size(), boldGlyphs.size());
+    EXPECT_GT(boldGlyphs[0]["advance"].get<double>(), lightGlyphs[0]["advance"].get<double>());
+    // The manifest replays the instance, and --variations beside --manifest is refused.
+    r = run("glyphscope", "export --manifest " + bold + "/manifest.json --out " + again);
+    ASSERT_EQ(r.code, 0) << r.err;
+    EXPECT_EQ(slurp(bold + "/atlas.png"), slurp(again + "/atlas.png"));
+    EXPECT_EQ(run("glyphscope", "export --manifest " + bold + "/manifest.json --variations wght=100 --out " + path("vf_x")).code, 2);
+    EXPECT_EQ(run("glyphscope", "export --font " + vf + " --method sdf --variations wght=5000 --out " + path("vf_y")).code, 2);
+}
+
 // [SECTION] bad input
 
 TEST_F(Export, BadInputIsOneLineWithTheContractsExitCode) {
@@ -392,6 +499,8 @@ TEST_F(Export, BadInputIsOneLineWithTheContractsExitCode) {
         {"export --font " + f + " --method nope --out " + path("x"), "nope", 2},
         {"export --font " + f + " --method sdf", "--out", 2},
         {"export --font " + f + " --method sdf --charset ascii --text Hi --out " + path("x"), "--charset", 2},
+        {"export --font " + f + " --method sdf --charset ascii --features liga=0 --out " + path("x"), "--features", 2},
+        {"export --font " + f + " --method sdf --variations wght=700 --out " + path("x"), "wght", 2},
         {"export --font " + f + " --method sdf --charset \"$(printf '\\t')\" --out " + path("x"), "--charset", 2},
         {"export --manifest " + path("none.json") + " --out " + path("x"), "none.json", 2},
         {"export --font " + path("missing.ttf") + " --method sdf --out " + path("x"), "missing.ttf", 1},

@@ -36,7 +36,9 @@ std::u32string utf8(const std::string& s) {
 std::vector<Placed> layoutText(const nlohmann::json& layout, const std::u32string& text, double size, double originX,
                                double originY) {
     std::map<uint32_t, const nlohmann::json*> glyphs;
-    for (const auto& g : layout.at("glyphs")) glyphs[g.at("unicode").get<uint32_t>()] = &g;
+    // By code point; the shaped text's glyphs without one (index only) are for a shaping engine.
+    for (const auto& g : layout.at("glyphs"))
+        if (g.contains("unicode")) glyphs[g.at("unicode").get<uint32_t>()] = &g;
     std::map<std::pair<uint32_t, uint32_t>, double> kerning;
     for (const auto& k : layout.at("kerning"))
         kerning[{k.at("unicode1").get<uint32_t>(), k.at("unicode2").get<uint32_t>()}] = k.at("advance").get<double>();
@@ -92,7 +94,10 @@ int main(int argc, char** argv) {
         const std::string method = job.manifest.at("method").get<std::string>();
         const std::string layoutFile = method == "slug" ? "slug.json" : method.rfind("hybrid-", 0) == 0 ? "hybrid.json" : "atlas.json";
         nlohmann::json layout = readJson(job.file(layoutFile));
-        if (oy < 0) oy = 8 + layout.at("metrics").at("ascender").get<double>() * job.sizePx;
+        if (oy < 0) {
+            const bool yDown = layout.contains("atlas") && layout.at("atlas").at("yOrigin").get<std::string>() == "top";
+            oy = 8 + (yDown ? -1 : 1) * layout.at("metrics").at("ascender").get<double>() * job.sizePx;
+        }
         job.text = layoutText(layout, utf8(text), job.sizePx, ox, oy);
         // Layout px (y down) → clip space.
         job.transform[0] = static_cast<float>(2.0 / job.width);
