@@ -107,15 +107,9 @@ const char* kBoxQuadLayout =
     "fringe and its bilinear taps stay on the glyph's own texels.";
 
 ShaderNotes fieldNotes(bool coverageAtlas, bool mipmaps, bool boxQuads, bool wide) {
-    ShaderNotes n;
+    ShaderNotes n = baseShaderNotes(true);
     n.vertexLayout = boxQuads ? kBoxQuadLayout : quadLayout(coverageAtlas);
-    n.uniforms["uTransform"] = "layout px → clip space; for a W × H target with y down: x' = 2x/W − 1, y' = 1 − 2y/H.";
-    n.uniforms["uColor"] = "the text colour, straight alpha; the output is premultiplied.";
-    n.uniforms["uAtlasSize"] = "(atlas.width, atlas.height), texels.";
-    n.uniforms["uSpread"] = "atlas.distanceRange / 2: the texels the encoded distance spans each side of the edge.";
     n.uniforms["uViewport"] = "the target's size in px (the box quads are dilated by half a pixel on screen).";
-    n.uniforms["uSizePx"] = "layout px per em: the size the text is laid out at.";
-    n.uniforms["uFieldRes"] = "atlas.size: field texels per em.";
     n.uniforms["uAtlas"] = std::string("unit 0: atlas.png as GL_R8, GL_CLAMP_TO_EDGE, ") +
                            (mipmaps ? "mipmapped (glGenerateMipmap), GL_LINEAR_MIPMAP_LINEAR minification, GL_LINEAR "
                                       "magnification."

@@ -37,7 +37,7 @@ std::string drawingOf(HybridMode mode) {
 }
 
 ShaderNotes hybridNotes(HybridMode mode, const std::string& fieldFormat) {
-    ShaderNotes n;
+    ShaderNotes n = baseShaderNotes(true);
     n.vertexLayout =
         "14 floats a vertex, interleaved (56 bytes), GL_TRIANGLES: a pass's primitives of every glyph in text order "
         "(hybrid.json glyphs[].primitives.<pass>, three vertices a triangle, each [x, y, dilate] in em; dilate is "
@@ -48,13 +48,7 @@ ShaderNotes hybridNotes(HybridMode mode, const std::string& fieldFormat) {
         "glyph whose slug is null, then aUv = (atlasBounds.left, atlasBounds.bottom) + ((x, y) − (planeBounds.left, "
         "planeBounds.bottom)) · atlas.size in field texels. The primitives are those made for the export's size "
         "(manifest.json size_px): the stencil's margins, the tiles' cells and which glyphs are tiled depend on it.";
-    n.uniforms["uTransform"] = "layout px → clip space; for a W × H target with y down: x' = 2x/W − 1, y' = 1 − 2y/H.";
-    n.uniforms["uColor"] = "the text colour, straight alpha; the output is premultiplied.";
     n.uniforms["uViewport"] = "the target's size in px (glyph quads are dilated by half a pixel on screen).";
-    n.uniforms["uSizePx"] = "layout px per em: the size the text is laid out at.";
-    n.uniforms["uFieldRes"] = "atlas.size: field texels per em.";
-    n.uniforms["uAtlasSize"] = "(atlas.width, atlas.height), texels.";
-    n.uniforms["uSpread"] = "atlas.distanceRange / 2: the texels the encoded distance spans each side of the edge.";
     n.uniforms["uField"] = "unit 0: field.png (16 bits a channel) as " + fieldFormat +
                            ", its rows uploaded bottom row first (yOrigin bottom), GL_LINEAR, GL_CLAMP_TO_EDGE.";
     n.uniforms["uSlugCurves"] = "unit 1: curves.bin as slug.curves.format (GL_RGBA16F from half floats), 4096 wide, GL_NEAREST.";

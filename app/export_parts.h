@@ -62,6 +62,10 @@ struct ShaderNotes {
     std::string drawing;                         // state and draw calls
 };
 
+/// The notes every export's shaders share (uTransform, uColor, uSizePx) and, with `field`, those of
+/// a distance-field atlas (uAtlasSize, uSpread, uFieldRes); each method adds its own.
+ShaderNotes baseShaderNotes(bool field);
+
 /// Writes each program of the renderer as standalone GLSL (shaders/ names: e.g. sdf.vert,
 /// sdf.frag) with a header comment from `notes`; fails on a uniform `notes` does not explain.
 Result<void> writeShaders(ExportContext& c, const ShaderNotes& notes);

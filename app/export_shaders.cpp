@@ -65,6 +65,19 @@ std::string commentLines(const std::string& text, const std::string& indent = ""
 
 }  // namespace
 
+ShaderNotes baseShaderNotes(bool field) {
+    ShaderNotes n;
+    n.uniforms["uTransform"] = "layout px → clip space; for a W × H target with y down: x' = 2x/W − 1, y' = 1 − 2y/H.";
+    n.uniforms["uColor"] = "the text colour, straight alpha; the output is premultiplied.";
+    n.uniforms["uSizePx"] = "layout px per em: the size the text is laid out at.";
+    if (field) {
+        n.uniforms["uAtlasSize"] = "(atlas.width, atlas.height), texels.";
+        n.uniforms["uSpread"] = "atlas.distanceRange / 2: the texels the encoded distance spans each side of the edge.";
+        n.uniforms["uFieldRes"] = "atlas.size: field texels per em.";
+    }
+    return n;
+}
+
 Result<void> writeShaders(ExportContext& c, const ShaderNotes& notes) {
     const auto programs = c.renderer.programs();
     if (programs.empty()) return makeError("export: " + c.request.method + " names no shader program.");

@@ -23,7 +23,7 @@ std::vector<uint8_t> littleEndian(const std::vector<T>& values) {
 }
 
 ShaderNotes slugNotes() {
-    ShaderNotes n;
+    ShaderNotes n = baseShaderNotes(false);
     n.vertexLayout =
         "12 floats a vertex, interleaved (48 bytes), GL_TRIANGLES, six vertices a glyph that is not empty: the corners "
         "of its emBox top-left, top-right, bottom-right, top-left, bottom-right, bottom-left. aPos = (pen.x + x · size, "
@@ -31,10 +31,7 @@ ShaderNotes slugNotes() {
         "(bandStart, hBands, vBands, 1 + corner) where corner is 0 bottom-left, 1 bottom-right, 2 top-left, 3 "
         "top-right (the vertex shader moves each corner out by half a pixel on screen), aBand = bandTransform "
         "(scaleX, scaleY, offsetX, offsetY).";
-    n.uniforms["uTransform"] = "layout px → clip space; for a W × H target with y down: x' = 2x/W − 1, y' = 1 − 2y/H.";
-    n.uniforms["uColor"] = "the text colour, straight alpha; the output is premultiplied.";
     n.uniforms["uViewport"] = "the target's size in px (the quad is dilated by half a pixel on screen).";
-    n.uniforms["uSizePx"] = "layout px per em: the size the text is laid out at.";
     n.uniforms["uSlugCurves"] =
         "unit 0: curves.bin as textures.curves.format (GL_RGBA16F from half floats or GL_RGBA32F), 4096 wide, GL_NEAREST.";
     n.uniforms["uSlugBands"] = "unit 1: bands.bin as GL_RG16UI (GL_RG_INTEGER, GL_UNSIGNED_SHORT), 4096 wide, GL_NEAREST.";
