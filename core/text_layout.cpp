@@ -131,8 +131,10 @@ Result<TextLayout> layoutText(const Font& font, const std::u32string& text, doub
             std::vector<const ShapedGlyph*> line;
             for (const auto& g : glyphs)
                 if (g.cluster >= a && g.cluster < b) line.push_back(&g);
+            const auto& order = visual.value();
+            const std::size_t lineStart = a;  // a structured binding: clang before 16 cannot capture it
             std::stable_sort(line.begin(), line.end(), [&](const ShapedGlyph* l, const ShapedGlyph* r) {
-                return visual.value()[l->cluster - a] < visual.value()[r->cluster - a];
+                return order[l->cluster - lineStart] < order[r->cluster - lineStart];
             });
             for (const ShapedGlyph* g : line) {
                 auto loaded = font.glyph(g->glyph);

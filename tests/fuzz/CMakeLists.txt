@@ -6,7 +6,7 @@ if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
 endif()
 add_executable(gs_fuzz_font ${CMAKE_CURRENT_SOURCE_DIR}/fuzz_font.cpp ${GS_CORE_SOURCES})
 target_include_directories(gs_fuzz_font PRIVATE ${CMAKE_SOURCE_DIR}/core)
-target_link_libraries(gs_fuzz_font PRIVATE Freetype::Freetype glm::glm Threads::Threads)
+target_link_libraries(gs_fuzz_font PRIVATE Freetype::Freetype glm::glm PkgConfig::HARFBUZZ PkgConfig::FRIBIDI Threads::Threads)
 # -Wshadow=local is GCC's spelling; clang warns that it does not know it.
 target_compile_options(gs_fuzz_font PRIVATE -g -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined
                        -fno-omit-frame-pointer -Wno-unknown-warning-option)
