@@ -111,6 +111,65 @@ TEST(RendererStages, PrepareOnAWorkerThenUploadMatchesSetSceneForEveryMethod) {
 
 namespace {
 
+/// A build that was cancelled before it started.
+class CancelledBuild : public BuildProgress {
+public:
+    void report(const char*, double) override {}
+    bool cancelled() const override { return true; }
+};
+
+}  // namespace
+
+TEST(RendererStages, UploadChecksWhatItIsGiven) {
+    // The checks every two-stage renderer shares (core/gl/method_renderer.h StagedRenderer,
+    // core/gl/glyph_store.h): another renderer's prepared scene is refused with an error, none is
+    // setScene(), a cancelled build stops with an error, and a prepared scene that counted on
+    // glyphs the renderer has dropped since (here by a scene in another font in between, which
+    // breaks prepare()'s contract on purpose) is built again whole: it draws what a fresh
+    // renderer draws.
+    GS_REQUIRE_GPU();
+    auto openSans = test::loadFont("OpenSans-Regular.ttf");
+    ASSERT_TRUE(openSans);
+    Scene first = sceneOf(openSans, U"Ham", 24), again = sceneOf(openSans, U"Hamm", 24);
+    // The first scene's glyph indices in another font: a scene of it drops the first font's glyphs.
+    Scene other = first;
+    other.font = test::loadFont("Blankenburg_UNZ1A.ttf");
+    ASSERT_TRUE(other.font);
+    const int w = 80, h = 32;
+    for (const MethodInfo& info : methodList()) {
+        const std::string& method = info.id;
+        const std::string otherMethod = method == "slug" ? "atlas" : "slug";
+        auto r = createRenderer(method, Settings{});
+        auto stranger = createRenderer(otherMethod, Settings{});
+        auto fresh = createRenderer(method, Settings{});
+        ASSERT_TRUE(r.ok() && stranger.ok() && fresh.ok()) << method;
+
+        auto foreign = stranger.value()->prepare(first, nullptr);
+        ASSERT_TRUE(foreign.ok()) << otherMethod << ": " << foreign.error();
+        auto refused = r.value()->upload(first, foreign.value());
+        ASSERT_FALSE(refused.ok()) << method << " took " << otherMethod << "'s prepared scene";
+        EXPECT_EQ(refused.error(), method + ": upload() was given another renderer's prepared scene.");
+
+        CancelledBuild cancel;
+        auto cancelled = r.value()->prepare(first, &cancel);
+        ASSERT_FALSE(cancelled.ok()) << method << " finished a cancelled build";
+        EXPECT_EQ(cancelled.error(), method + ": the build was cancelled.");
+
+        ASSERT_TRUE(r.value()->upload(first, nullptr).ok()) << method;
+        EXPECT_EQ(shot(*r.value(), w, h), draw(*fresh.value(), first, w, h)) << method << ": upload(null) is not setScene";
+
+        auto stale = r.value()->prepare(again, nullptr);  // counts on first's glyphs
+        ASSERT_TRUE(stale.ok()) << method << ": " << stale.error();
+        ASSERT_TRUE(r.value()->setScene(other).ok()) << method;
+        auto up = r.value()->upload(again, stale.value());
+        ASSERT_TRUE(up.ok()) << method << ": " << up.error();
+        EXPECT_EQ(shot(*r.value(), w, h), draw(*fresh.value(), again, w, h))
+            << method << ": a prepared scene that counted on dropped glyphs drew something else";
+    }
+}
+
+namespace {
+
 /// A renderer made with GS_HYBRID_SELECTOR_TILES and GS_HYBRID_SELECTOR_TILE_PX set to the
 /// given values (null: unset), both unset again after.
 Result<std::unique_ptr<MethodRenderer>> withSelectorTiles(const std::string& method, const Settings& settings,

@@ -7,7 +7,6 @@
 
 #include "build_cache.h"
 #include "glyph_atlas.h"
-#include "parallel.h"
 #include "reference_rasterizer.h"
 #include "stopwatch.h"
 
@@ -25,57 +24,27 @@ Result<std::unique_ptr<MethodRenderer>> AtlasRenderer::create(const Settings& s,
     return std::unique_ptr<MethodRenderer>(std::move(r));
 }
 
-struct AtlasRenderer::Prepared : PreparedScene {
-    double sizePx = 0;                                 // the bitmaps' size, px per em
-    std::vector<std::pair<uint32_t, Bitmap>> made;     // bitmaps the renderer did not have
-    bool reusesCache = false;                          // the rest are expected in the cache (this size and font)
-    int wanted = 0;                                    // distinct glyphs of the scene
-    int rasterized = 0;                                // of `made`, those not from the BuildCache
-    double cpuMs = 0;
-};
-
-Result<void> AtlasRenderer::setScene(const Scene& scene) { return setSceneInStages(*this, scene); }
-
 Result<std::shared_ptr<PreparedScene>> AtlasRenderer::prepare(const Scene& scene, BuildProgress* progress) const {
     auto start = std::chrono::steady_clock::now();
     const Font& font = *scene.font;
-    const double S = settings_.px > 0 ? settings_.px : scene.sizePx;
     // Bitmaps are per font and per size: another font or size reuses nothing.
-    const bool reuse = S == bitmapSizePx_ && scene.font == bitmapsFont_;
-    std::set<uint32_t> wanted;
-    for (const auto& g : scene.glyphs) wanted.insert(g.glyph);
-    std::vector<uint32_t> missing;
-    for (uint32_t g : wanted)
-        if (!reuse || !bitmaps_.count(g)) missing.push_back(g);
+    const double S = settings_.px > 0 ? settings_.px : scene.sizePx;
+    const std::set<uint32_t> wanted = distinctGlyphs(scene);
     // Refused before rasterizing: at 100,000 px per em one bitmap would take gigabytes.
     auto fits = checkAtlasBitmaps(font, std::vector<uint32_t>(wanted.begin(), wanted.end()), S, maxTexture_);
     if (!fits.ok()) return makeError("atlas: " + fits.error());
-    std::vector<Bitmap> made(missing.size());
-    // Bitmaps the BuildCache has (the same bitmaps stage keys, size, font and glyph) are copied.
-    const bool cached = cache_ && !bitmapsKey_.empty();
-    auto cacheKey = [&](uint32_t g) {
-        char size[40];
-        std::snprintf(size, sizeof size, "|size=%.17g|", S);
-        return bitmapsKey_ + size + fontKey(scene.font.get()) + std::to_string(g);
-    };
-    std::vector<std::size_t> todo;
-    for (std::size_t i = 0; i < missing.size(); ++i) {
-        auto hit = cached ? cache_->find<Bitmap>(cacheKey(missing[i])) : nullptr;
-        if (hit) made[i] = *hit;
-        else todo.push_back(i);
-    }
-    std::vector<std::string> errors(missing.size());
-    bool finished = parallelForWithProgress(todo.size(), progress, "bitmaps", [&](std::size_t t) {
-        const std::size_t i = todo[t];
-        auto glyph = font.glyph(missing[i]);
-        if (!glyph.ok()) {
-            errors[i] = glyph.error();
-            return;
-        }
-        Bitmap& bm = made[i];
+    // Bitmaps the BuildCache has (the same bitmaps stage keys, size, font and glyph) are shared.
+    char sizeKey[40];
+    std::snprintf(sizeKey, sizeof sizeKey, "|size=%.17g|", S);
+    GlyphBuild how{id(), "bitmaps", progress, bitmapsKey_.empty() ? nullptr : cache_,
+                   bitmapsKey_ + sizeKey + fontKey(scene.font.get())};
+    auto rasterize = [&](uint32_t g) -> Result<Bitmap> {
+        auto glyph = font.glyph(g);
+        if (!glyph.ok()) return makeError(glyph.error());
+        Bitmap bm;
         if (settings_.source == AtlasSource::Reference) {
             Box b = glyph.value()->outline.bounds();
-            if (b.empty()) return;
+            if (b.empty()) return bm;
             // One pixel of padding keeps bilinear filtering from reading a neighbour.
             bm.x0 = static_cast<int>(std::floor(b.lo.x * S)) - 1;
             bm.y0 = static_cast<int>(std::floor(-b.hi.y * S)) - 1;
@@ -86,68 +55,51 @@ Result<std::shared_ptr<PreparedScene>> AtlasRenderer::prepare(const Scene& scene
             bm.coverage.resize(img.coverage.size());
             for (std::size_t k = 0; k < img.coverage.size(); ++k)
                 bm.coverage[k] = static_cast<uint8_t>(std::lround(255.0 * std::clamp(img.coverage[k], 0.0, 1.0)));
-        } else {
-            auto ft = font.renderFreeType(missing[i], S, settings_.source == AtlasSource::FreeTypeHinted, Vec2(0.0));
-            if (!ft.ok()) {
-                errors[i] = ft.error();
-                return;
-            }
-            const FreeTypeBitmap& f = ft.value();
-            if (f.width == 0 || f.height == 0) return;
-            bm.x0 = f.left - 1;
-            bm.y0 = f.top - 1;
-            bm.w = f.width + 2;
-            bm.h = f.height + 2;
-            bm.coverage.assign(static_cast<std::size_t>(bm.w) * bm.h, 0);
-            for (int y = 0; y < f.height; ++y)
-                for (int x = 0; x < f.width; ++x)
-                    bm.coverage[static_cast<std::size_t>(y + 1) * bm.w + x + 1] = f.pixels[static_cast<std::size_t>(y) * f.width + x];
+            return bm;
         }
-    });
-    if (!finished) return makeError(id() + ": the build was cancelled.");
-    for (const auto& e : errors)
-        if (!e.empty()) return makeError(e);
-    if (cached)
-        for (std::size_t i : todo)
-            cache_->store(cacheKey(missing[i]), std::make_shared<const Bitmap>(made[i]), made[i].coverage.size() + 64,
-                          scene.font);
+        auto ft = font.renderFreeType(g, S, settings_.source == AtlasSource::FreeTypeHinted, Vec2(0.0));
+        if (!ft.ok()) return makeError(ft.error());
+        const FreeTypeBitmap& f = ft.value();
+        if (f.width == 0 || f.height == 0) return bm;
+        bm.x0 = f.left - 1;
+        bm.y0 = f.top - 1;
+        bm.w = f.width + 2;
+        bm.h = f.height + 2;
+        bm.coverage.assign(static_cast<std::size_t>(bm.w) * bm.h, 0);
+        for (int y = 0; y < f.height; ++y)
+            for (int x = 0; x < f.width; ++x)
+                bm.coverage[static_cast<std::size_t>(y + 1) * bm.w + x + 1] = f.pixels[static_cast<std::size_t>(y) * f.width + x];
+        return bm;
+    };
+    auto made = bitmaps_.makeMissing(wanted, scene.font, S, how, rasterize,
+                                     [](const Bitmap& bm) { return bm.coverage.size() + 64; });
+    if (!made.ok()) return makeError(made.error());
     auto out = std::make_shared<Prepared>();
     out->sizePx = S;
-    out->reusesCache = reuse;
-    out->rasterized = static_cast<int>(todo.size());
-    for (std::size_t i = 0; i < missing.size(); ++i) out->made.emplace_back(missing[i], std::move(made[i]));
+    out->made = std::move(made.value());
     out->wanted = static_cast<int>(wanted.size());
     out->cpuMs = msSince(start);
     return std::shared_ptr<PreparedScene>(std::move(out));
 }
 
-Result<void> AtlasRenderer::upload(const Scene& scene, std::shared_ptr<PreparedScene> prepared) {
-    if (!prepared) return setScene(scene);
+Result<void> AtlasRenderer::uploadPrepared(const Scene& scene, Prepared& p) {
     auto start = std::chrono::steady_clock::now();
-    auto* p = dynamic_cast<Prepared*>(prepared.get());
-    if (!p) return makeError(id() + ": upload() was given another renderer's prepared scene.");
-    const double S = p->sizePx;
-    // The cache changed since prepare() counted on it: build the scene again, whole.
-    if (p->reusesCache && (S != bitmapSizePx_ || scene.font != bitmapsFont_)) return setScene(scene);
-    if (S != bitmapSizePx_ || scene.font != bitmapsFont_) bitmaps_.clear();
-    bitmapSizePx_ = S;
-    bitmapsFont_ = scene.font;
-    const int rasterized = p->rasterized;
-    for (auto& [g, bm] : p->made) bitmaps_[g] = std::move(bm);
-    p->made.clear();
-    std::set<uint32_t> wanted;
-    for (const auto& g : scene.glyphs) wanted.insert(g.glyph);
+    const int rasterized = p.made.built;
+    // The bitmaps changed since prepare() counted on them: build the scene again, whole.
+    if (!bitmaps_.merge(std::move(p.made), scene.font, p.sizePx)) return setScene(scene);
+    const double S = p.sizePx;
+    const std::set<uint32_t> wanted = distinctGlyphs(scene);
     const int maxTex = maxTexture_;
 
     // Pack the scene's glyphs and upload one texture.
     std::vector<uint32_t> order(wanted.begin(), wanted.end());
     std::vector<AtlasRect> sizes;
     for (uint32_t g : order) {
-        auto it = bitmaps_.find(g);
-        if (it == bitmaps_.end())
+        const Bitmap* bm = bitmaps_.find(g);
+        if (!bm)
             return makeError("atlas: glyph " + std::to_string(g) +
                              " has no bitmap; the scene changed between prepare() and upload().");
-        sizes.push_back({0, 0, it->second.w, it->second.h});
+        sizes.push_back({0, 0, bm->w, bm->h});
     }
     AtlasPacking pack = packAtlas(sizes, 1, 1024, maxTex);
     if (pack.width > maxTex || pack.height > maxTex)
@@ -157,7 +109,7 @@ Result<void> AtlasRenderer::upload(const Scene& scene, std::shared_ptr<PreparedS
     std::map<uint32_t, AtlasRect>& where = rects_;
     where.clear();
     for (std::size_t i = 0; i < order.size(); ++i) {
-        const Bitmap& bm = bitmaps_[order[i]];
+        const Bitmap& bm = *bitmaps_.find(order[i]);
         const AtlasRect& r = pack.rects[i];
         where[order[i]] = r;
         for (int y = 0; y < bm.h; ++y)
@@ -183,7 +135,7 @@ Result<void> AtlasRenderer::upload(const Scene& scene, std::shared_ptr<PreparedS
     double k = scene.sizePx / S;
     int drawn = 0;
     for (const auto& inst : scene.glyphs) {
-        const Bitmap& bm = bitmaps_[inst.glyph];
+        const Bitmap& bm = *bitmaps_.find(inst.glyph);
         if (bm.w == 0) continue;
         const AtlasRect& r = where[inst.glyph];
         float W = static_cast<float>(pack.width), H = static_cast<float>(pack.height);
@@ -197,17 +149,17 @@ Result<void> AtlasRenderer::upload(const Scene& scene, std::shared_ptr<PreparedS
     stats_.glyphCount = drawn;
     stats_.gpuBytes = pixels.size() * (levels > 1 ? 4 : 3) / 3 + quads_.gpuBytes();
     // The build's CPU and GL stages, not the time the result waited between them.
-    stats_.buildMs = p->cpuMs + msSince(start);
+    stats_.buildMs = p.cpuMs + msSince(start);
     stats_.stages = createLog_;
-    noteStage(stats_.stages, "bitmaps", rasterized, p->wanted - rasterized, p->cpuMs);
+    noteStage(stats_.stages, "bitmaps", rasterized, p.wanted - rasterized, p.cpuMs);
     noteStage(stats_.stages, "upload", 1, 0, msSince(start));
     return {};
 }
 
 std::optional<AtlasRect> AtlasRenderer::bitmapBox(uint32_t glyph) const {
-    auto it = bitmaps_.find(glyph);
-    if (it == bitmaps_.end() || it->second.w == 0) return std::nullopt;
-    return AtlasRect{it->second.x0, it->second.y0, it->second.w, it->second.h};
+    const Bitmap* bm = bitmaps_.find(glyph);
+    if (!bm || bm->w == 0) return std::nullopt;
+    return AtlasRect{bm->x0, bm->y0, bm->w, bm->h};
 }
 
 void AtlasRenderer::draw(const DrawParams& p) {

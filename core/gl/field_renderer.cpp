@@ -7,7 +7,6 @@
 #include "build_cache.h"
 #include "glyph_atlas.h"
 #include "msdf_generator.h"
-#include "parallel.h"
 #include "stopwatch.h"
 
 namespace gs {
@@ -33,96 +32,55 @@ FieldTexels FieldRenderer::fieldTexels(uint32_t glyph) const {
     return t;
 }
 
-const DistanceField* FieldRenderer::field(uint32_t glyph) const {
-    auto it = fields_.find(glyph);
-    return it == fields_.end() ? nullptr : it->second.get();
-}
+const DistanceField* FieldRenderer::field(uint32_t glyph) const { return fields_.find(glyph); }
 
 double FieldRenderer::msPerGlyph() const {
-    if (fields_.empty()) return 0;
+    if (fields_.all().empty()) return 0;
     double total = 0;
-    for (const auto& [g, f] : fields_) total += f->buildMs;
-    return total / static_cast<double>(fields_.size());
+    for (const auto& [g, f] : fields_.all()) total += f->buildMs;
+    return total / static_cast<double>(fields_.all().size());
 }
-
-namespace {
-
-struct FieldPrepared : PreparedScene {
-    std::vector<std::pair<uint32_t, std::shared_ptr<const DistanceField>>> made;  // fields the renderer did not have
-    StageLog stages;
-    bool reusesCache = false;      // the rest are expected in the cache of `cacheFont`
-    const Font* cacheFont = nullptr;
-    double cpuMs = 0;
-};
-
-}  // namespace
-
-Result<void> FieldRenderer::setScene(const Scene& scene) { return setSceneInStages(*this, scene); }
 
 Result<std::shared_ptr<PreparedScene>> FieldRenderer::prepare(const Scene& scene, BuildProgress* progress) const {
     auto start = std::chrono::steady_clock::now();
-    // Glyph indices belong to a font: another font's scene reuses nothing.
-    const bool sameFont = scene.font == fieldsFont_;
-    std::set<uint32_t> wanted;
-    for (const auto& g : scene.glyphs) wanted.insert(g.glyph);
-    std::vector<uint32_t> missing;
-    for (uint32_t g : wanted)
-        if (!sameFont || !fields_.count(g)) missing.push_back(g);
+    const std::set<uint32_t> wanted = distinctGlyphs(scene);
     // Fields the cache has (same generator inputs, font and glyph) are shared, not made again.
-    auto cacheKey = [&](uint32_t g) { return method_.fieldKey + "|" + fontKey(scene.font.get()) + std::to_string(g); };
-    const bool cached = cache_ && !method_.fieldKey.empty();
-    std::vector<std::shared_ptr<const DistanceField>> made(missing.size());
-    std::vector<std::size_t> todo;
-    for (std::size_t i = 0; i < missing.size(); ++i)
-        if (!cached || !(made[i] = cache_->find<DistanceField>(cacheKey(missing[i])))) todo.push_back(i);
-    std::vector<std::string> errors(missing.size());
-    bool finished = parallelForWithProgress(todo.size(), progress, "fields", [&](std::size_t k) {
-        const std::size_t i = todo[k];
-        auto glyph = scene.font->glyph(missing[i]);
-        if (!glyph.ok()) errors[i] = glyph.error();
-        else made[i] = std::make_shared<const DistanceField>(glyph.value()->outline.empty() ? DistanceField{}
-                                                                 : method_.generate(glyph.value()->outline));
-    });
-    if (!finished) return makeError(id() + ": the build was cancelled.");
-    for (const auto& e : errors)
-        if (!e.empty()) return makeError(e);
-    if (cached)
-        for (std::size_t i : todo) cache_->store(cacheKey(missing[i]), made[i], made[i]->texels.size() + 64, scene.font);
-    auto out = std::make_shared<FieldPrepared>();
-    for (std::size_t i = 0; i < missing.size(); ++i) out->made.emplace_back(missing[i], std::move(made[i]));
-    noteStage(out->stages, "fields", static_cast<int>(todo.size()),
-              static_cast<int>(wanted.size() - todo.size()), msSince(start));
-    out->reusesCache = sameFont;
-    out->cacheFont = fieldsFont_.get();
+    GlyphBuild how{id(), "fields", progress, method_.fieldKey.empty() ? nullptr : cache_,
+                   method_.fieldKey + "|" + fontKey(scene.font.get())};
+    auto generate = [&](uint32_t g) -> Result<DistanceField> {
+        auto glyph = scene.font->glyph(g);
+        if (!glyph.ok()) return makeError(glyph.error());
+        const Outline& outline = glyph.value()->outline;
+        return outline.empty() ? DistanceField{} : method_.generate(outline);
+    };
+    auto made = fields_.makeMissing(wanted, scene.font, /*sizePx=*/0, how, generate,
+                                    [](const DistanceField& f) { return f.texels.size() + 64; });
+    if (!made.ok()) return makeError(made.error());
+    auto out = std::make_shared<Prepared>();
+    out->made = std::move(made.value());
+    noteStage(out->stages, "fields", out->made.built, static_cast<int>(wanted.size()) - out->made.built,
+              msSince(start));
     out->cpuMs = msSince(start);
     return std::shared_ptr<PreparedScene>(std::move(out));
 }
 
-Result<void> FieldRenderer::upload(const Scene& scene, std::shared_ptr<PreparedScene> prepared) {
-    if (!prepared) return setScene(scene);
+Result<void> FieldRenderer::uploadPrepared(const Scene& scene, Prepared& p) {
     auto start = std::chrono::steady_clock::now();
-    auto* p = dynamic_cast<FieldPrepared*>(prepared.get());
-    if (!p) return makeError(id() + ": upload() was given another renderer's prepared scene.");
-    // The cache changed since prepare() counted on it: build the scene again, whole.
-    if (p->reusesCache && p->cacheFont != fieldsFont_.get()) return setScene(scene);
-    if (scene.font != fieldsFont_) fields_.clear();
-    fieldsFont_ = scene.font;
-    for (auto& [g, f] : p->made) fields_[g] = std::move(f);
-    p->made.clear();
+    // The fields changed since prepare() counted on them: build the scene again, whole.
+    if (!fields_.merge(std::move(p.made), scene.font)) return setScene(scene);
     const auto uploadStart = std::chrono::steady_clock::now();
-    std::set<uint32_t> wanted;
-    for (const auto& g : scene.glyphs) wanted.insert(g.glyph);
+    const std::set<uint32_t> wanted = distinctGlyphs(scene);
 
     std::vector<uint32_t> order;
     std::vector<AtlasRect> sizes;
     int channels = 1;
     bool wide = false;  // 16-bit codes (every field of a renderer has the same bits)
     for (uint32_t g : wanted) {
-        auto it = fields_.find(g);
-        if (it == fields_.end())
+        const DistanceField* found = fields_.find(g);
+        if (!found)
             return makeError(id() + ": glyph " + std::to_string(g) +
                              " has no field; the scene changed between prepare() and upload().");
-        const DistanceField& f = *it->second;
+        const DistanceField& f = *found;
         if (f.grid.width == 0) continue;
         order.push_back(g);
         sizes.push_back({0, 0, f.grid.width, f.grid.height});
@@ -147,7 +105,7 @@ Result<void> FieldRenderer::upload(const Scene& scene, std::shared_ptr<PreparedS
     std::map<uint32_t, AtlasRect>& where = rects_;
     where.clear();
     for (std::size_t i = 0; i < order.size(); ++i) {
-        const DistanceField& f = *fields_[order[i]];
+        const DistanceField& f = *fields_.find(order[i]);
         const AtlasRect& r = pack.rects[i];
         where[order[i]] = r;
         for (int v = 0; v < f.grid.height; ++v)
@@ -180,7 +138,7 @@ Result<void> FieldRenderer::upload(const Scene& scene, std::shared_ptr<PreparedS
     for (const auto& inst : scene.glyphs) {
         auto it = where.find(inst.glyph);
         if (it == where.end()) continue;
-        const FieldGrid& g = fields_[inst.glyph]->grid;
+        const FieldGrid& g = fields_.find(inst.glyph)->grid;
         const AtlasRect& r = it->second;
         const double s = scene.sizePx;
         if (method_.boxQuads) {
@@ -201,9 +159,9 @@ Result<void> FieldRenderer::upload(const Scene& scene, std::shared_ptr<PreparedS
     stats_.glyphCount = drawn;
     stats_.gpuBytes = pixels.size() + pixels16.size() * sizeof(uint16_t) + quads_.gpuBytes();
     // The build's CPU and GL stages, not the time the result waited between them.
-    stats_.buildMs = p->cpuMs + msSince(start);
+    stats_.buildMs = p.cpuMs + msSince(start);
     stats_.stages = createLog_;
-    for (const auto& st : p->stages) noteStage(stats_.stages, st.name, st.built, st.reused, st.ms);
+    for (const auto& st : p.stages) noteStage(stats_.stages, st.name, st.built, st.reused, st.ms);
     noteStage(stats_.stages, "upload", 1, 0, msSince(uploadStart));
     return {};
 }

@@ -10,6 +10,7 @@
 #include "distance_field.h"
 #include "glyph_atlas.h"
 #include "gl_objects.h"
+#include "glyph_store.h"
 #include "method_renderer.h"
 #include "quad_batch.h"
 
@@ -27,16 +28,14 @@ struct FieldMethod {
     std::string fieldKey;                             // the generator's inputs (stageKey "fields"); "" = not cached
 };
 
-class FieldRenderer : public MethodRenderer {
+class FieldRenderer : public StagedRenderer<FieldRenderer> {
 public:
     /// With a `cache`, the program and the fields whose fieldKey, font and glyph match are reused.
     static Result<std::unique_ptr<MethodRenderer>> create(FieldMethod method, BuildCache* cache = nullptr);
     std::string id() const override { return method_.id; }
-    Result<void> setScene(const Scene& scene) override;
     /// CPU stage: the fields of the glyphs not yet built (the expensive part); upload() packs
     /// the atlas and makes the texture and quads.
     Result<std::shared_ptr<PreparedScene>> prepare(const Scene& scene, BuildProgress* progress) const override;
-    Result<void> upload(const Scene& scene, std::shared_ptr<PreparedScene> prepared) override;
     void draw(const DrawParams& params) override;
     MethodStats stats() const override { return stats_; }
     std::vector<ProgramSource> programs() const override {
@@ -59,6 +58,14 @@ public:
     double msPerGlyph() const;
 
 private:
+    friend class StagedRenderer<FieldRenderer>;
+    struct Prepared : PreparedScene {
+        GlyphsMade<DistanceField> made;  // fields the renderer did not have
+        StageLog stages;
+        double cpuMs = 0;
+    };
+    /// GL stage: packs the scene's fields into one atlas texture, and its quads.
+    Result<void> uploadPrepared(const Scene& scene, Prepared& p);
     // Two triangles over the outline's box of field `g` (atlas rect `r`) at the pen, for field_dilate.vert.
     void addBoxQuad(const FieldGrid& g, const AtlasRect& r, Vec2 penPx, double sizePx);
     FieldMethod method_;
@@ -67,8 +74,7 @@ private:
     StageLog createLog_;                      // the program's compile or reuse
     Texture texture_;
     QuadBatch quads_;
-    std::map<uint32_t, std::shared_ptr<const DistanceField>> fields_;
-    std::shared_ptr<const Font> fieldsFont_;  // the font fields_ belongs to (glyph indices are per font)
+    GlyphStore<DistanceField> fields_;
     int atlasW_ = 0, atlasH_ = 0, channels_ = 1;
     bool wide_ = false;  // 16-bit texels
     std::map<uint32_t, AtlasRect> rects_;  // the last scene's glyphs in texture_

@@ -11,7 +11,6 @@
 #include "glyph_atlas.h"
 #include "hybrid_regions.h"
 #include "hybrid_regions_error.h"
-#include "parallel.h"
 #include "sdf_generator.h"
 #include "stopwatch.h"
 
@@ -133,10 +132,7 @@ FieldTexels HybridRenderer::fieldTexels(uint32_t index) const {
     return t;
 }
 
-const HybridRenderer::GlyphData* HybridRenderer::glyph(uint32_t index) const {
-    auto it = glyphs_.find(index);
-    return it == glyphs_.end() ? nullptr : it->second.get();
-}
+const HybridRenderer::GlyphData* HybridRenderer::glyph(uint32_t index) const { return glyphs_.find(index); }
 
 // [SECTION] per-glyph data
 
@@ -265,38 +261,17 @@ HybridPrimitives HybridRenderer::primitivesOf(const GlyphData& d, bool slug, dou
 
 // [SECTION] scene: prepare (CPU, any thread) then upload (GL thread)
 
-struct HybridRenderer::Prepared : PreparedScene {
-    std::vector<std::pair<uint32_t, std::shared_ptr<const GlyphData>>> made;  // glyphs new to this renderer
-    std::shared_ptr<const SlugData> slug;
-    StageLog stages;
-    int atlasW = 0, atlasH = 0, channels = 1;
-    std::vector<uint16_t> pixels;                       // the field atlas, `channels` a texel
-    HybridBatch sdfBatch, slugBatch;                    // vertices only
-    // Where glyphs are tiled: one quad per glyph of the whole scene, for views in which tiles
-    // would not draw its pixels (see draw()).
-    HybridBatch quadBatch;
-    std::map<uint32_t, HybridPrimitives> primitives;  // per glyph drawn, em
-    std::map<uint32_t, AtlasRect> rects;              // per glyph drawn, its field in `pixels`
-    int drawn = 0;
-    double sizePx = 1;
-    double cpuMs = 0;
-};
-
-Result<void> HybridRenderer::setScene(const Scene& scene) { return setSceneInStages(*this, scene); }
-
 Result<std::shared_ptr<PreparedScene>> HybridRenderer::prepare(const Scene& scene, BuildProgress* progress) const {
     auto start = std::chrono::steady_clock::now();
     auto out = std::make_shared<Prepared>();
-    // The cache is of glyphsFont_ (glyph indices are per font); upload() drops it for another font.
-    const bool cached = scene.font == glyphsFont_;
-    std::set<uint32_t> wanted;
-    for (const auto& g : scene.glyphs) wanted.insert(g.glyph);
-    std::vector<uint32_t> missing;
-    for (uint32_t g : wanted)
-        if (!cached || !glyphs_.count(g)) missing.push_back(g);
-    // Per glyph two stages, each looked up in the BuildCache by its inputs: the hybrids' SDF
-    // (the method table's "sdf" stage: the same for the four modes) and the regions over it
-    // (the "regions" stage, with the SDF's inputs and the selector-tile choice).
+    // glyphs_ is of one font (glyph indices are per font); upload() drops it for another font.
+    const bool cached = glyphs_.holds(scene.font);
+    const std::set<uint32_t> wanted = distinctGlyphs(scene);
+    const std::vector<uint32_t> missing = glyphs_.missing(wanted, scene.font);
+    // Per glyph two stages (so not GlyphStore::makeMissing, which makes one), each looked up in
+    // the BuildCache by its inputs: the hybrids' SDF (the method table's "sdf" stage: the same
+    // for the four modes) and the regions over it (the "regions" stage, with the SDF's inputs
+    // and the selector-tile choice).
     const std::string font = fontKey(scene.font.get());
     const std::string sdfKey = "hybrid " + stageKey(id(), "sdf", settings_) + "|" + font;
     const std::string regionsKey = id() + " " + stageKey(id(), "sdf", settings_) + " " +
@@ -350,8 +325,9 @@ Result<std::shared_ptr<PreparedScene>> HybridRenderer::prepare(const Scene& scen
     noteStage(out->stages, "sdf", sdfBuilt, glyphCount - sdfBuilt, sdfMs);
     noteStage(out->stages, "regions", regionsBuilt, glyphCount - regionsBuilt, sectionMs - sdfMs);
     std::map<uint32_t, const GlyphData*> data;
-    for (uint32_t g : wanted)
-        if (auto it = glyphs_.find(g); cached && it != glyphs_.end()) data[g] = it->second.get();
+    if (cached)
+        for (uint32_t g : wanted)
+            if (const GlyphData* d = glyphs_.find(g)) data[g] = d;
     for (std::size_t i = 0; i < missing.size(); ++i) data[missing[i]] = made[i].get();
 
     // Slug data only for the glyphs that draw any pixel with Slug.
@@ -421,58 +397,55 @@ Result<std::shared_ptr<PreparedScene>> HybridRenderer::prepare(const Scene& scen
         out->quadBatch.add(p, prims.quad);
         ++out->drawn;
     }
-    for (std::size_t i = 0; i < missing.size(); ++i) out->made.emplace_back(missing[i], std::move(made[i]));
+    for (std::size_t i = 0; i < missing.size(); ++i) out->made.glyphs.emplace_back(missing[i], std::move(made[i]));
+    out->made.built = regionsBuilt;
+    out->made.reusesStore = cached;
     out->sizePx = s;
     noteStage(out->stages, "geometry", 1, 0, msSince(geometryStart));
     out->cpuMs = msSince(start);
     return std::shared_ptr<PreparedScene>(std::move(out));
 }
 
-Result<void> HybridRenderer::upload(const Scene& scene, std::shared_ptr<PreparedScene> prepared) {
-    if (!prepared) return setScene(scene);
+Result<void> HybridRenderer::uploadPrepared(const Scene& scene, Prepared& p) {
     auto start = std::chrono::steady_clock::now();
-    auto* p = dynamic_cast<Prepared*>(prepared.get());
-    if (!p) return makeError(id() + ": upload() was given another renderer's prepared scene.");
-    if (scene.font != glyphsFont_) glyphs_.clear();
-    glyphsFont_ = scene.font;
-    for (auto& [g, d] : p->made) glyphs_[g] = std::move(d);
-    p->made.clear();
-    slugData_ = std::move(p->slug);
+    // The glyphs changed since prepare() counted on them: build the scene again, whole.
+    if (!glyphs_.merge(std::move(p.made), scene.font)) return setScene(scene);
+    slugData_ = std::move(p.slug);
     auto up = slugTextures_.upload(*slugData_);
     if (!up.ok()) return up;
-    atlasW_ = p->atlasW;
-    atlasH_ = p->atlasH;
-    const int channels = channels_ = p->channels;
-    rects_ = std::move(p->rects);
-    primitives_ = std::move(p->primitives);
+    atlasW_ = p.atlasW;
+    atlasH_ = p.atlasH;
+    const int channels = channels_ = p.channels;
+    rects_ = std::move(p.rects);
+    primitives_ = std::move(p.primitives);
     const GLenum internal = channels == 1 ? GL_R16 : channels == 2 ? GL_RG16 : GL_RGBA16;
     const GLenum format = channels == 1 ? GL_RED : channels == 2 ? GL_RG : GL_RGBA;
     field_ = makeTexture(GL_TEXTURE_2D);
     glTextureStorage2D(field_.get(), 1, internal, atlasW_, atlasH_);
     glPixelStorei(GL_UNPACK_ALIGNMENT, 2);
-    glTextureSubImage2D(field_.get(), 0, 0, 0, atlasW_, atlasH_, format, GL_UNSIGNED_SHORT, p->pixels.data());
+    glTextureSubImage2D(field_.get(), 0, 0, 0, atlasW_, atlasH_, format, GL_UNSIGNED_SHORT, p.pixels.data());
     glTextureParameteri(field_.get(), GL_TEXTURE_MIN_FILTER, GL_LINEAR);
     glTextureParameteri(field_.get(), GL_TEXTURE_MAG_FILTER, GL_LINEAR);
     glTextureParameteri(field_.get(), GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
     glTextureParameteri(field_.get(), GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
-    sdfBatch_.takeVertices(p->sdfBatch);
-    slugBatch_.takeVertices(p->slugBatch);
+    sdfBatch_.takeVertices(p.sdfBatch);
+    slugBatch_.takeVertices(p.slugBatch);
     sdfBatch_.upload();
     slugBatch_.upload();
-    if (sdfBatch_.vertexCount() == 0) p->quadBatch.clear();  // nothing tiled: slugBatch_ is one quad per glyph
-    quadBatch_.takeVertices(p->quadBatch);
+    if (sdfBatch_.vertexCount() == 0) p.quadBatch.clear();  // nothing tiled: slugBatch_ is one quad per glyph
+    quadBatch_.takeVertices(p.quadBatch);
     quadBatch_.upload();
-    sizePx_ = static_cast<float>(p->sizePx);
-    stats_.glyphCount = p->drawn;
+    sizePx_ = static_cast<float>(p.sizePx);
+    stats_.glyphCount = p.drawn;
     // Tiled glyphs take two calls in upright views (a view that rotates, tilts or shrinks them
     // takes one: see draw()).
     stats_.drawCalls = mode_ == HybridMode::Stencil || mode_ == HybridMode::Tiles || sdfBatch_.vertexCount() > 0 ? 2 : 1;
-    stats_.gpuBytes = p->pixels.size() * sizeof(uint16_t) + slugTextures_.gpuBytes() + sdfBatch_.gpuBytes() +
+    stats_.gpuBytes = p.pixels.size() * sizeof(uint16_t) + slugTextures_.gpuBytes() + sdfBatch_.gpuBytes() +
                       slugBatch_.gpuBytes() + quadBatch_.gpuBytes();
     // The build's CPU and GL stages, not the time the result waited between them.
-    stats_.buildMs = p->cpuMs + msSince(start);
+    stats_.buildMs = p.cpuMs + msSince(start);
     stats_.stages = createLog_;
-    for (const auto& st : p->stages) noteStage(stats_.stages, st.name, st.built, st.reused, st.ms);
+    for (const auto& st : p.stages) noteStage(stats_.stages, st.name, st.built, st.reused, st.ms);
     noteStage(stats_.stages, "upload", 1, 0, msSince(start));
     return {};
 }

@@ -11,6 +11,7 @@
 #include "hybrid_regions.h"
 #include "hybrid_regions_field.h"
 #include "gl_objects.h"
+#include "glyph_store.h"
 #include "hybrid_batch.h"
 #include "method_renderer.h"
 #include "slug_renderer.h"
@@ -40,18 +41,16 @@ RegionCounts countHybridRegions(const std::vector<uint8_t>& rgba, int width, int
 /// One line for `render --overlay regions`.
 std::string describeRegions(const RegionCounts& counts);
 
-class HybridRenderer : public MethodRenderer {
+class HybridRenderer : public StagedRenderer<HybridRenderer> {
 public:
     /// With a `cache`, the programs, the hybrids' SDFs (shared by the four modes), each glyph's
     /// regions and the Slug data whose inputs are unchanged are reused.
     static Result<std::unique_ptr<MethodRenderer>> create(HybridMode mode, const Settings& settings,
                                                           BuildCache* cache = nullptr);
     std::string id() const override;
-    Result<void> setScene(const Scene& scene) override;
     /// The per-glyph fields, selectors and regions, Slug bands, the packed atlas and the
     /// vertices (no GL); upload() makes the textures and buffers from them.
     Result<std::shared_ptr<PreparedScene>> prepare(const Scene& scene, BuildProgress* progress) const override;
-    Result<void> upload(const Scene& scene, std::shared_ptr<PreparedScene> prepared) override;
     void draw(const DrawParams& params) override;
     MethodStats stats() const override { return stats_; }
     /// The hybrids' SDF in channel 0, the selectors (combined, error) after it.
@@ -94,8 +93,7 @@ private:
     BuildCache* cache_ = nullptr;
     std::shared_ptr<const Program> sdfProgram_, slugProgram_, sdfDebug_, slugDebug_;  // stencil, tiles; combined uses slug*
     StageLog createLog_;
-    std::map<uint32_t, std::shared_ptr<const GlyphData>> glyphs_;
-    std::shared_ptr<const Font> glyphsFont_;  // the font glyphs_ belongs to (glyph indices are per font)
+    GlyphStore<GlyphData> glyphs_;
     Texture field_;
     int atlasW_ = 0, atlasH_ = 0, channels_ = 1;
     std::map<uint32_t, AtlasRect> rects_;               // the last scene's fields in field_
@@ -108,7 +106,25 @@ private:
     float sizePx_ = 1;
     MethodStats stats_;
 
-    struct Prepared;
+    friend class StagedRenderer<HybridRenderer>;
+    struct Prepared : PreparedScene {
+        GlyphsMade<GlyphData> made;  // glyphs new to this renderer
+        std::shared_ptr<const SlugData> slug;
+        StageLog stages;
+        int atlasW = 0, atlasH = 0, channels = 1;
+        std::vector<uint16_t> pixels;     // the field atlas, `channels` a texel
+        HybridBatch sdfBatch, slugBatch;  // vertices only
+        // Where glyphs are tiled: one quad per glyph of the whole scene, for views in which
+        // tiles would not draw its pixels (see draw()).
+        HybridBatch quadBatch;
+        std::map<uint32_t, HybridPrimitives> primitives;  // per glyph drawn, em
+        std::map<uint32_t, AtlasRect> rects;              // per glyph drawn, its field in `pixels`
+        int drawn = 0;
+        double sizePx = 1;
+        double cpuMs = 0;
+    };
+    /// GL stage: the field atlas and Slug textures and the vertex buffers.
+    Result<void> uploadPrepared(const Scene& scene, Prepared& p);
     /// The regions of a glyph over its hybrid SDF `sdf` (channel 0 of the result's field).
     GlyphData build(const Outline& outline, const HybridField& sdf) const;
     HybridPrimitives primitivesOf(const GlyphData& d, bool slug, double sizePx) const;

@@ -138,6 +138,22 @@ inline Result<void> setSceneInStages(MethodRenderer& renderer, const Scene& scen
     return renderer.upload(scene, std::move(prepared.value()));
 }
 
+/// The base of a renderer with both stages (`class R : public StagedRenderer<R>`). R has a
+/// nested `Prepared`, the PreparedScene its prepare() makes, and `uploadPrepared(scene,
+/// Prepared&)`, its upload() of one (both visible to this base). setScene() is
+/// setSceneInStages(); upload() of no prepared scene is setScene(), of another renderer's an error.
+template <class R>
+class StagedRenderer : public MethodRenderer {
+public:
+    Result<void> setScene(const Scene& scene) final { return setSceneInStages(*this, scene); }
+    Result<void> upload(const Scene& scene, std::shared_ptr<PreparedScene> prepared) final {
+        if (!prepared) return setScene(scene);
+        auto* own = dynamic_cast<typename R::Prepared*>(prepared.get());
+        if (!own) return makeError(id() + ": upload() was given another renderer's prepared scene.");
+        return static_cast<R&>(*this).uploadPrepared(scene, *own);
+    }
+};
+
 /// parallelFor over a prepare() stage's `n` items, reporting `stage` to `progress` (may be
 /// null) as items finish and skipping the rest once it is cancelled. False when cancelled.
 template <class F>

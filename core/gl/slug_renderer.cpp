@@ -113,23 +113,9 @@ Result<std::unique_ptr<MethodRenderer>> SlugRenderer::create(const Settings& s, 
     return std::unique_ptr<MethodRenderer>(std::move(r));
 }
 
-namespace {
-
-struct SlugPrepared : PreparedScene {
-    std::shared_ptr<const SlugData> data;
-    StageLog stages;
-    std::vector<SlugVertex> verts;
-    int drawn = 0;
-    double cpuMs = 0;
-};
-
-}  // namespace
-
-Result<void> SlugRenderer::setScene(const Scene& scene) { return setSceneInStages(*this, scene); }
-
 Result<std::shared_ptr<PreparedScene>> SlugRenderer::prepare(const Scene& scene, BuildProgress* progress) const {
     auto start = std::chrono::steady_clock::now();
-    auto out = std::make_shared<SlugPrepared>();
+    auto out = std::make_shared<Prepared>();
     std::set<uint32_t> wanted;
     for (const auto& g : scene.glyphs) wanted.insert(g.glyph);
     std::vector<uint32_t> order(wanted.begin(), wanted.end());
@@ -161,26 +147,23 @@ Result<std::shared_ptr<PreparedScene>> SlugRenderer::prepare(const Scene& scene,
     return std::shared_ptr<PreparedScene>(std::move(out));
 }
 
-Result<void> SlugRenderer::upload(const Scene& scene, std::shared_ptr<PreparedScene> prepared) {
-    if (!prepared) return setScene(scene);
+Result<void> SlugRenderer::uploadPrepared(const Scene& scene, Prepared& p) {
     auto start = std::chrono::steady_clock::now();
-    auto* p = dynamic_cast<SlugPrepared*>(prepared.get());
-    if (!p) return makeError(id() + ": upload() was given another renderer's prepared scene.");
-    data_ = std::move(p->data);
+    data_ = std::move(p.data);
     auto up = textures_.upload(*data_);
     if (!up.ok()) return up;
-    const std::vector<SlugVertex>& verts = p->verts;
+    const std::vector<SlugVertex>& verts = p.verts;
     const double s = scene.sizePx;
-    const int drawn = p->drawn;
+    const int drawn = p.drawn;
     buffer_.upload(verts.data(), verts.size(), sizeof(SlugVertex), slugVertexFormat());
     sizePx_ = static_cast<float>(s);
     stats_.glyphCount = drawn;
     stats_.drawCalls = 1;
     stats_.gpuBytes = textures_.gpuBytes() + buffer_.gpuBytes();
     // The build's CPU and GL stages, not the time the result waited between them.
-    stats_.buildMs = p->cpuMs + msSince(start);
+    stats_.buildMs = p.cpuMs + msSince(start);
     stats_.stages = createLog_;
-    for (const auto& st : p->stages) noteStage(stats_.stages, st.name, st.built, st.reused, st.ms);
+    for (const auto& st : p.stages) noteStage(stats_.stages, st.name, st.built, st.reused, st.ms);
     noteStage(stats_.stages, "upload", 1, 0, msSince(start));
     return {};
 }

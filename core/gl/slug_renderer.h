@@ -35,17 +35,15 @@ double slugAutoBudget();
 /// SLUG_EVEN_ODD).
 std::vector<std::string> slugDefines(SlugAa aa, bool evenOdd);
 
-class SlugRenderer : public MethodRenderer {
+class SlugRenderer : public StagedRenderer<SlugRenderer> {
 public:
     /// `plain`: the thesis's band walk only (SLUG_PLAIN: no cell shortcut, rays towards +x, +y);
     /// the same coverage, slower — for comparisons.
     static Result<std::unique_ptr<MethodRenderer>> create(const Settings& settings, bool plain = false,
                                                           BuildCache* cache = nullptr);
     std::string id() const override { return "slug"; }
-    Result<void> setScene(const Scene& scene) override;
     /// CPU stage: curve and band data and the vertices; upload() makes the textures and buffer.
     Result<std::shared_ptr<PreparedScene>> prepare(const Scene& scene, BuildProgress* progress) const override;
-    Result<void> upload(const Scene& scene, std::shared_ptr<PreparedScene> prepared) override;
     void draw(const DrawParams& params) override;
     MethodStats stats() const override { return stats_; }
     std::vector<ProgramSource> programs() const override { return {{"main", "slug.vert", "slug.frag", defines_}}; }
@@ -56,6 +54,16 @@ public:
     void setProbe(bool on) { probe_ = on; }
 
 private:
+    friend class StagedRenderer<SlugRenderer>;
+    struct Prepared : PreparedScene {
+        std::shared_ptr<const SlugData> data;
+        StageLog stages;
+        std::vector<SlugVertex> verts;
+        int drawn = 0;
+        double cpuMs = 0;
+    };
+    /// GL stage: the curve and band textures and the vertex buffer.
+    Result<void> uploadPrepared(const Scene& scene, Prepared& p);
     SlugSettings settings_;
     BuildCache* cache_ = nullptr;
     std::vector<std::string> defines_;  // program_'s
