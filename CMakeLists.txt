@@ -59,13 +59,14 @@ add_library(gs_commands STATIC ${GS_CMD_SOURCES})
 target_include_directories(gs_commands PUBLIC app/commands)
 target_link_libraries(gs_commands PUBLIC gs_gl nlohmann_json::nlohmann_json)
 target_compile_definitions(gs_commands PUBLIC GLYPHSCOPE_VERSION="${PROJECT_VERSION}")
+target_compile_definitions(gs_commands PRIVATE GS_SOURCE_DIR="${CMAKE_SOURCE_DIR}")  # table's thesis CSV
 
 # The inspector's model without its window (state, options, persistence, copy-as-command, the
 # chart run): no ImGui, GLFW or OpenImageIO, so every build has it and the tests drive it in process.
-set(GS_INSPECTOR_MODEL_SOURCES ui/inspector_state.cpp app/inspector_persist.cpp app/inspector_options.cpp
-    app/inspector_command.cpp app/inspector_chart.cpp app/chart_data.cpp app/chart.cpp)
+set(GS_INSPECTOR_MODEL_SOURCES ui/inspector_state.cpp app/inspector/inspector_persist.cpp
+    app/inspector/inspector_options.cpp app/inspector/inspector_command.cpp app/inspector/inspector_chart.cpp)
 add_library(gs_inspector_model STATIC ${GS_INSPECTOR_MODEL_SOURCES})
-target_include_directories(gs_inspector_model PUBLIC app ui)
+target_include_directories(gs_inspector_model PUBLIC app/inspector ui)
 target_link_libraries(gs_inspector_model PUBLIC gs_commands)
 
 add_executable(glyphscope-bench app/bench_main.cpp)
@@ -76,20 +77,23 @@ if(GLYPHSCOPE_INSPECTOR)
   pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)
   pkg_check_modules(GLFW REQUIRED IMPORTED_TARGET glfw3)
   file(GLOB GS_UI_SOURCES CONFIGURE_DEPENDS ui/*.cpp)
-  file(GLOB GS_APP_SOURCES CONFIGURE_DEPENDS app/*.cpp)
-  list(FILTER GS_APP_SOURCES EXCLUDE REGEX "(bench_main|image_io_module)\\.cpp$")
+  # app/commands/images and app/commands/export: the commands that write image files (render,
+  # reference, compare, chart, export), in glyphscope only.
+  file(GLOB GS_APP_SOURCES CONFIGURE_DEPENDS app/main.cpp app/inspector/*.cpp app/commands/images/*.cpp
+       app/commands/export/*.cpp)
+  list(FILTER GS_APP_SOURCES EXCLUDE REGEX "image_io_module\\.cpp$")
   list(TRANSFORM GS_INSPECTOR_MODEL_SOURCES PREPEND ${CMAKE_SOURCE_DIR}/)
   list(REMOVE_ITEM GS_APP_SOURCES ${GS_INSPECTOR_MODEL_SOURCES})
   list(REMOVE_ITEM GS_UI_SOURCES ${GS_INSPECTOR_MODEL_SOURCES})
   # OpenImageIO only in a module beside the executable, opened on the first image read or write
-  # (app/image_io.cpp): its ~265 libraries would otherwise load with every command.
-  add_library(glyphscope-imageio MODULE app/image_io_module.cpp)
+  # (app/commands/images/image_io.cpp): its ~265 libraries would otherwise load with every command.
+  add_library(glyphscope-imageio MODULE app/commands/images/image_io_module.cpp)
   set_target_properties(glyphscope-imageio PROPERTIES PREFIX "" CXX_VISIBILITY_PRESET hidden
                         LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
   target_link_libraries(glyphscope-imageio PRIVATE PkgConfig::OIIO)
   add_executable(glyphscope ${GS_APP_SOURCES} ${GS_UI_SOURCES})
   set_target_properties(glyphscope PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
-  target_include_directories(glyphscope PRIVATE app ui)
+  target_include_directories(glyphscope PRIVATE app/inspector app/commands/images app/commands/export ui)
   target_link_libraries(glyphscope PRIVATE gs_inspector_model PkgConfig::IMGUI PkgConfig::GLFW ${CMAKE_DL_LIBS})
   target_compile_definitions(glyphscope PRIVATE GS_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
   add_dependencies(glyphscope glyphscope-imageio)

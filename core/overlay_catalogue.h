@@ -2,7 +2,7 @@
 // state's key, the panel's id), its kind (a renderer debug view, a CPU composite over the
 // image, or inspector-only), whether `render --overlay` has it, and what the method must have.
 // Parsing, naming, persistence, copy-as-command and the inspector's redraw key iterate the
-// rows; each overlay's drawing stays with its code (app/overlays.cpp, app/inspector_overlays.cpp).
+// rows; each overlay's drawing stays with its code (app/commands/images/overlays.cpp, app/inspector/inspector_overlays.cpp).
 // A new overlay is an enumerator, its row and its drawing code.
 #pragma once
 #include <array>

@@ -12,7 +12,7 @@
 using namespace gs;
 
 
-TEST(GpuMsdf, BeatsSdfAtLargeSizesOnOpenSans) {
+TEST(MsdfGpu, BeatsSdfAtLargeSizesOnOpenSans) {
     GS_REQUIRE_GPU();
     // On the whole ascii set (the figures): MSDF 64 1.03 / 0.91 grey at 96 / 192 px
     // against SDF 64 1.98 / 2.81, and msdfgen's 1.11 / 1.04. Here a subset with many corners,
@@ -25,7 +25,7 @@ TEST(GpuMsdf, BeatsSdfAtLargeSizesOnOpenSans) {
     }
 }
 
-TEST(GpuMsdf, BlankenburgAndInitialsBelowSdf) {
+TEST(MsdfGpu, BlankenburgAndInitialsBelowSdf) {
     GS_REQUIRE_GPU();
     QualityRun m = test::measureQuality("msdf", Settings{}, "Blankenburg_UNZ1A.ttf", 192, "ABRkx4*");
     QualityRun s = test::measureQuality("sdf", Settings{}, "Blankenburg_UNZ1A.ttf", 192, "ABRkx4*");
@@ -40,7 +40,7 @@ TEST(GpuMsdf, BlankenburgAndInitialsBelowSdf) {
     for (const auto& g : mi.glyphs) EXPECT_EQ(g.error.speckles, 0) << static_cast<char>(g.glyph.codepoint);
 }
 
-TEST(GpuMsdf, ShaderMatchesTheCpuReconstruction) {
+TEST(MsdfGpu, ShaderMatchesTheCpuReconstruction) {
     GS_REQUIRE_GPU();
     // The shader filters in float from textureGather, so llvmpipe draws what the CPU
     // reconstruction does; the only differences are float rounding at a pixel's 8-bit output.
@@ -76,7 +76,7 @@ TEST(GpuMsdf, ShaderMatchesTheCpuReconstruction) {
     EXPECT_EQ(off, 0);
 }
 
-TEST(GpuMsdf, MtsdfUsesTrueDistanceWhenMinified) {
+TEST(MsdfGpu, MtsdfUsesTrueDistanceWhenMinified) {
     GS_REQUIRE_GPU();
     // Magnified, MTSDF draws the median as MSDF does; minified (24 px is 2.7 texels a
     // pixel) the true distance in alpha takes over. Ascii set: MSDF 2.49 / 0.91 at 24 / 192

@@ -73,7 +73,7 @@ GreyImage draw(const std::string& method, const Settings& s, double size, double
 
 }  // namespace
 
-TEST(GpuMtsdf, BelowSdfAndMsdfAtEverySize) {
+TEST(MtsdfGpu, BelowSdfAndMsdfAtEverySize) {
     GS_REQUIRE_GPU();
     // Measured (2026-12-17, llvmpipe) on this subset: MTSDF 1.03 / 2.17 / 0.97 / 0.76 / 0.73 at
     // 12 / 24 / 48 / 96 / 192 px; SDF 64 5.41 / 2.64 / 1.91 / 2.85 / 3.91; MSDF 64 5.92 / 3.19 /
@@ -87,7 +87,7 @@ TEST(GpuMtsdf, BelowSdfAndMsdfAtEverySize) {
     }
 }
 
-TEST(GpuMtsdf, SixteenBitsBeatEightAtLargeSizes) {
+TEST(MtsdfGpu, SixteenBitsBeatEightAtLargeSizes) {
     GS_REQUIRE_GPU();
     // The 8-bit step (2 · spread / 255 texels) is 0.14 px of edge position at 192 px; measured
     // 1.22 (8 bits, gather) and 1.93 (8 bits through llvmpipe's 8-bit filter) against 0.73.
@@ -100,7 +100,7 @@ TEST(GpuMtsdf, SixteenBitsBeatEightAtLargeSizes) {
     EXPECT_LT(narrow, rmseOf("mtsdf", eight, 192));
 }
 
-TEST(GpuMtsdf, BoxStepAndFootprintEachLowerTheError) {
+TEST(MtsdfGpu, BoxStepAndFootprintEachLowerTheError) {
     GS_REQUIRE_GPU();
     // Measured: linear step 1.52 / 0.95 at 48 / 192 px against the box step's 0.97 / 0.73; at 12 px
     // one distance a pixel 5.40 against four half-pixel distances 1.03.
@@ -112,7 +112,7 @@ TEST(GpuMtsdf, BoxStepAndFootprintEachLowerTheError) {
     EXPECT_LT(rmseOf("mtsdf", Settings{}, 12), 0.3 * rmseOf("mtsdf", onePoint, 12));
 }
 
-TEST(GpuMtsdf, HardwareFilterOf16BitsDrawsTheGatherPixels) {
+TEST(MtsdfGpu, HardwareFilterOf16BitsDrawsTheGatherPixels) {
     GS_REQUIRE_GPU();
     // One filtered fetch of RGBA16 against the shader's own filter of the same texels, from
     // gathers in float: the same pixels but for rounding (measured on llvmpipe: identical).
@@ -127,7 +127,7 @@ TEST(GpuMtsdf, HardwareFilterOf16BitsDrawsTheGatherPixels) {
     }
 }
 
-TEST(GpuMtsdf, BoxQuadsDrawTheFieldQuadsPixels) {
+TEST(MtsdfGpu, BoxQuadsDrawTheFieldQuadsPixels) {
     GS_REQUIRE_GPU();
     // The outline's box dilated by half a pixel against the whole padded field: pixels outside the
     // dilated box are more than half a pixel from the outline, so both draw them empty. Upright,
@@ -154,7 +154,7 @@ TEST(GpuMtsdf, BoxQuadsDrawTheFieldQuadsPixels) {
         }
 }
 
-TEST(GpuMtsdf, MedianOf16BitsMatchesTheCpuReconstruction) {
+TEST(MtsdfGpu, MedianOf16BitsMatchesTheCpuReconstruction) {
     GS_REQUIRE_GPU();
     // With the linear step and the true distance never mixed in, the shader draws the median of
     // the hardware-filtered 16-bit channels, which the CPU reconstruction models exactly.

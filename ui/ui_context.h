@@ -9,7 +9,7 @@
 namespace gs::ui {
 
 /// The UI font's size at a content scale of 1 (ImGui's size, ascender to descender: about
-/// 12.5 px per em of Open Sans); app/inspector.cpp loads it times the monitor's scale.
+/// 12.5 px per em of Open Sans); app/inspector/inspector.cpp loads it times the monitor's scale.
 constexpr float kUiFontPx = 17;
 /// A width or height written for the font at kUiFontPx, scaled with the font in use.
 float uiPx(float px);

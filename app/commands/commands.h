@@ -14,7 +14,7 @@ int runMethods(const std::vector<std::string>& args);
 /// What `methods --json` and `methods` print: the method table and the parameter registry.
 nlohmann::json methodsJson();
 std::string methodsText();
-/// `chart` and `table` read JSON reports back (app/chart_command.cpp, app/table_command.cpp);
+/// `chart` and `table` read JSON reports back (app/commands/images/chart_command.cpp, app/commands/table_command.cpp);
 /// only the full glyphscope binary has them (chart writes PNG).
 int runChart(const std::vector<std::string>& args, const std::string& commandLine);
 int runTable(const std::vector<std::string>& args, const std::string& commandLine);

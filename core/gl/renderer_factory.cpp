@@ -25,7 +25,7 @@ std::vector<std::string> stepDefines(const Settings& s) {
 
 // GS_FIELD_QUADS=box|field: every field method draws dilated quads of the outline's box, or the
 // whole field's quad; unset, mtsdf draws box quads and sdf and msdf the field's (thesis 3.3).
-// An experiment of speed: the two draw the same pixels (test GpuMtsdf.BoxQuadsDrawTheFieldQuadsPixels).
+// An experiment of speed: the two draw the same pixels (test MtsdfGpu.BoxQuadsDrawTheFieldQuadsPixels).
 // Read once per process.
 Result<bool> boxQuads(bool byDefault) {
     static const std::string value = [] {

@@ -1,6 +1,6 @@
 // The inspector's application core between the panels and the GL: owns the state, the
 // fonts, the panes and their rebuilds, runs one frame of UI, and saves screenshots.
-// The GLFW window and the ImGui backends are app/inspector.cpp's; this needs only a context.
+// The GLFW window and the ImGui backends are app/inspector/inspector.cpp's; this needs only a context.
 #pragma once
 #include <nlohmann/json.hpp>
 
@@ -35,7 +35,7 @@ public:
     Result<std::string> saveViewScreenshot(const std::string& dir);
     /// The whole window (read from the back buffer) at `path`, with `path`.json.
     Result<void> saveWindowScreenshot(const std::string& path, int fbWidth, int fbHeight);
-    /// `glyphscope export` of the active pane into a new folder of `dir` (app/inspector_export.cpp);
+    /// `glyphscope export` of the active pane into a new folder of `dir` (app/inspector/inspector_export.cpp);
     /// the folder.
     Result<std::string> exportActivePane(const std::string& dir);
     /// A dropped file: opened as the font.

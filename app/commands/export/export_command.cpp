@@ -1,4 +1,4 @@
-// `glyphscope export`: the command line of app/scene_export.h, and its replay from a manifest.
+// `glyphscope export`: the command line of app/commands/export/scene_export.h, and its replay from a manifest.
 #include <cstdio>
 #include <fstream>
 #include <nlohmann/json.hpp>

@@ -1,4 +1,4 @@
-// The inspector's entry: with a display, the window (app/inspector.cpp); without one, the
+// The inspector's entry: with a display, the window (app/inspector/inspector.cpp); without one, the
 // default comparison rendered headless into screenshots/, and its path printed.
 #include <cstdio>
 #include <cstdlib>

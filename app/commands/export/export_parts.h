@@ -1,4 +1,4 @@
-// The pieces of an export (app/scene_export.h) shared by the method writers: the glyph list,
+// The pieces of an export (app/commands/export/scene_export.h) shared by the method writers: the glyph list,
 // metrics and kerning in msdf-atlas-gen's units, texture read-back and the standalone shaders.
 // Each writer puts its files into the export folder; none of them builds glyph data itself.
 #pragma once
@@ -77,7 +77,7 @@ Result<Json> writeSlugTextures(ExportContext& c, const SlugData& d, const std::s
 /// A glyph's place in the band texture: bandStart, hBands, vBands, bandTransform, curves.
 Json slugGlyphJson(const SlugGlyphInfo& g);
 
-/// The method writers (app/export_fields.cpp, export_slug.cpp, export_hybrid.cpp).
+/// The method writers (app/commands/export/export_fields.cpp, export_slug.cpp, export_hybrid.cpp).
 Result<void> exportFieldMethod(ExportContext& c);
 Result<void> exportSlugMethod(ExportContext& c);
 Result<void> exportHybridMethod(ExportContext& c);

@@ -1,7 +1,7 @@
 // The inspector's chart panel run (issue 7): quality (docs/protocols.md's RMSE protocol) and a quick
 // bench for the current font over chosen method variants and sizes, one configuration
 // (variant, size) per frame on the GL thread, into the same JSON as `glyphscope quality` and
-// `glyphscope bench`, then the chart of app/chart.h from them. No ImGui and no window here.
+// `glyphscope bench`, then the chart of app/commands/chart.h from them. No ImGui and no window here.
 #pragma once
 #include <nlohmann/json.hpp>
 

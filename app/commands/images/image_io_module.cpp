@@ -1,6 +1,6 @@
 // glyphscope-imageio.so: image files through OpenImageIO, behind the C interface of
-// app/image_io_abi.h. Debian's OpenImageIO pulls in ~265 shared libraries (GDAL, OpenCV, …),
-// so `glyphscope` opens this module only when it first reads or writes an image (app/image_io.cpp).
+// app/commands/images/image_io_abi.h. Debian's OpenImageIO pulls in ~265 shared libraries (GDAL, OpenCV, …),
+// so `glyphscope` opens this module only when it first reads or writes an image (app/commands/images/image_io.cpp).
 #include <OpenImageIO/imageio.h>
 
 #include <cstdio>

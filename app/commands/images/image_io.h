@@ -1,5 +1,5 @@
 // PNG files through OpenImageIO, loaded on first use from glyphscope-imageio.so beside the
-// executable (app/image_io.cpp); glyphscope-bench writes JSON only.
+// executable (app/commands/images/image_io.cpp); glyphscope-bench writes JSON only.
 #pragma once
 #include <cstdint>
 #include <string>

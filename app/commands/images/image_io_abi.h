@@ -1,5 +1,5 @@
 // The plain C interface between `glyphscope` and its image module, glyphscope-imageio.so
-// (app/image_io_module.cpp, the one file that uses OpenImageIO). Only C types cross it, so the
+// (app/commands/images/image_io_module.cpp, the one file that uses OpenImageIO). Only C types cross it, so the
 // executable need not load OpenImageIO's libraries until an image is read or written.
 #pragma once
 #include <stddef.h>

@@ -11,7 +11,7 @@
 using namespace gs;
 
 
-TEST(GpuAtlas, AutoSizeAtIntegerOriginIsTheReference) {
+TEST(AtlasGpu, AutoSizeAtIntegerOriginIsTheReference) {
     GS_REQUIRE_GPU();
     // atlas.px=auto at an integer pen copies the exact coverage texel for texel: only the
     // 8-bit rounding remains (≤ 0.5 grey, RMSE well under 0.3).
@@ -22,7 +22,7 @@ TEST(GpuAtlas, AutoSizeAtIntegerOriginIsTheReference) {
     }
 }
 
-TEST(GpuAtlas, FixedSizeMagnifiedIsBlurry) {
+TEST(AtlasGpu, FixedSizeMagnifiedIsBlurry) {
     GS_REQUIRE_GPU();
     // A 24 px atlas drawn at 96 px: bilinear magnification blurs edges (thesis 1.4.1).
     Settings s;
@@ -32,7 +32,7 @@ TEST(GpuAtlas, FixedSizeMagnifiedIsBlurry) {
     EXPECT_LT(q.rmse.mean, 40.0);  // measured 28.9 (blur, not misplacement: the error is symmetric about the edges)
 }
 
-TEST(GpuAtlas, FreeTypeSourcesAreCloseButNotExact) {
+TEST(AtlasGpu, FreeTypeSourcesAreCloseButNotExact) {
     GS_REQUIRE_GPU();
     Settings s;
     s.atlas.source = AtlasSource::FreeType;
@@ -45,7 +45,7 @@ TEST(GpuAtlas, FreeTypeSourcesAreCloseButNotExact) {
     EXPECT_GT(hinted.rmse.mean, unhinted.rmse.mean);
 }
 
-TEST(GpuSdf, MatchesTheThesisBandOnOpenSans) {
+TEST(SdfGpu, MatchesTheThesisBandOnOpenSans) {
     GS_REQUIRE_GPU();
     // Thesis Table 7.4, SDF (64 × 64): 2.29, 1.37, 1.95, 2.92 at 24–192 px; issue 2 asks ±25%.
     const std::pair<double, double> rows[] = {{24, 2.29}, {48, 1.37}, {96, 1.95}, {192, 2.92}};
@@ -55,7 +55,7 @@ TEST(GpuSdf, MatchesTheThesisBandOnOpenSans) {
     }
 }
 
-TEST(GpuSdf, LowResolutionRoundsCornersAtLargeSizes) {
+TEST(SdfGpu, LowResolutionRoundsCornersAtLargeSizes) {
     GS_REQUIRE_GPU();
     Settings lo, hi;
     lo.sdf.res = 16;
@@ -65,7 +65,7 @@ TEST(GpuSdf, LowResolutionRoundsCornersAtLargeSizes) {
     EXPECT_GT(eLo, 2.0 * eHi);
 }
 
-TEST(GpuScene, RotatedSdfTextMatchesRotatedReference) {
+TEST(SceneGpu, RotatedSdfTextMatchesRotatedReference) {
     GS_REQUIRE_GPU();
     auto f = test::loadFont("OpenSans-Regular.ttf");
     ASSERT_TRUE(f);

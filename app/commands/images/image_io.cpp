@@ -1,5 +1,5 @@
 // Image files for `glyphscope`: the OpenImageIO code lives in the module glyphscope-imageio.so
-// beside the executable (app/image_io_module.cpp), opened with dlopen on the first read or write,
+// beside the executable (app/commands/images/image_io_module.cpp), opened with dlopen on the first read or write,
 // so commands that write no image (and --help) never load OpenImageIO's ~265 libraries.
 #include "image_io.h"
 

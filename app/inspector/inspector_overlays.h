@@ -1,6 +1,6 @@
 // The inspector's overlays beyond `render --overlay`: the triangles a renderer drew (read
 // back from its vertex buffers while it draws), and the distance-field texels themselves.
-// Both draw into an RGB image, top row first. The CLI overlays stay in app/overlays.h.
+// Both draw into an RGB image, top row first. The CLI overlays stay in app/commands/images/overlays.h.
 #pragma once
 #include <functional>
 #include <vector>
