@@ -4,7 +4,7 @@
 // do, it picks one where edges lying close together (both sides of a thin stroke, the two
 // sides of an ink trap) also differ, so each keeps a channel of its own and bilinear
 // filtering does not thin the stroke. It computes no distances (msdf_generator) and
-// resolves no overlaps (msdf_boundary).
+// resolves no overlaps (overlap_removal).
 #pragma once
 #include <cstdint>
 #include <vector>

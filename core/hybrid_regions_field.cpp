@@ -4,7 +4,7 @@
 #include <chrono>
 #include <cmath>
 
-#include "msdf_boundary.h"
+#include "overlap_removal.h"
 #include "sdf_generator.h"
 #include "stopwatch.h"
 

@@ -7,9 +7,9 @@
 
 #include "curve_math.h"
 #include "edge_coloring.h"
-#include "msdf_boundary.h"
 #include "msdf_distance.h"
 #include "msdf_error_correction.h"
+#include "overlap_removal.h"
 #include "scanline_winding.h"
 #include "sdf_generator.h"
 #include "stopwatch.h"

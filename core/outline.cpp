@@ -120,13 +120,19 @@ double Outline::signedArea() const {
 }
 
 void Outline::reverse() {
-    for (auto& contour : contours) {
-        std::reverse(contour.curves.begin(), contour.curves.end());
-        for (auto& c : contour.curves) std::swap(c.p0, c.p2);
+    for (std::size_t k = 0; k < std::max(contours.size(), cubicContours.size()); ++k) reverseContour(k);
+}
+
+void Outline::reverseContour(std::size_t k) {
+    if (k < contours.size()) {
+        auto& curves = contours[k].curves;
+        std::reverse(curves.begin(), curves.end());
+        for (auto& c : curves) std::swap(c.p0, c.p2);
     }
-    for (auto& contour : cubicContours) {
-        std::reverse(contour.curves.begin(), contour.curves.end());
-        for (auto& c : contour.curves) {
+    if (k < cubicContours.size()) {
+        auto& curves = cubicContours[k].curves;
+        std::reverse(curves.begin(), curves.end());
+        for (auto& c : curves) {
             std::swap(c.p0, c.p3);
             std::swap(c.p1, c.p2);
         }
@@ -138,6 +144,56 @@ int windingNumber(const Outline& outline, Vec2 p) {
     for (const auto& contour : outline.contours)
         for (const auto& c : contour.curves) w += crossingWinding(c, p);
     return w;
+}
+
+namespace {
+
+constexpr double kMinCurveEm = 1e-9;  // far below a pixel at any size the tool draws
+
+double polygonLength(const QuadCurve& c) { return glm::length(c.p1 - c.p0) + glm::length(c.p2 - c.p1); }
+
+// Appends what `c` is: nothing (too short), one segment, two (straight out and back) or c itself.
+void splitDegenerate(const QuadCurve& c, std::vector<QuadCurve>& out) {
+    if (polygonLength(c) <= kMinCurveEm) return;
+    Vec2 d = c.p2 - c.p0, e = c.p1 - c.p0;
+    if (std::abs(d.x * e.y - d.y * e.x) > 1e-9 * glm::length(e) * glm::length(d)) {
+        out.push_back(c);
+        return;
+    }
+    // Straight: the parameter where it turns, if it does, from the control point's position
+    // along the line (b) and the end's (cEnd): the derivative's root 2(1 − t)b + 2t(cEnd − b) = 0.
+    double len = glm::length(d) > 0.0 ? glm::length(d) : glm::length(e);
+    Vec2 u = glm::length(d) > 0.0 ? d / len : e / len;
+    double b = glm::dot(e, u), cEnd = glm::dot(d, u), den = -2.0 * b + cEnd;
+    double tTurn = std::abs(den) > 0.0 ? -b / den : 0.5;
+    if (tTurn > 1e-9 && tTurn < 1.0 - 1e-9 && glm::dot(e, c.p2 - c.p1) < 0.0) {
+        Vec2 turn = c.eval(tTurn);
+        out.push_back({c.p0, 0.5 * (c.p0 + turn), turn});
+        out.push_back({turn, 0.5 * (turn + c.p2), c.p2});
+    } else {
+        out.push_back({c.p0, 0.5 * (c.p0 + c.p2), c.p2});
+    }
+}
+
+bool sameCurve(const QuadCurve& a, const QuadCurve& b) { return a.p0 == b.p0 && a.p1 == b.p1 && a.p2 == b.p2; }
+
+}  // namespace
+
+bool removeDegenerateCurves(Outline& outline) {
+    bool changed = false;
+    std::vector<Contour> kept;
+    for (const auto& contour : outline.contours) {
+        std::vector<QuadCurve> curves;
+        for (const auto& c : contour.curves) splitDegenerate(c, curves);
+        // A split's halves may themselves be too short.
+        std::erase_if(curves, [](const QuadCurve& c) { return polygonLength(c) <= kMinCurveEm; });
+        for (std::size_t i = 0; i < curves.size(); ++i) curves[i].p0 = curves[(i + curves.size() - 1) % curves.size()].p2;
+        changed = changed || curves.size() != contour.curves.size() ||
+                  !std::equal(curves.begin(), curves.end(), contour.curves.begin(), sameCurve);
+        if (!curves.empty()) kept.push_back({std::move(curves)});
+    }
+    if (changed) outline.contours = std::move(kept);
+    return changed;
 }
 
 }  // namespace gs

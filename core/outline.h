@@ -80,6 +80,8 @@ struct Outline {
     double signedArea() const;
     /// Reverses every contour, the cubic ones too.
     void reverse();
+    /// Reverses contour k, and cubic contour k where there is one.
+    void reverseContour(std::size_t k);
 };
 
 /// Exact bounding box of one quadratic.
@@ -87,5 +89,11 @@ Box curveBounds(const QuadCurve& c);
 
 /// Winding number of the outline around point p (ray towards +x, nonzero rule: inside when ≠ 0).
 int windingNumber(const Outline& outline, Vec2 p);
+
+/// Curves shorter than 1e-9 em (control polygon) carry no direction: removes them and closes the
+/// gap; a straight curve becomes a segment with its control point at the chord's midpoint, two
+/// where its control point lies beyond an end (it runs out and back: a cusp). Contours left
+/// without curves go; the cubic contours are left as they are. True when anything changed.
+bool removeDegenerateCurves(Outline& outline);
 
 }  // namespace gs

@@ -7,141 +7,19 @@
 #include <numeric>
 #include <vector>
 
+#include "curve_crossings.h"
 #include "curve_math.h"
 
 namespace gs {
 
 namespace {
 
-// Points this close are one point: far below any pixel (2·10⁻⁶ px at 2,000 px per em) and far
-// above double round-off at the ±64 em outlines allow.
-constexpr double kSnapEm = 1e-9;
-// A sub-curve this close to its chord meets others as a segment.
-constexpr double kFlatEm = 1e-12;
-// Subdivision steps a pair may take: past it the pair runs together over a length (partly
-// coincident curved pieces), which this file does not resolve.
-constexpr int kMaxSteps = 50000;
 // Pairs of curves whose hulls meet, and crossings, per outline: past these (tens of thousands of
 // curves, or a star of segments through one point) the outline is left as it is.
 constexpr long kMaxPairs = 2000000;
 constexpr int kMaxCrossings = 20000;
 // Ray tests to classify the pieces of crossed contours (each against every piece): about a second.
 constexpr long kMaxClassifyTests = 50000000;
-
-double cross(Vec2 a, Vec2 b) { return a.x * b.y - a.y * b.x; }
-
-Box hull(const QuadCurve& c) {
-    Box b;
-    b.add(c.p0), b.add(c.p1), b.add(c.p2);
-    return b;
-}
-
-bool meet(const Box& a, const Box& b, double eps) {
-    return a.lo.x <= b.hi.x + eps && b.lo.x <= a.hi.x + eps && a.lo.y <= b.hi.y + eps && b.lo.y <= a.hi.y + eps;
-}
-
-// A straight curve traversed one way: its control point on the chord, between the ends.
-bool straight(const QuadCurve& c) {
-    Vec2 d = c.p2 - c.p0;
-    double len2 = glm::dot(d, d);
-    if (len2 == 0) return false;
-    double f1 = glm::dot(c.p1 - c.p0, d) / len2;
-    return std::abs(cross(d, c.p1 - c.p0)) <= 1e-13 * len2 && f1 >= 0 && f1 <= 1;
-}
-
-// The parameter of a straight curve where it has covered the fraction f of its chord:
-// f(t) = 2t(1 − t)·f1 + t² with f1 the control point's fraction.
-double lineParam(const QuadCurve& c, double f) {
-    Vec2 d = c.p2 - c.p0;
-    double f1 = glm::dot(c.p1 - c.p0, d) / glm::dot(d, d);
-    std::array<double, 2> r;
-    int n = solveQuadratic(1 - 2 * f1, 2 * f1, -f, r);
-    double best = f, dist = 1e300;
-    for (int i = 0; i < n; ++i) {
-        double e = r[i] < 0 ? -r[i] : r[i] > 1 ? r[i] - 1 : 0;
-        if (e < dist) dist = e, best = std::clamp(r[i], 0.0, 1.0);
-    }
-    return best;
-}
-
-struct Hit {
-    double t, s;  // on the first and the second curve of the pair
-};
-
-// Intersections of two curves by subdivision of the one with the larger hull, down to segments.
-struct PairFinder {
-    std::vector<Hit>& hits;
-    int steps = 0;
-
-    bool find(const QuadCurve& a, double a0, double a1, const QuadCurve& b, double b0, double b1) {
-        if (++steps > kMaxSteps) return false;
-        Box ha = hull(a), hb = hull(b);
-        if (!meet(ha, hb, kSnapEm)) return true;
-        bool flatA = glm::length(a.p1 - 0.5 * (a.p0 + a.p2)) <= kFlatEm;
-        bool flatB = glm::length(b.p1 - 0.5 * (b.p0 + b.p2)) <= kFlatEm;
-        if (flatA && flatB) {
-            chords(a, a0, a1, b, b0, b1);
-            return true;
-        }
-        // The larger hull splits (a flat one too: a long line's hull would hold every piece of
-        // a curve beside it otherwise).
-        bool splitA = glm::length(ha.size()) >= glm::length(hb.size());
-        const QuadCurve& c = splitA ? a : b;
-        Vec2 l = 0.5 * (c.p0 + c.p1), r = 0.5 * (c.p1 + c.p2), m = 0.5 * (l + r);
-        QuadCurve left{c.p0, l, m}, right{m, r, c.p2};
-        if (splitA) {
-            double am = 0.5 * (a0 + a1);
-            return find(left, a0, am, b, b0, b1) && find(right, am, a1, b, b0, b1);
-        }
-        double bm = 0.5 * (b0 + b1);
-        return find(a, a0, a1, left, b0, bm) && find(a, a0, a1, right, bm, b1);
-    }
-
-    void chords(const QuadCurve& a, double a0, double a1, const QuadCurve& b, double b0, double b1) {
-        Vec2 da = a.p2 - a.p0, db = b.p2 - b.p0, d0 = b.p0 - a.p0;
-        double den = cross(da, db);
-        if (den == 0) return;  // parallel: collinear pairs are found apart (collinearHits)
-        double u = cross(d0, db) / den, v = cross(d0, da) / den;
-        const double slack = 1e-6;  // chords that end on the other (T-junctions, shared ends)
-        if (u < -slack || u > 1 + slack || v < -slack || v > 1 + slack) return;
-        hits.push_back({a0 + std::clamp(u, 0.0, 1.0) * (a1 - a0), b0 + std::clamp(v, 0.0, 1.0) * (b1 - b0)});
-    }
-};
-
-// Newton's method on A(t) − B(s) = 0 from a hit, kept only while the residual shrinks.
-void refine(const QuadCurve& A, const QuadCurve& B, Hit& h) {
-    for (int k = 0; k < 4; ++k) {
-        Vec2 F = A.eval(h.t) - B.eval(h.s);
-        Vec2 da = A.derivative(h.t), db = B.derivative(h.s);
-        double det = -cross(da, db);
-        if (std::abs(det) < 1e-300) return;
-        Hit n{h.t + cross(F, db) / det, h.s + cross(F, da) / det};
-        if (n.t < 0 || n.t > 1 || n.s < 0 || n.s > 1) return;
-        if (glm::length(A.eval(n.t) - B.eval(n.s)) >= glm::length(F)) return;
-        h = n;
-    }
-}
-
-// Two straight curves on one line: each splits where the other ends inside it.
-bool collinearHits(const QuadCurve& a, const QuadCurve& b, std::vector<Hit>& hits) {
-    if (!straight(a) || !straight(b)) return false;
-    Vec2 d = a.p2 - a.p0;
-    double len = glm::length(d);
-    if (std::abs(cross(d, b.p0 - a.p0)) > kSnapEm * len || std::abs(cross(d, b.p2 - a.p0)) > kSnapEm * len) return false;
-    Vec2 e = b.p2 - b.p0;
-    auto fa = [&](Vec2 p) { return glm::dot(p - a.p0, d) / glm::dot(d, d); };
-    auto fb = [&](Vec2 p) { return glm::dot(p - b.p0, e) / glm::dot(e, e); };
-    const double ea = kSnapEm / len, eb = kSnapEm / glm::length(e);
-    for (double s : {0.0, 1.0}) {
-        double f = fa(s == 0 ? b.p0 : b.p2);
-        if (f > ea && f < 1 - ea) hits.push_back({lineParam(a, f), s});
-    }
-    for (double t : {0.0, 1.0}) {
-        double f = fb(t == 0 ? a.p0 : a.p2);
-        if (f > eb && f < 1 - eb) hits.push_back({t, lineParam(b, f)});
-    }
-    return true;
-}
 
 bool sameCurve(const QuadCurve& a, const QuadCurve& b) {
     return (a.p0 == b.p0 && a.p1 == b.p1 && a.p2 == b.p2) || (a.p0 == b.p2 && a.p1 == b.p1 && a.p2 == b.p0);
@@ -162,26 +40,73 @@ struct Piece {
 
 bool filled(int w, bool evenOdd) { return evenOdd ? (w % 2) != 0 : w != 0; }
 
+// Where the pieces could not be classified: each contour turned so that its fill lies on its
+// left beside the middle of its longest curve (one buried in ink, filled both sides, stays).
+// True when one was turned.
+bool orientByOwnFill(Outline& o, bool evenOdd) {
+    constexpr double kSideEm = 1e-7;  // far below a pixel, far above round-off at ±64 em
+    const Outline before = o;         // the fill is the input's, whatever was turned already
+    bool turned = false;
+    for (std::size_t k = 0; k < o.contours.size(); ++k) {
+        const auto& curves = o.contours[k].curves;
+        auto longest = std::max_element(curves.begin(), curves.end(), [](const QuadCurve& a, const QuadCurve& b) {
+            return glm::length(a.p2 - a.p0) + glm::length(a.p1 - a.p0) < glm::length(b.p2 - b.p0) + glm::length(b.p1 - b.p0);
+        });
+        if (longest == curves.end()) continue;
+        Vec2 m = longest->eval(0.5), d = longest->derivative(0.5);
+        if (d == Vec2(0.0)) d = longest->p2 - longest->p0;
+        if (d == Vec2(0.0)) continue;
+        Vec2 n = kSideEm * Vec2(-d.y, d.x) / glm::length(d);
+        if (!filled(windingNumber(before, m + n), evenOdd) && filled(windingNumber(before, m - n), evenOdd)) {
+            o.reverseContour(k);
+            turned = true;
+        }
+    }
+    return turned;
+}
+
 }  // namespace
 
-OverlapRemoval removeOverlaps(const Outline& outline, bool evenOdd) {
+OverlapRemoval removeOverlaps(const Outline& input, const OverlapOptions& options) {
+    const bool evenOdd = options.evenOdd;
+    Outline outline = input;
+    const bool cleaned = options.clean && removeDegenerateCurves(outline);
+    if (cleaned) outline.cubicContours.clear(), outline.cubicErrorEm = 0;  // no longer the same contours
     OverlapRemoval out;
     out.outline = outline;
+    out.changed = cleaned;
+    auto unresolved = [&] {
+        out.resolved = false;
+        out.outline = outline;
+        out.changed = (options.fillLeft && orientByOwnFill(out.outline, evenOdd)) || cleaned;
+        return out;
+    };
     struct Ref {
         int contour;
         QuadCurve c;
+        std::size_t next = 0;  // the curve after it in its contour
     };
     std::vector<Ref> curves;
-    for (std::size_t k = 0; k < outline.contours.size(); ++k)
+    for (std::size_t k = 0; k < outline.contours.size(); ++k) {
+        const std::size_t first = curves.size();
         for (const auto& c : outline.contours[k].curves)
-            if (!(c.p0 == c.p1 && c.p1 == c.p2)) curves.push_back({static_cast<int>(k), c});
+            if (!(c.p0 == c.p1 && c.p1 == c.p2)) curves.push_back({static_cast<int>(k), c, curves.size() + 1});
+        if (curves.size() > first) curves.back().next = first;
+    }
     const std::size_t n = curves.size();
     if (n == 0) return out;
+    // Contours that another curve (of theirs or not) meets away from a joint: the fill beside
+    // them may change along them even where nothing splits (a vertex on another's edge).
+    std::vector<char> met(outline.contours.size(), 0);
+    auto joint = [&](std::size_t i, std::size_t j, Vec2 p) {
+        return (curves[i].next == j && glm::length(curves[i].c.p2 - p) <= kSnapEm) ||
+               (curves[j].next == i && glm::length(curves[i].c.p0 - p) <= kSnapEm);
+    };
 
     // 1. Where curves cross: every pair whose hulls meet (a sweep along x).
     std::vector<std::vector<Split>> splits(n);
     std::vector<Box> hulls(n);
-    for (std::size_t i = 0; i < n; ++i) hulls[i] = hull(curves[i].c);
+    for (std::size_t i = 0; i < n; ++i) hulls[i] = controlHull(curves[i].c);
     std::vector<std::size_t> byX(n);
     std::iota(byX.begin(), byX.end(), std::size_t(0));
     std::sort(byX.begin(), byX.end(), [&](std::size_t p, std::size_t q) { return hulls[p].lo.x < hulls[q].lo.x; });
@@ -189,39 +114,23 @@ OverlapRemoval removeOverlaps(const Outline& outline, bool evenOdd) {
     for (std::size_t u = 0; u < n; ++u)
         for (std::size_t v = u + 1; v < n && hulls[byX[v]].lo.x <= hulls[byX[u]].hi.x + kSnapEm; ++v) {
             const std::size_t i = std::min(byX[u], byX[v]), j = std::max(byX[u], byX[v]);
-            if (!meet(hulls[i], hulls[j], kSnapEm)) continue;
-            if (++pairs > kMaxPairs || out.crossings > kMaxCrossings) {
-                out.resolved = false;  // far past any font's glyph: not worth the time
-                return out;
-            }
+            if (!hullsMeet(hulls[i], hulls[j], kSnapEm)) continue;
+            if (++pairs > kMaxPairs || out.crossings > kMaxCrossings)
+                return unresolved();  // far past any font's glyph: not worth the time
             const QuadCurve &A = curves[i].c, &B = curves[j].c;
             if (sameCurve(A, B)) continue;  // coincident whole: merged below
-            std::vector<Hit> hits;
-            if (!collinearHits(A, B, hits)) {
-                PairFinder f{hits};
-                if (!f.find(A, 0, 1, B, 0, 1)) {
-                    out.resolved = false;
-                    return out;
-                }
-                for (Hit& h : hits) refine(A, B, h);
-            }
-            // One point each: hits within kSnapEm on both curves are one crossing.
-            std::sort(hits.begin(), hits.end(), [](const Hit& p, const Hit& q) { return p.t < q.t; });
-            std::vector<Hit> kept;
-            for (const Hit& h : hits) {
-                bool dup = false;
-                for (const Hit& k : kept)
-                    dup = dup || (glm::length(A.eval(h.t) - A.eval(k.t)) <= kSnapEm &&
-                                  glm::length(B.eval(h.s) - B.eval(k.s)) <= kSnapEm);
-                if (!dup) kept.push_back(h);
-            }
+            if (curves[i].next == j && A.p2 == B.p0 && onlyTheJoint(A.p2, {A.p0, A.p1}, {B.p1, B.p2})) continue;
+            if (curves[j].next == i && B.p2 == A.p0 && onlyTheJoint(A.p0, {A.p1, A.p2}, {B.p0, B.p1})) continue;
+            std::vector<CurveHit> hits;
+            if (!findCurveHits(A, B, hits)) return unresolved();
             // A hit this near a curve's end is the end.
             auto nearEnd = [](const QuadCurve& c, double t) {
                 Vec2 p = c.eval(t);
                 return glm::length(p - c.p0) <= kSnapEm || glm::length(p - c.p2) <= kSnapEm;
             };
-            for (const Hit& h : kept) {
+            for (const CurveHit& h : hits) {
                 bool endA = nearEnd(A, h.t), endB = nearEnd(B, h.s);
+                if (!(endA && endB) || !joint(i, j, A.eval(h.t))) met[curves[i].contour] = met[curves[j].contour] = 1;
                 if (endA && endB) continue;  // a shared vertex: nothing to split
                 Vec2 x = 0.5 * (A.eval(h.t) + B.eval(h.s));
                 if (!endA) splits[i].push_back({h.t, x});
@@ -248,7 +157,7 @@ OverlapRemoval removeOverlaps(const Outline& outline, bool evenOdd) {
             QuadCurve c = subCurve(curves[i].c, t0, t1);
             c.p0 = a;
             c.p2 = last ? curves[i].c.p2 : s[k].point;
-            pieces.push_back({c, curves[i].contour, straight(curves[i].c)});
+            pieces.push_back({c, curves[i].contour, isStraightOneWay(curves[i].c)});
             original.push_back(aOriginal);
             original.push_back(last);
             t0 = t1;
@@ -314,21 +223,18 @@ OverlapRemoval removeOverlaps(const Outline& outline, bool evenOdd) {
     for (auto& p : pieces)
         if (p.group < 0) p.group = groups++, groupSize.push_back(1);
 
-    // 4. Which side of each group is filled. A contour no other curve crosses or runs along has
+    // 4. Which side of each group is filled. A contour no other curve meets or runs along has
     // the same windings beside it everywhere: one sample for all its pieces.
-    std::vector<char> involved(outline.contours.size(), 0);
-    for (std::size_t i = 0; i < n; ++i)
-        if (!splits[i].empty()) involved[curves[i].contour] = 1;
+    std::vector<char> involved = met;
     for (const auto& p : pieces)
         if (groupSize[p.group] > 1) involved[p.contour] = 1;
     long involvedPieces = 0;
     for (const auto& p : pieces) involvedPieces += involved[p.contour];
-    if (involvedPieces * static_cast<long>(pieces.size()) > kMaxClassifyTests) {
-        out.resolved = false;
-        return out;
-    }
+    if (involvedPieces * static_cast<long>(pieces.size()) > kMaxClassifyTests) return unresolved();
     std::vector<int> verdict(groups, 2);  // +1 keep, −1 keep reversed, 0 drop; 2 not yet known
     std::vector<int> contourVerdict(outline.contours.size(), 2);
+    std::vector<Box> pieceHulls(pieces.size());
+    for (std::size_t k = 0; k < pieces.size(); ++k) pieceHulls[k] = controlHull(pieces[k].c);
     auto classify = [&](const Piece& rep) {
         const QuadCurve& c = rep.c;
         Vec2 m = c.eval(0.5), T = c.derivative(0.5);
@@ -338,11 +244,17 @@ OverlapRemoval removeOverlaps(const Outline& outline, bool evenOdd) {
         bool swap = std::abs(T.x) > std::abs(T.y);
         auto sw = [swap](Vec2 p) { return swap ? Vec2(p.y, p.x) : p; };
         int w = 0, mu = 0;
-        for (const auto& q : pieces) {
+        for (std::size_t k = 0; k < pieces.size(); ++k) {
+            const Piece& q = pieces[k];
             if (q.group == rep.group) {
                 mu += q.dir;
                 continue;
             }
+            // A piece whose control hull the ray misses adds nothing (crossingWinding's own
+            // test, on the exact bounds inside the hull, would say so at more cost).
+            const Box& h = pieceHulls[k];
+            if (swap ? (m.x < h.lo.x || m.x > h.hi.x || m.y >= h.hi.y) : (m.y < h.lo.y || m.y > h.hi.y || m.x >= h.hi.x))
+                continue;
             w += crossingWinding({sw(q.c.p0), sw(q.c.p1), sw(q.c.p2)}, sw(m));
         }
         mu *= rep.dir;  // relative to this piece
@@ -362,28 +274,55 @@ OverlapRemoval removeOverlaps(const Outline& outline, bool evenOdd) {
         }
     }
 
-    // 5. The kept pieces, oriented filled-side-left, chained into closed contours. Where every
-    // piece stays, each the way it ran (or each reversed), the input already has windings 0 and
-    // 1 only (or 0 and −1): it comes back as it was, splits or not.
-    std::vector<QuadCurve> kept;
-    std::vector<char> seen(groups, 0);
-    bool forward = false, backward = false;
+    // 5. Which way each piece stays (+1, −1 reversed, 0 dropped), and per contour whether all
+    // its pieces agree (2: they do not).
+    std::vector<int> contourSign(outline.contours.size(), 0);
     for (const auto& p : pieces) {
         int v = verdict[p.group] * p.dir;  // this piece's own direction
         if (v == 0) changed = true;
-        forward = forward || v > 0;
-        backward = backward || v < 0;
-        if (v == 0 || seen[p.group]) continue;
-        seen[p.group] = 1;
-        if (v > 0) kept.push_back(p.c);
-        else kept.push_back({p.c.p2, p.c.p1, p.c.p0});
+        int& s = contourSign[p.contour];
+        s = s == 0 ? v : (s == v ? s : 2);
     }
-    if (forward && backward) changed = true;
-    if (!changed) return out;
+    if (!changed && std::find(contourSign.begin(), contourSign.end(), 2) == contourSign.end()) {
+        // Every piece stays, each contour's all one way: the input, its backward contours
+        // reversed, has windings 0 and 1 only, splits or not. All backward (windings 0 and −1)
+        // is as good where the caller does not ask for the filled side on the left.
+        bool forward = std::find(contourSign.begin(), contourSign.end(), 1) != contourSign.end();
+        if (!forward && !options.fillLeft) return out;
+        bool turned = false;
+        for (std::size_t k = 0; k < contourSign.size(); ++k)
+            if (contourSign[k] == -1) out.outline.reverseContour(k), turned = true;
+        out.changed = cleaned || turned;
+        return out;
+    }
+    // 6. The kept pieces, oriented filled-side-left: a contour no other curve meets as it was
+    // (or reversed, or dropped), in the input's order; the others' pieces chained into loops.
+    Outline result;
+    std::vector<QuadCurve> kept;
+    std::vector<char> seen(groups, 0);
+    for (std::size_t a = 0, b = 0; a < pieces.size(); a = b) {
+        const int k = pieces[a].contour;
+        for (b = a; b < pieces.size() && pieces[b].contour == k;) ++b;
+        if (!involved[k]) {
+            if (contourVerdict[k] == 0) continue;
+            Contour c;
+            for (std::size_t q = a; q < b; ++q) c.curves.push_back(pieces[q].c);
+            result.contours.push_back(std::move(c));
+            if (contourVerdict[k] < 0) result.reverseContour(result.contours.size() - 1);
+            continue;
+        }
+        for (std::size_t q = a; q < b; ++q) {
+            const Piece& p = pieces[q];
+            int v = verdict[p.group] * p.dir;
+            if (v == 0 || seen[p.group]) continue;
+            seen[p.group] = 1;
+            if (v > 0) kept.push_back(p.c);
+            else kept.push_back({p.c.p2, p.c.p1, p.c.p0});
+        }
+    }
     std::multimap<std::pair<double, double>, int> starts;
     for (std::size_t k = 0; k < kept.size(); ++k) starts.insert({{kept[k].p0.x, kept[k].p0.y}, static_cast<int>(k)});
     std::vector<char> used(kept.size(), 0);
-    Outline result;
     for (std::size_t k = 0; k < kept.size(); ++k) {
         if (used[k]) continue;
         Contour loop;
@@ -396,16 +335,20 @@ OverlapRemoval removeOverlaps(const Outline& outline, bool evenOdd) {
             int next = -1;
             for (auto it = range.first; it != range.second && next < 0; ++it)
                 if (!used[it->second]) next = it->second;
-            if (next < 0) {  // an open chain: the classification disagreed with itself
-                out.resolved = false;
-                return out;
-            }
+            if (next < 0) return unresolved();  // an open chain: the classification disagreed with itself
             cur = next;
         }
         result.contours.push_back(std::move(loop));
     }
     out.outline = std::move(result);
     out.changed = true;
+    return out;
+}
+
+std::vector<std::vector<QuadCurve>> filledBoundary(const Outline& outline) {
+    OverlapRemoval r = removeOverlaps(outline, {.evenOdd = false, .fillLeft = true, .clean = true});
+    std::vector<std::vector<QuadCurve>> out;
+    for (auto& c : r.outline.contours) out.push_back(std::move(c.curves));
     return out;
 }
 

@@ -6,7 +6,7 @@
 #include <cmath>
 
 #include "curve_math.h"
-#include "msdf_boundary.h"
+#include "overlap_removal.h"
 #include "scanline_winding.h"
 #include "stopwatch.h"
 

@@ -1,6 +1,6 @@
 // Single-channel signed distance fields (thesis 3.1, 3.3): true distance to the nearest
 // quadratic (roots of the cubic plus end points) of the glyph's visible edge — the boundary of
-// its filled region (msdf_boundary), so a contour buried in another's ink is no edge — and the
+// its filled region (overlap_removal), so a contour buried in another's ink is no edge — and the
 // sign from the nonzero winding number. It does not pack atlases (glyph_atlas does).
 #pragma once
 #include "distance_field.h"

@@ -262,7 +262,7 @@ GlyphBuild buildGlyph(const Outline& outline, uint32_t id, const SlugSettings& o
     g.info.glyph = id;
     // Exact sums areas: a region covered twice would count twice, so it stores the boundary of
     // the filled region instead (the other modes keep the font's contours, as the thesis).
-    g.contours = o.aa == SlugAa::Exact ? quantiseOutline(removeOverlaps(outline, o.evenOdd).outline, o.precision)
+    g.contours = o.aa == SlugAa::Exact ? quantiseOutline(removeOverlaps(outline, {.evenOdd = o.evenOdd}).outline, o.precision)
                                        : quantiseOutline(outline, o.precision);
     std::vector<QuadCurve> flat;
     for (const auto& c : g.contours) flat.insert(flat.end(), c.begin(), c.end());

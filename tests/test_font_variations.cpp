@@ -188,7 +188,7 @@ TEST(FontVariations, EveryMethodDrawsThreeInstancesOfInterWithinTheCorpusBounds)
         ASSERT_TRUE(font);
         int overlapping = 0;
         for (char c : std::string("AEHKMNOQRWXZ48"))
-            overlapping += removeOverlaps(font->glyph(font->glyphIndex(c)).value()->outline, false).changed;
+            overlapping += removeOverlaps(font->glyph(font->glyphIndex(c)).value()->outline, {}).changed;
         std::printf("  %s: %d of 14 glyphs with overlapping contours\n", settings, overlapping);
         EXPECT_GE(overlapping, 3) << settings;
     }

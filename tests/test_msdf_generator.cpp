@@ -1,6 +1,6 @@
-// MSDF on the CPU: edge colouring, the visible boundary of overlapping contours, channel
-// distances against analytic values, corner sharpness and false edges against the exact
-// reference, reconstructed as the shader does (bilinear channels, median, linear step).
+// MSDF on the CPU: edge colouring, channel distances against analytic values, corner sharpness
+// and false edges against the exact reference, reconstructed as the shader does (bilinear
+// channels, median, linear step). The boundary it measures to: test_overlap_removal.cpp.
 #include "msdf_generator.h"
 
 #include <gtest/gtest.h>
@@ -10,7 +10,7 @@
 #include "coverage_image.h"
 #include "curve_math.h"
 #include "edge_coloring.h"
-#include "msdf_boundary.h"
+#include "overlap_removal.h"
 #include "parallel.h"
 #include "quality_metrics.h"
 #include "quality_protocol.h"
@@ -50,12 +50,6 @@ ImageError errorOnCpu(const DistanceField& f, const Outline& o, Vec2 penPx, doub
     CoverageImage ref(w, h);
     rasterizeReference(o, placeGlyph(penPx, sizePx), sizePx, ref);
     return compareToReference(renderOnCpu(f, penPx, sizePx, w, h), 0, 0, ref);
-}
-
-double area(const std::vector<std::vector<QuadCurve>>& contours) {
-    Outline o;
-    for (const auto& c : contours) o.contours.push_back({c});
-    return o.signedArea();
 }
 
 Contour reversedContour(Contour c) {
@@ -140,58 +134,6 @@ TEST(EdgeColoring, ShortEdgeBetweenCornersKeepsItsNeighboursApart) {
         ASSERT_GE(upper, 0);
         EXPECT_NE(e[lower].channels, e[upper].channels) << "rotation " << rotation;
     }
-}
-
-// [SECTION] visible boundary
-
-TEST(MsdfBoundary, OverlapsNestingAndOrientation) {
-    Outline two = test::square(0, 0, 1);
-    two.contours.push_back(test::square(0.5, 0.25, 1).contours[0]);
-    // Union of two unit squares overlapping by 0.5 × 0.75: area 2 − 0.375.
-    EXPECT_NEAR(area(filledBoundary(two)), 2.0 - 0.375, 1e-9);
-
-    Outline nested = test::square(0, 0, 1);
-    nested.contours.push_back(test::square(0.25, 0.25, 0.5).contours[0]);  // same direction: ink in ink
-    auto b = filledBoundary(nested);
-    EXPECT_EQ(b.size(), 1u);
-    EXPECT_NEAR(area(b), 1.0, 1e-12);
-
-    Outline cw;
-    cw.contours.push_back(reversedContour(test::square(0, 0, 1).contours[0]));
-    EXPECT_NEAR(area(filledBoundary(cw)), 1.0, 1e-12) << "clockwise ink is turned to fill on the left";
-
-    Outline dup = test::square(0, 0, 1);
-    dup.contours.push_back(dup.contours[0]);
-    EXPECT_EQ(filledBoundary(dup).size(), 1u);
-    EXPECT_NEAR(area(filledBoundary(dup)), 1.0, 1e-12);
-
-    // A bow tie: one contour crossing itself; two triangles of area 0.25 each.
-    Outline bow;
-    bow.contours.push_back(test::polygon({{0, 0}, {1, 1}, {1, 0}, {0, 1}}));
-    double a = 0;
-    for (const auto& c : filledBoundary(bow)) a += std::abs(area({c}));
-    EXPECT_NEAR(a, 0.5, 1e-9);
-
-    // Curves: a circle overlapping a square.
-    Outline mixed = test::square(0, 0, 1);
-    mixed.contours.push_back(test::circle({1.0, 0.5}, 0.3).contours[0]);
-    CoverageImage img(200, 200);
-    rasterizeReference(mixed, placeGlyph({20, 180}, 120), 120, img);
-    double inked = 0;
-    for (double v : img.coverage) inked += v;
-    EXPECT_NEAR(area(filledBoundary(mixed)) * 120 * 120, inked, 0.5);
-}
-
-TEST(MsdfBoundary, ZeroLengthAndCollinearCurves) {
-    Contour c = test::polygon({{0, 0}, {1, 0}, {1, 1}, {0, 1}});
-    c.curves.insert(c.curves.begin() + 1, {{1, 0}, {1, 0}, {1, 0}});           // zero length
-    c.curves[3] = {{1, 1}, {-0.2, 1}, {0, 1}};                                  // runs past its end and back
-    Outline o;
-    o.contours.push_back(c);
-    auto b = filledBoundary(o);
-    EXPECT_NEAR(area(b), 1.0, 1e-9);
-    for (const auto& k : b)
-        for (const auto& e : k) EXPECT_GT(glm::length(e.p2 - e.p0) + glm::length(e.p1 - e.p0), 1e-9);
 }
 
 // [SECTION] distances
