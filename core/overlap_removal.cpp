@@ -241,8 +241,16 @@ OverlapRemoval removeOverlaps(const Outline& input, const OverlapOptions& option
         if (T == Vec2(0.0)) T = c.p2 - c.p0;
         // Rays along x for a steep piece, along y (the frame mirrored) for a flat one, so the
         // ray leaves the piece at a clear angle.
-        bool swap = std::abs(T.x) > std::abs(T.y);
-        auto sw = [swap](Vec2 p) { return swap ? Vec2(p.y, p.x) : p; };
+        const bool swap = std::abs(T.x) > std::abs(T.y);
+        auto fx = [swap](Vec2 p) { return swap ? p.y : p.x; };
+        auto fy = [swap](Vec2 p) { return swap ? p.x : p.y; };
+        // A hook meets the line of its ray a second time (t2, the other root of fy(c(t)) = fy(m));
+        // the group's own crossings are not counted, so the ray then goes the other way (−x).
+        const double a = fy(c.p0) - 2 * fy(c.p1) + fy(c.p2), b = 2 * (fy(c.p1) - fy(c.p0));
+        const double t2 = a != 0 ? -b / a - 0.5 : -1;
+        const bool flip = t2 >= 0 && t2 <= 1 && std::abs(t2 - 0.5) > 1e-9 && fx(c.eval(t2)) > fx(m);
+        auto fr = [&](Vec2 p) { return Vec2(flip ? -fx(p) : fx(p), fy(p)); };
+        const Vec2 mf = fr(m);
         int w = 0, mu = 0;
         for (std::size_t k = 0; k < pieces.size(); ++k) {
             const Piece& q = pieces[k];
@@ -253,15 +261,15 @@ OverlapRemoval removeOverlaps(const Outline& input, const OverlapOptions& option
             // A piece whose control hull the ray misses adds nothing (crossingWinding's own
             // test, on the exact bounds inside the hull, would say so at more cost).
             const Box& h = pieceHulls[k];
-            if (swap ? (m.x < h.lo.x || m.x > h.hi.x || m.y >= h.hi.y) : (m.y < h.lo.y || m.y > h.hi.y || m.x >= h.hi.x))
-                continue;
-            w += crossingWinding({sw(q.c.p0), sw(q.c.p1), sw(q.c.p2)}, sw(m));
+            const double xMax = flip ? -fx(h.lo) : fx(h.hi);
+            if (mf.y < fy(h.lo) || mf.y > fy(h.hi) || mf.x >= xMax) continue;
+            w += crossingWinding({fr(q.c.p0), fr(q.c.p1), fr(q.c.p2)}, mf);
         }
         mu *= rep.dir;  // relative to this piece
         // Just left of a rising piece the ray crosses it: the left side counts μ more.
-        bool rising = (swap ? T.x : T.y) > 0;
+        bool rising = fy(T) > 0;
         int wl = rising ? w + mu : w, wr = rising ? w : w - mu;
-        if (swap) std::tie(wl, wr) = std::make_pair(-wr, -wl);  // a mirror swaps sides and signs
+        if (swap != flip) std::tie(wl, wr) = std::make_pair(-wr, -wl);  // a mirror swaps sides and signs
         return int(filled(wl, evenOdd)) - int(filled(wr, evenOdd));
     };
     for (const auto& p : pieces) {

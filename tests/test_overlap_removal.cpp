@@ -158,6 +158,22 @@ TEST(OverlapRemoval, AVertexOnAnotherContoursEdgeIsWhereItsFillChanges) {
     expectSameFill(o, r.outline, false);
 }
 
+TEST(OverlapRemoval, AHookCrossingItsOwnRayIsClassifiedRight) {
+    // The curve (0, 0) → (1, 1) with control (0, 2) rises through y = 1.25 at x = 0.25 and falls
+    // through it again at x = 0.69: a ray along +x from its middle meets it twice. Its contour is
+    // crossed by a square (so each piece is classified alone); both ways round.
+    for (bool clockwise : {true, false}) {
+        Outline o;
+        o.contours.push_back({{{{0, 0}, {0, 2}, {1, 1}}, {{1, 1}, {1, 0.5}, {1, 0}}, {{1, 0}, {0.5, 0}, {0, 0}}}});
+        if (!clockwise) o.reverse();
+        o.contours.push_back(test::square(0.8, -0.1, 0.3).contours[0]);
+        OverlapRemoval r = removeOverlaps(o, {});
+        ASSERT_TRUE(r.resolved) << clockwise;
+        EXPECT_TRUE(r.changed);
+        expectSameFill(o, r.outline, false);
+    }
+}
+
 TEST(OverlapRemoval, ExactAreaOfAnOverlappingGlyphMatchesTheReference) {
     // EB Garamond Initials 'V': vines drawn over the letter (winding 2 where they cross it). The
     // summed area of the font's contours is off by up to half a pixel there; the boundary's is exact.
