@@ -11,12 +11,15 @@ no HVAR):
   wdth  75..100..125  the skeleton's horizontal scale: 0.75, 1, 1.25
 Named instances: Thin, Light, Regular, Bold, Black, Condensed, Wide Bold. Lower-case letters map
 to the capitals' glyphs.
-Every table is built with struct, so the bytes are exactly what this file says.
+Every table is built with struct (here and in scripts/sfnt_writer.py, the TrueType pieces it
+shares with tests/bad_input/make_fonts.py), so the bytes are exactly what the two files say.
 Run from the repository root: python3 scripts/make-variable-font.py
 """
 import math
 import os
 import struct
+
+from sfnt_writer import bounds, cmap_format4, glyf_simple, head_table, hhea_table, loca_table, maxp_table, sfnt
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 UPEM = 1000
@@ -151,45 +154,6 @@ def rounded(contours):
     return [[(int(round(x)), int(round(y)), on) for x, y, on in c] for c in contours]
 
 
-def glyf_simple(contours):
-    if not contours:
-        return b""
-    pts = [p for c in contours for p in c]
-    xs = [p[0] for p in pts]
-    ys = [p[1] for p in pts]
-    out = struct.pack(">hhhhh", len(contours), min(xs), min(ys), max(xs), max(ys))
-    end = -1
-    for c in contours:
-        end += len(c)
-        out += struct.pack(">H", end)
-    out += struct.pack(">H", 0)
-    out += bytes(1 if p[2] else 0 for p in pts)
-    px = py = 0
-    xb = yb = b""
-    for x, y, _ in pts:
-        xb += struct.pack(">h", x - px)
-        yb += struct.pack(">h", y - py)
-        px, py = x, y
-    out += xb + yb
-    while len(out) % 4:
-        out += b"\0"
-    return out
-
-
-def cmap_format4(mapping):
-    cps = sorted(mapping)
-    segs = [(c, c, (mapping[c] - c) & 0xFFFF) for c in cps] + [(0xFFFF, 0xFFFF, 1)]
-    n = len(segs)
-    sr = 2 * (1 << int(math.log2(n)))
-    body = struct.pack(">HHHH", n * 2, sr, int(math.log2(n)), 2 * n - sr)
-    body += b"".join(struct.pack(">H", s[1]) for s in segs) + struct.pack(">H", 0)
-    body += b"".join(struct.pack(">H", s[0]) for s in segs)
-    body += b"".join(struct.pack(">H", s[2]) for s in segs)
-    body += b"".join(struct.pack(">H", 0) for s in segs)
-    sub = struct.pack(">HHH", 4, 6 + len(body), 0) + body
-    return struct.pack(">HH", 0, 1) + struct.pack(">HHI", 3, 1, 12) + sub
-
-
 def name_table(names):
     """names: {nameID: text}; Windows Unicode English records."""
     records = b""
@@ -268,15 +232,9 @@ def build():
             ms.append((peak, ([(x, y) for c in mc for x, y, _ in c], madv)))
         variations.append(glyph_variations((pts0, adv), ms) if name != ".notdef" else b"")
 
-    loca = [0]
-    for r in records:
-        loca.append(loca[-1] + len(r))
     allpts = [(x, y) for name in ORDER for c in rounded(outline(name, 900, 125)[0]) for x, y, _ in c]
     allpts += [(x, y) for name in ORDER for c in rounded(outline(name, 100, 75)[0]) for x, y, _ in c]
-    xmin = min(p[0] for p in allpts)
-    ymin = min(p[1] for p in allpts)
-    xmax = max(p[0] for p in allpts)
-    ymax = max(p[1] for p in allpts)
+    xmin, ymin, xmax, ymax = bounds(allpts)
     n = len(ORDER)
     maxpts = max(sum(len(c) for c in outline(g, 400, 100)[0]) for g in ORDER)
     maxcont = max(len(outline(g, 400, 100)[0]) for g in ORDER)
@@ -300,33 +258,19 @@ def build():
         fvar += struct.pack(">HH", nid, 0) + fixed(wg) + fixed(wd)
 
     tables = {
-        b"head": struct.pack(">IIIIHHqqhhhhHHhhh", 0x10000, 0x10000, 0, 0x5F0F3CF5, 0x000B, UPEM, 0, 0,
-                             xmin, ymin, xmax, ymax, 0, 8, 2, 1, 0),
-        b"hhea": struct.pack(">Ihhh" + "H" + "hhh" + "hhh" + "hhhh" + "hH", 0x10000, 850, -250, 100,
-                             max(a for a, _ in metrics) + 400, 0, 0, xmax, 1, 0, 0, 0, 0, 0, 0, 0, n),
-        b"maxp": struct.pack(">IHHHHHHHHHHHHHH", 0x10000, n, maxpts, maxcont, 0, 0, 2, 0, 0, 0, 0, 0, 0, 0, 0),
+        b"head": head_table(UPEM, xmin, ymin, xmax, ymax),
+        b"hhea": hhea_table(850, -250, 100, max(a for a, _ in metrics) + 400, xmax, n),
+        b"maxp": maxp_table(n, maxpts, maxcont),
         b"cmap": cmap_format4(mapping),
         b"hmtx": b"".join(struct.pack(">Hh", a, lsb) for a, lsb in metrics),
-        b"loca": b"".join(struct.pack(">I", o) for o in loca),
+        b"loca": loca_table(records),
         b"glyf": b"".join(records),
         b"name": name_table(names),
         b"post": struct.pack(">IihhIIIII", 0x30000, 0, -100, 50, 0, 0, 0, 0, 0),
         b"fvar": fvar,
         b"gvar": gvar,
     }
-    tags = sorted(tables)
-    nt = len(tags)
-    sr = 16 * (1 << int(math.log2(nt)))
-    out = struct.pack(">IHHHH", 0x10000, nt, sr, int(math.log2(nt)), nt * 16 - sr)
-    offset = 12 + 16 * nt
-    data = b""
-    for t in tags:
-        body = tables[t]
-        padded = body + b"\0" * (-len(body) % 4)
-        checksum = sum(struct.unpack(">%dI" % (len(padded) // 4), padded)) & 0xFFFFFFFF
-        out += struct.pack(">4sIII", t, checksum, offset + len(data), len(body))
-        data += padded
-    return out + data
+    return sfnt(tables)
 
 
 def main():

@@ -2,7 +2,8 @@
 """Writes the small hand-made fonts of tests/bad_input/ (and the fuzzer's tiny seeds).
 
 Each is a minimal TrueType file (head, hhea, maxp, cmap format 4, hmtx, loca, glyf) built
-with struct, so the bytes are exactly what the tests say they are:
+with struct (the tables and the file through scripts/sfnt_writer.py), so the bytes are exactly
+what the tests say they are:
   tiny.ttf         valid: 'A' (triangle with a hole), 'o' (all off-curve points), 'I' (box)
   degenerate.ttf   'A': a box plus a 1-point, a 2-point (hairline), a collinear and a
                    repeated-point contour; 'B': only degenerate contours; 'C': no contours
@@ -17,93 +18,42 @@ with struct, so the bytes are exactly what the tests say they are:
   bitmap-only.bdf  a BDF bitmap font (no outlines)
 Run from anywhere: python3 tests/bad_input/make_fonts.py
 """
-import math
+import importlib.util
 import os
 import struct
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 
 
-def glyf_simple(contours):
-    """contours: list of lists of (x, y, on_curve). Returns the glyf record bytes."""
-    if not contours:
-        return b""
-    pts = [p for c in contours for p in c]
-    xs = [p[0] for p in pts]
-    ys = [p[1] for p in pts]
-    out = struct.pack(">hhhhh", len(contours), min(xs), min(ys), max(xs), max(ys))
-    end = -1
-    for c in contours:
-        end += len(c)
-        out += struct.pack(">H", end)
-    out += struct.pack(">H", 0)  # no instructions
-    out += bytes(1 if p[2] else 0 for p in pts)  # flags: on-curve bit, int16 deltas
-    px = py = 0
-    xb = yb = b""
-    for x, y, _ in pts:
-        xb += struct.pack(">h", x - px)
-        yb += struct.pack(">h", y - py)
-        px, py = x, y
-    out += xb + yb
-    while len(out) % 4:
-        out += b"\0"
-    return out
+def _load_sfnt_writer():
+    # The TrueType pieces scripts/make-variable-font.py uses too, by path: tests/ is no package.
+    path = os.path.join(HERE, "..", "..", "scripts", "sfnt_writer.py")
+    spec = importlib.util.spec_from_file_location("sfnt_writer", path)
+    module = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(module)
+    return module
 
 
-def cmap_format4(mapping):
-    """mapping: {codepoint: glyph}; one segment per code point plus the final 0xFFFF."""
-    cps = sorted(mapping)
-    segs = [(c, c, (mapping[c] - c) & 0xFFFF) for c in cps] + [(0xFFFF, 0xFFFF, 1)]
-    n = len(segs)
-    sr = 2 * (1 << int(math.log2(n)))
-    body = struct.pack(">HHHH", n * 2, sr, int(math.log2(n)), 2 * n - sr)
-    body += b"".join(struct.pack(">H", s[1]) for s in segs) + struct.pack(">H", 0)
-    body += b"".join(struct.pack(">H", s[0]) for s in segs)
-    body += b"".join(struct.pack(">H", s[2]) for s in segs)
-    body += b"".join(struct.pack(">H", 0) for s in segs)
-    sub = struct.pack(">HHH", 4, 6 + len(body), 0) + body
-    return struct.pack(">HH", 0, 1) + struct.pack(">HHI", 3, 1, 12) + sub
+sfnt_writer = _load_sfnt_writer()
 
 
 def ttf(glyphs, mapping, units_per_em=1000, ascender=800, descender=-200):
     """glyphs: list of (advance, contours); glyph 0 is .notdef."""
-    records = [glyf_simple(c) for _, c in glyphs]
-    loca = [0]
-    for r in records:
-        loca.append(loca[-1] + len(r))
-    glyf = b"".join(records)
+    records = [sfnt_writer.glyf_simple(c) for _, c in glyphs]
     allpts = [p for _, cs in glyphs for c in cs for p in c] or [(0, 0, 1)]
-    xmin = min(p[0] for p in allpts)
-    ymin = min(p[1] for p in allpts)
-    xmax = max(p[0] for p in allpts)
-    ymax = max(p[1] for p in allpts)
+    xmin, ymin, xmax, ymax = sfnt_writer.bounds(allpts)
     n = len(glyphs)
     maxpts = max([sum(len(c) for c in cs) for _, cs in glyphs] + [1])
     maxcont = max([len(cs) for _, cs in glyphs] + [1])
-    tables = {
-        b"head": struct.pack(">IIIIHHqqhhhhHHhhh", 0x10000, 0x10000, 0, 0x5F0F3CF5, 0x000B, units_per_em, 0, 0,
-                             xmin, ymin, xmax, ymax, 0, 8, 2, 1, 0),
-        b"hhea": struct.pack(">Ihhh" + "H" + "hhh" + "hhh" + "hhhh" + "hH", 0x10000, ascender, descender, 0,
-                             max(a for a, _ in glyphs), 0, 0, xmax, 1, 0, 0, 0, 0, 0, 0, 0, n),
-        b"maxp": struct.pack(">IHHHHHHHHHHHHHH", 0x10000, n, maxpts, maxcont, 0, 0, 2, 0, 0, 0, 0, 0, 0, 0, 0),
-        b"cmap": cmap_format4(mapping),
+    return sfnt_writer.sfnt({
+        b"head": sfnt_writer.head_table(units_per_em, xmin, ymin, xmax, ymax),
+        b"hhea": sfnt_writer.hhea_table(ascender, descender, 0, max(a for a, _ in glyphs), xmax, n),
+        b"maxp": sfnt_writer.maxp_table(n, maxpts, maxcont),
+        b"cmap": sfnt_writer.cmap_format4(mapping),
         b"hmtx": b"".join(struct.pack(">Hh", a, 0) for a, _ in glyphs),
-        b"loca": b"".join(struct.pack(">I", o) for o in loca),
-        b"glyf": glyf,
-    }
-    tags = sorted(tables)
-    nt = len(tags)
-    sr = 16 * (1 << int(math.log2(nt)))
-    out = struct.pack(">IHHHH", 0x10000, nt, sr, int(math.log2(nt)), nt * 16 - sr)
-    offset = 12 + 16 * nt
-    data = b""
-    for t in tags:
-        body = tables[t]
-        padded = body + b"\0" * (-len(body) % 4)
-        checksum = sum(struct.unpack(">%dI" % (len(padded) // 4), padded)) & 0xFFFFFFFF
-        out += struct.pack(">4sIII", t, checksum, offset + len(data), len(body))
-        data += padded
-    return out + data
+        b"loca": sfnt_writer.loca_table(records),
+        b"glyf": b"".join(records),
+    })
 
 
 def box(x0, y0, x1, y1):
