@@ -20,3 +20,14 @@ inline HeadlessContext* gpuContext() {
     do {                                                                              \
         if (!gs::test::gpuContext()) FAIL() << "no OpenGL 4.5 context through EGL"; \
     } while (0)
+
+namespace gs::test {
+
+/// A fixture whose every test needs the context (GS_REQUIRE_GPU before the test body); a GPU
+/// suite derives its own class from it, named for the suite.
+class GpuTest : public ::testing::Test {
+protected:
+    void SetUp() override { GS_REQUIRE_GPU(); }
+};
+
+}  // namespace gs::test

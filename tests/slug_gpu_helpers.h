@@ -1,14 +1,19 @@
 // Helpers shared by the Slug GPU tests (test_slug_gpu.cpp, test_slug_exact_gpu.cpp): a Slug
-// renderer of given settings, one-glyph fonts, grey and probe renders, and the torture outlines.
+// renderer of given settings, one-glyph fonts, probe renders, the torture outlines and their
+// grid of pen offsets, and the nested squares of the fill-rule tests.
 #pragma once
 #include <epoxy/gl.h>
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <memory>
+#include <vector>
 
 #include "curve_math.h"
 #include "offscreen_render.h"
+#include "reference_rasterizer.h"
+#include "render_test_helpers.h"
 #include "slug_renderer.h"
 #include "test_helpers.h"
 
@@ -46,23 +51,32 @@ inline std::shared_ptr<Font> shapeFont(const std::string& name, Outline o) {
     return Font::synthetic(name, {g}, {'A'});
 }
 
-inline GreyImage renderGrey(MethodRenderer& r, int w, int h, const glm::mat4& transform) {
-    static OffscreenTarget target;
-    RenderRequest req;
-    req.width = w;
-    req.height = h;
-    req.transform = transform;
-    auto rgba = renderRgba(r, target, req);
-    EXPECT_TRUE(rgba.ok()) << (rgba.ok() ? "" : rgba.error());
-    return rgba.ok() ? greyFromRgba(rgba.value(), w, h) : GreyImage(w, h);
-}
-
 // The probe output of SlugRenderer (coverage, NaN flag, curves, 1) in an RGBA32F target, top row first.
 struct Probe {
     int w = 0, h = 0;
     std::vector<float> rgba;
     float nan(int x, int y) const { return rgba[(static_cast<std::size_t>(y) * w + x) * 4 + 1]; }
     float cost(int x, int y) const { return rgba[(static_cast<std::size_t>(y) * w + x) * 4 + 2]; }
+    /// The curves walked, summed over the pixels, and the most one pixel walked.
+    double totalCost() const {
+        double sum = 0;
+        for (int y = 0; y < h; ++y)
+            for (int x = 0; x < w; ++x) sum += cost(x, y);
+        return sum;
+    }
+    float maxCost() const {
+        float m = 0;
+        for (int y = 0; y < h; ++y)
+            for (int x = 0; x < w; ++x) m = std::max(m, cost(x, y));
+        return m;
+    }
+    /// Pixels whose coverage was NaN.
+    int nans() const {
+        int n = 0;
+        for (int y = 0; y < h; ++y)
+            for (int x = 0; x < w; ++x) n += nan(x, y) > 0.5f;
+        return n;
+    }
 };
 
 inline Probe renderProbe(SlugRenderer& r, int w, int h, const glm::mat4& transform) {
@@ -93,6 +107,22 @@ inline Probe renderProbe(SlugRenderer& r, int w, int h, const glm::mat4& transfo
     for (int y = 0; y < h; ++y)
         std::copy_n(&raw[static_cast<std::size_t>(h - 1 - y) * w * 4], w * 4, &p.rgba[static_cast<std::size_t>(y) * w * 4]);
     return p;
+}
+
+/// Open Sans '@' at 64 px (pen (4, 60)) set on `r`, and its 80 × 80 probe: the cost views' scene.
+inline Probe probeAtSign(SlugRenderer& r) {
+    auto font = loadFont("OpenSans-Regular.ttf");
+    EXPECT_TRUE(font);
+    if (!font) return {};
+    auto set = r.setScene({font, {{font->glyphIndex('@'), {4, 60}}}, 64});
+    EXPECT_TRUE(set.ok()) << (set.ok() ? "" : set.error());
+    return renderProbe(r, 80, 80, imageTransform(80, 80));
+}
+
+/// Pixels where `a` and `b` draw their scenes more than one grey level apart under `transform`
+/// (a shortcut against the plain walk).
+inline int pixelsApart(MethodRenderer& a, MethodRenderer& b, int w, int h, const glm::mat4& transform) {
+    return compareGrey(drawGrey(a, w, h, transform), drawGrey(b, w, h, transform), 1).over;
 }
 
 // The outline's curves in image px for a glyph at `pen`, `sizePx` per em (an affine map keeps quadratics).
@@ -201,6 +231,50 @@ inline std::vector<Torture> tortureShapes() {
             {"coincident-points", coincidentPoints()}, {"collinear-points", collinearPoints()},
             {"zero-length", zeroLengthCurves()}, {"overlapping", overlappingContours()},
             {"hairline", hairlines()}, {"spike-1deg", spike()}};
+}
+
+/// `font`'s shape glyph at `size` px at 4 × 4 quarter-pixel pen offsets, one cell of `cell` =
+/// ceil(size) + 10 px each: the torture tests' scene (4 · cell px square).
+inline Scene tortureGrid(const std::shared_ptr<const Font>& font, double size, int& cell) {
+    cell = static_cast<int>(std::ceil(size)) + 10;
+    Scene scene{font, {}, size};
+    for (int j = 0; j < 4; ++j)
+        for (int i = 0; i < 4; ++i)
+            scene.glyphs.push_back({kShape, Vec2(i * cell + 5 + 0.25 * i, j * cell + 5 + size + 0.25 * j)});
+    return scene;
+}
+
+/// The exact reference of each glyph of `scene` alone (all of them `outline`), w × h px.
+inline std::vector<CoverageImage> glyphReferences(const Outline& outline, const Scene& scene, int w, int h) {
+    std::vector<CoverageImage> refs;
+    for (const auto& g : scene.glyphs) {
+        CoverageImage ref(w, h);
+        rasterizeReference(outline, placeGlyph(g.penPx, scene.sizePx), scene.sizePx, ref);
+        refs.push_back(std::move(ref));
+    }
+    return refs;
+}
+
+// [SECTION] the fill-rule tests' nested squares: two squares wound the same way, the small one
+// inside the big (winding 2 there), at 40 px in a 48 × 48 image
+
+inline Outline outerSquare() { return square(0.125, 0.125, 0.75); }
+inline Outline innerSquare() { return square(0.375, 0.375, 0.25); }
+
+inline GreyImage drawNestedSquares(MethodRenderer& r, Vec2 pen) {
+    Outline o = outerSquare();
+    o.contours.push_back(innerSquare().contours[0]);
+    auto set = r.setScene({shapeFont("nested", o), {{kShape, pen}}, 40});
+    EXPECT_TRUE(set.ok()) << (set.ok() ? "" : set.error());
+    return drawGrey(r, 48, 48, imageTransform(48, 48));
+}
+
+/// The centre (inside both squares) empty under even-odd and filled under non-zero; a pixel inside
+/// the outer square only filled; a corner outside both empty.
+inline void expectNestedSquaresFill(const GreyImage& img, bool evenOdd) {
+    EXPECT_EQ(img.at(24, 24), evenOdd ? 255 : 0) << (evenOdd ? "evenodd" : "nonzero");
+    EXPECT_EQ(img.at(12, 24), 0) << (evenOdd ? "evenodd" : "nonzero");
+    EXPECT_EQ(img.at(1, 1), 255) << (evenOdd ? "evenodd" : "nonzero");
 }
 
 }  // namespace gs::test::slug

@@ -8,23 +8,12 @@
 
 #include "build_cache.h"
 #include "gpu_test_env.h"
-#include "offscreen_render.h"
+#include "render_test_helpers.h"
 #include "test_helpers.h"
-#include "text_layout.h"
 
 using namespace gs;
 
 namespace {
-
-Scene sceneOf(const std::shared_ptr<const Font>& font, const std::u32string& text, double size) {
-    auto layout = layoutText(*font, text, size, defaultOrigin(*font, size));
-    EXPECT_TRUE(layout.ok()) << layout.error();
-    Scene s;
-    s.font = font;
-    s.sizePx = size;
-    for (const auto& g : layout.value().glyphs) s.glyphs.push_back({g.glyph, g.penPx});
-    return s;
-}
 
 struct Built {
     MethodStats stats;
@@ -34,20 +23,12 @@ struct Built {
 // A new renderer of `method` with `s` (through `cache` when given), its scene set, drawn.
 Built build(const std::string& method, const Settings& s, BuildCache* cache, const Scene& scene) {
     Built b;
-    auto r = createRenderer(method, s, cache);
-    EXPECT_TRUE(r.ok()) << method << ": " << r.error();
-    if (!r.ok()) return b;
-    auto set = r.value()->setScene(scene);
+    auto r = test::makeRenderer(method, s, cache);
+    if (!r) return b;
+    auto set = r->setScene(scene);
     EXPECT_TRUE(set.ok()) << method << ": " << set.error();
-    b.stats = r.value()->stats();
-    OffscreenTarget target;
-    RenderRequest req;
-    req.width = 220;
-    req.height = 48;
-    req.transform = imageTransform(req.width, req.height);
-    auto px = renderRgba(*r.value(), target, req);
-    EXPECT_TRUE(px.ok()) << px.error();
-    if (px.ok()) b.rgba = px.value();
+    b.stats = r->stats();
+    b.rgba = test::drawRgba(*r, 220, 48);
     return b;
 }
 
@@ -70,6 +51,19 @@ Settings with(const std::string& assignment) {
     return s;
 }
 
+struct Change {
+    Built before, after;
+};
+
+// `method` built with the defaults, then with `assignment`, both through `cache`; the changed
+// build must draw what a build from scratch of the same settings draws.
+Change change(const std::string& method, const std::string& assignment, BuildCache& cache, const Scene& scene) {
+    Change c{build(method, Settings{}, &cache, scene), build(method, with(assignment), &cache, scene)};
+    EXPECT_EQ(c.after.rgba, build(method, with(assignment), nullptr, scene).rgba)
+        << method << ", " << assignment << ": a cached build draws what a build from scratch draws";
+    return c;
+}
+
 // Another valid value of `spec` than the default's, far from it so that the change shows: the
 // next choice; auto for a number that may be auto; else the lowest value (the highest where the
 // default is the lowest).
@@ -80,33 +74,24 @@ std::string otherValue(const ParamSpec& spec) {
     return spec.format(d != spec.lo ? spec.lo : spec.hi);
 }
 
-std::shared_ptr<const Font> openSans() {
-    auto f = Font::load(test::fontPath("OpenSans-Regular.ttf"));
-    EXPECT_TRUE(f.ok()) << f.error();
-    return f.ok() ? std::shared_ptr<const Font>(f.value()) : nullptr;
-}
-
 }  // namespace
 
 TEST(BuildCache, AHybridThetaChangeRebuildsNoSdfAndGoingBackRebuildsNothing) {
     GS_REQUIRE_GPU();
-    auto font = openSans();
-    ASSERT_TRUE(font);
-    Scene scene = sceneOf(font, U"Hamburg", 24);
+    Scene scene = test::sceneOf("OpenSans-Regular.ttf", U"Hamburg", 24);
+    ASSERT_TRUE(scene.font);
     const int glyphs = 7;
     BuildCache cache;
-    Built first = build("hybrid-combined", Settings{}, &cache, scene);
+    // θmax moves the corners: new regions over the same SDFs, the same programs.
+    Change theta = change("hybrid-combined", "hybrid.theta_max=120", cache, scene);
+    const Built& first = theta.before;
     EXPECT_EQ(built(first, "sdf"), glyphs);
     EXPECT_EQ(built(first, "regions"), glyphs);
     EXPECT_GT(built(first, "program"), 0);
-    // θmax moves the corners: new regions over the same SDFs, the same programs.
-    Built theta = build("hybrid-combined", with("hybrid.theta_max=120"), &cache, scene);
-    EXPECT_EQ(built(theta, "sdf"), 0);
-    EXPECT_EQ(reused(theta, "sdf"), glyphs);
-    EXPECT_EQ(built(theta, "regions"), glyphs);
-    EXPECT_EQ(built(theta, "program"), 0);
-    EXPECT_EQ(theta.rgba, build("hybrid-combined", with("hybrid.theta_max=120"), nullptr, scene).rgba)
-        << "a cached build draws what a build from scratch draws";
+    EXPECT_EQ(built(theta.after, "sdf"), 0);
+    EXPECT_EQ(reused(theta.after, "sdf"), glyphs);
+    EXPECT_EQ(built(theta.after, "regions"), glyphs);
+    EXPECT_EQ(built(theta.after, "program"), 0);
     // Back to 170: everything comes from the cache, and the same pixels as the first build.
     Built back = build("hybrid-combined", Settings{}, &cache, scene);
     for (const char* stage : {"sdf", "regions", "bands", "program"}) EXPECT_EQ(built(back, stage), 0) << stage;
@@ -123,35 +108,28 @@ TEST(BuildCache, AHybridThetaChangeRebuildsNoSdfAndGoingBackRebuildsNothing) {
 
 TEST(BuildCache, AStepOrAaChangeRebuildsNoCpuData) {
     GS_REQUIRE_GPU();
-    auto font = openSans();
-    ASSERT_TRUE(font);
-    Scene scene = sceneOf(font, U"Hamburg", 24);
+    Scene scene = test::sceneOf("OpenSans-Regular.ttf", U"Hamburg", 24);
+    ASSERT_TRUE(scene.font);
     BuildCache cache;
     // sdf.step is a shader define: the fields stay, a program is compiled.
-    Built linear = build("sdf", Settings{}, &cache, scene);
-    EXPECT_EQ(built(linear, "fields"), 7);
-    Built smooth = build("sdf", with("sdf.step=smooth"), &cache, scene);
-    EXPECT_EQ(built(smooth, "fields"), 0);
-    EXPECT_EQ(built(smooth, "program"), 1);
-    EXPECT_EQ(smooth.rgba, build("sdf", with("sdf.step=smooth"), nullptr, scene).rgba);
-    EXPECT_NE(smooth.rgba, linear.rgba) << "the step changed the pixels";
+    Change step = change("sdf", "sdf.step=smooth", cache, scene);
+    EXPECT_EQ(built(step.before, "fields"), 7);
+    EXPECT_EQ(built(step.after, "fields"), 0);
+    EXPECT_EQ(built(step.after, "program"), 1);
+    EXPECT_NE(step.after.rgba, step.before.rgba) << "the step changed the pixels";
     // slug.aa between avg and wa changes only the shader; ss widens the bands: new bands.
-    Built avg = build("slug", Settings{}, &cache, scene);
-    EXPECT_EQ(built(avg, "bands"), 1);
-    Built wa = build("slug", with("slug.aa=wa"), &cache, scene);
-    EXPECT_EQ(built(wa, "bands"), 0);
-    EXPECT_EQ(reused(wa, "bands"), 1);
-    EXPECT_GT(built(wa, "program"), 0);
-    EXPECT_EQ(wa.rgba, build("slug", with("slug.aa=wa"), nullptr, scene).rgba);
+    Change aa = change("slug", "slug.aa=wa", cache, scene);
+    EXPECT_EQ(built(aa.before, "bands"), 1);
+    EXPECT_EQ(built(aa.after, "bands"), 0);
+    EXPECT_EQ(reused(aa.after, "bands"), 1);
+    EXPECT_GT(built(aa.after, "program"), 0);
     Built ss = build("slug", with("slug.aa=ss"), &cache, scene);
     EXPECT_EQ(built(ss, "bands"), 1);
     // atlas.mipmaps is the upload's: the same bitmaps, mipmapped.
-    Built plain = build("atlas", Settings{}, &cache, scene);
-    EXPECT_EQ(built(plain, "bitmaps"), 7);
-    Built mipmapped = build("atlas", with("atlas.mipmaps=on"), &cache, scene);
-    EXPECT_EQ(built(mipmapped, "bitmaps"), 0);
-    EXPECT_EQ(reused(mipmapped, "bitmaps"), 7);
-    EXPECT_EQ(mipmapped.rgba, build("atlas", with("atlas.mipmaps=on"), nullptr, scene).rgba);
+    Change mipmaps = change("atlas", "atlas.mipmaps=on", cache, scene);
+    EXPECT_EQ(built(mipmaps.before, "bitmaps"), 7);
+    EXPECT_EQ(built(mipmaps.after, "bitmaps"), 0);
+    EXPECT_EQ(reused(mipmaps.after, "bitmaps"), 7);
     // A key a stage reads rebuilds it: msdf.angle remakes the fields.
     build("msdf", Settings{}, &cache, scene);
     Built angle = build("msdf", with("msdf.angle=150"), &cache, scene);
@@ -215,7 +193,7 @@ TEST(BuildCache, EveryKeyChangedAloneDrawsWhatABuildFromScratchDraws) {
     GS_REQUIRE_GPU();
     auto font = Font::load(test::fontPath("GlyphscopeStrokes-VF.ttf"));
     ASSERT_TRUE(font.ok()) << font.error();
-    Scene scene = sceneOf(font.value(), U"HOA", 24);
+    Scene scene = test::sceneOf(font.value(), U"HOA", 24);
     for (const std::string base : {"", "slug.aa=exact"})
         for (const auto& m : methodList()) {
             const std::string baseKey = base.substr(0, base.find('='));
@@ -256,9 +234,9 @@ TEST(BuildCache, InstancesAndTolerancesAreTheirOwnEntries) {
     for (const char* method : {"sdf", "slug", "hybrid-combined"}) {
         BuildCache cache;
         const std::string stage = std::string(method) == "slug" ? "bands" : std::string(method) == "sdf" ? "fields" : "sdf";
-        Built a = build(method, Settings{}, &cache, sceneOf(thin, U"HOX", 40));
+        Built a = build(method, Settings{}, &cache, test::sceneOf(thin, U"HOX", 40));
         for (const auto& font : {bold, coarse}) {
-            Scene scene = sceneOf(font, U"HOX", 40);
+            Scene scene = test::sceneOf(font, U"HOX", 40);
             Built cached = build(method, Settings{}, &cache, scene);
             EXPECT_EQ(reused(cached, stage), 0) << method;
             EXPECT_GT(built(cached, stage), 0) << method;
@@ -266,7 +244,7 @@ TEST(BuildCache, InstancesAndTolerancesAreTheirOwnEntries) {
             EXPECT_NE(cached.rgba, a.rgba) << method;
         }
         // The same Font object again: all reused.
-        Built again = build(method, Settings{}, &cache, sceneOf(thin, U"HOX", 40));
+        Built again = build(method, Settings{}, &cache, test::sceneOf(thin, U"HOX", 40));
         EXPECT_EQ(built(again, stage), 0) << method;
         EXPECT_EQ(again.rgba, a.rgba) << method;
     }

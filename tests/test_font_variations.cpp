@@ -9,6 +9,7 @@
 
 #include "gpu_test_env.h"
 #include "offscreen_render.h"
+#include "render_test_helpers.h"
 #include "overlap_removal.h"
 #include "quality_runner.h"
 #include "reference_rasterizer.h"
@@ -201,28 +202,15 @@ TEST(FontVariations, RenderersRebuildForAnotherInstanceOfTheSameFile) {
     // bold one as a fresh renderer does, never its cached thin glyphs.
     auto thin = instance("wght=100"), bold = instance("wght=900");
     ASSERT_TRUE(thin && bold);
-    auto sceneOf = [](const std::shared_ptr<const Font>& f) {
-        auto l = layoutText(*f, U"HOX", 40, Vec2(8, 40));
-        Scene s{f, {}, 40};
-        for (const auto& g : l.value().glyphs) s.glyphs.push_back({g.glyph, g.penPx});
-        return s;
-    };
+    const int w = 140, h = 56;
     for (const auto& m : methodList()) {
-        auto reused = createRenderer(m.id, Settings{});
-        auto fresh = createRenderer(m.id, Settings{});
-        ASSERT_TRUE(reused.ok() && fresh.ok());
-        ASSERT_TRUE(reused.value()->setScene(sceneOf(thin)).ok());
-        OffscreenTarget target;
-        RenderRequest req;
-        req.width = 140;
-        req.height = 56;
-        req.transform = imageTransform(req.width, req.height);
-        auto thinPx = renderRgba(*reused.value(), target, req);
-        ASSERT_TRUE(reused.value()->setScene(sceneOf(bold)).ok());
-        ASSERT_TRUE(fresh.value()->setScene(sceneOf(bold)).ok());
-        auto a = renderRgba(*reused.value(), target, req), b = renderRgba(*fresh.value(), target, req);
-        ASSERT_TRUE(a.ok() && b.ok() && thinPx.ok());
-        EXPECT_EQ(a.value(), b.value()) << m.id;
-        EXPECT_NE(a.value(), thinPx.value()) << m.id;
+        auto reused = test::makeRenderer(m.id), fresh = test::makeRenderer(m.id);
+        ASSERT_TRUE(reused && fresh);
+        std::vector<uint8_t> thinPx = test::drawSceneRgba(*reused, test::sceneOf(thin, U"HOX", 40, Vec2(8, 40)), w, h);
+        Scene boldScene = test::sceneOf(bold, U"HOX", 40, Vec2(8, 40));
+        std::vector<uint8_t> a = test::drawSceneRgba(*reused, boldScene, w, h), b = test::drawSceneRgba(*fresh, boldScene, w, h);
+        ASSERT_FALSE(a.empty() || b.empty() || thinPx.empty());
+        EXPECT_EQ(a, b) << m.id;
+        EXPECT_NE(a, thinPx) << m.id;
     }
 }

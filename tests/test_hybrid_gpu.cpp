@@ -12,44 +12,26 @@
 #include "hybrid_renderer.h"
 #include "offscreen_render.h"
 #include "quality_runner.h"
+#include "render_test_helpers.h"
 #include "test_helpers.h"
 
 using namespace gs;
 
 namespace {
 
-class HybridGpu : public ::testing::Test {
-protected:
-    void SetUp() override { GS_REQUIRE_GPU(); }
-};
+class HybridGpu : public test::GpuTest {};
 
 const char* kHybrids[] = {"hybrid-stencil", "hybrid-tiles", "hybrid-combined", "hybrid-error"};
-
-std::unique_ptr<MethodRenderer> make(const std::string& id, const Settings& s = Settings{}) {
-    auto r = createRenderer(id, s);
-    if (!r.ok()) {
-        ADD_FAILURE() << r.error();
-        return nullptr;
-    }
-    return std::move(r.value());
-}
 
 // One glyph at `sizePx`, pen at an integer position, rendered in the region view.
 RegionCounts regionsOf(MethodRenderer& r, const std::shared_ptr<const Font>& font, char32_t cp, double sizePx,
                        Vec2 pen = {8, 8}) {
-    static OffscreenTarget target;
     int w = static_cast<int>(1.5 * sizePx) + 16, h = static_cast<int>(1.5 * sizePx) + 16;
     Scene scene{font, {{font->glyphIndex(cp), pen + Vec2(0, sizePx)}}, sizePx};
     auto ok = r.setScene(scene);
     EXPECT_TRUE(ok.ok()) << (ok.ok() ? "" : ok.error());
-    RenderRequest req;
-    req.width = w;
-    req.height = h;
-    req.transform = imageTransform(w, h);
-    req.debug = DebugView::Regions;
-    auto rgba = renderRgba(r, target, req);
-    EXPECT_TRUE(rgba.ok()) << (rgba.ok() ? "" : rgba.error());
-    return rgba.ok() ? countHybridRegions(rgba.value(), w, h) : RegionCounts{};
+    std::vector<uint8_t> rgba = test::drawRgba(r, w, h, imageTransform(w, h), DebugView::Regions);
+    return rgba.empty() ? RegionCounts{} : countHybridRegions(rgba, w, h);
 }
 
 }  // namespace
@@ -64,12 +46,12 @@ TEST_F(HybridGpu, EachHybridMatchesTheReference) {
     ASSERT_EQ(set.glyphs.size(), 7u);
     ReferenceCache refs;
     OffscreenTarget target;
-    auto sdf = make("sdf");
+    auto sdf = test::makeRenderer("sdf");
     ASSERT_TRUE(sdf);
     auto sdf192 = runQuality(*sdf, font, set, 192, refs, target);
     ASSERT_TRUE(sdf192.ok()) << sdf192.error();
     for (const char* id : kHybrids) {
-        auto r = make(id);
+        auto r = test::makeRenderer(id);
         ASSERT_TRUE(r);
         for (double size : {48.0, 192.0}) {
             auto run = runQuality(*r, font, set, size, refs, target);
@@ -94,7 +76,7 @@ TEST_F(HybridGpu, SlugRegionOnlyWhereTheRuleAsksForIt) {
     auto font = test::loadFont("OpenSans-Regular.ttf");
     ASSERT_TRUE(font);
     for (const char* id : kHybrids) {
-        auto r = make(id);
+        auto r = test::makeRenderer(id);
         ASSERT_TRUE(r);
         ASSERT_TRUE(r->supports(DebugView::Regions));
         RegionCounts o = regionsOf(*r, font, U'O', 96), h = regionsOf(*r, font, U'H', 96);
@@ -116,7 +98,7 @@ TEST_F(HybridGpu, SlugRegionOnlyWhereTheRuleAsksForIt) {
 TEST_F(HybridGpu, StencilSlugPixelsMatchTheTriangleArea) {
     auto font = test::loadFont("OpenSans-Regular.ttf");
     ASSERT_TRUE(font);
-    auto r = make("hybrid-stencil");
+    auto r = test::makeRenderer("hybrid-stencil");
     ASSERT_TRUE(r);
     const double size = 192;
     RegionCounts c = regionsOf(*r, font, U'H', size);
@@ -136,7 +118,7 @@ TEST_F(HybridGpu, StencilSlugPixelsMatchTheTriangleArea) {
 TEST_F(HybridGpu, TilesCoverTheQuadExactlyOnce) {
     auto font = test::loadFont("OpenSans-Regular.ttf");
     ASSERT_TRUE(font);
-    auto tiles = make("hybrid-tiles");
+    auto tiles = test::makeRenderer("hybrid-tiles");
     ASSERT_TRUE(tiles);
     auto* hybrid = static_cast<HybridRenderer*>(tiles.get());
     const Vec2 pen(8.3, 8.3);
@@ -160,7 +142,7 @@ TEST_F(HybridGpu, TilesCoverTheQuadExactlyOnce) {
 TEST_F(HybridGpu, ErrorRuleDrawsLessSlugThanCornerRule) {
     auto font = test::loadFont("OpenSans-Regular.ttf");
     ASSERT_TRUE(font);
-    auto combined = make("hybrid-combined"), error = make("hybrid-error");
+    auto combined = test::makeRenderer("hybrid-combined"), error = test::makeRenderer("hybrid-error");
     ASSERT_TRUE(combined && error);
     RegionCounts c = regionsOf(*combined, font, U'k', 96), e = regionsOf(*error, font, U'k', 96);
     EXPECT_LT(e.slugPixels, c.slugPixels);
@@ -184,7 +166,7 @@ TEST_F(HybridGpu, ExactSlugRegionIsNoWorseThanWa) {
     for (const char* id : {"hybrid-stencil", "hybrid-error"}) {
         Settings wa, exact;
         exact.hybrid.slugAa = SlugAa::Exact;
-        auto rw = make(id, wa), re = make(id, exact);
+        auto rw = test::makeRenderer(id, wa), re = test::makeRenderer(id, exact);
         ASSERT_TRUE(rw && re);
         for (double size : {24.0, 96.0}) {
             auto a = runQuality(*rw, font, set, size, refs, target), b = runQuality(*re, font, set, size, refs, target);
@@ -219,7 +201,7 @@ TEST_F(HybridGpu, OverlappingContoursDrawAsTheirUnion) {
     ReferenceCache refs;
     OffscreenTarget target;
     for (const char* id : {"sdf", "msdf", "hybrid-stencil", "hybrid-tiles", "hybrid-combined", "hybrid-error"}) {
-        auto r = make(id);
+        auto r = test::makeRenderer(id);
         ASSERT_TRUE(r);
         auto run = runQuality(*r, font, set, 50, refs, target);
         ASSERT_TRUE(run.ok()) << run.error();

@@ -2,12 +2,10 @@
 // the SDF at the same resolution, and the shader agreeing with the CPU reconstruction.
 #include <gtest/gtest.h>
 
+#include "field_gpu_helpers.h"
 #include "gpu_test_env.h"
-#include "quality_test_helpers.h"
 #include "msdf_generator.h"
-#include "offscreen_render.h"
-#include "quality_runner.h"
-#include "test_helpers.h"
+#include "quality_test_helpers.h"
 
 using namespace gs;
 
@@ -44,36 +42,12 @@ TEST(MsdfGpu, ShaderMatchesTheCpuReconstruction) {
     GS_REQUIRE_GPU();
     // The shader filters in float from textureGather, so llvmpipe draws what the CPU
     // reconstruction does; the only differences are float rounding at a pixel's 8-bit output.
-    auto font = test::loadFont("OpenSans-Regular.ttf");
-    ASSERT_TRUE(font);
-    const double size = 150;
-    auto r = createRenderer("msdf", Settings{});
-    ASSERT_TRUE(r.ok()) << r.error();
-    uint32_t glyph = font->glyphIndex('R');
-    Scene scene{font, {{glyph, {10.3, 170.6}}}, size};
-    ASSERT_TRUE(r.value()->setScene(scene).ok());
-    RenderRequest req;
-    req.width = 140;
-    req.height = 200;
-    req.transform = imageTransform(req.width, req.height);
-    OffscreenTarget target;
-    auto rgba = renderRgba(*r.value(), target, req);
-    ASSERT_TRUE(rgba.ok()) << rgba.error();
-    GreyImage gpu = greyFromRgba(rgba.value(), req.width, req.height);
-    DistanceField f = generateMsdf(font->glyph(glyph).value()->outline, MsdfSettings{});
-    int off = 0, worst = 0;
-    for (int y = 0; y < req.height; ++y)
-        for (int x = 0; x < req.width; ++x) {
-            Vec2 em((x + 0.5 - 10.3) / size, (170.6 - (y + 0.5)) / size);
-            double d = reconstructTexels(f, em) / (f.grid.res / size);
-            int cpu = coverageToGrey(std::clamp(d + 0.5, 0.0, 1.0));
-            int diff = std::abs(cpu - gpu.at(x, y));
-            worst = std::max(worst, diff);
-            off += diff > 2;
-        }
+    test::FieldView v = test::drawFieldView("msdf", Settings{});
+    DistanceField f = generateMsdf(v.outline, MsdfSettings{});
+    test::GreyDiff d = test::againstReconstruction(v, f, 2);
     // Measured: at most 1 grey level apart.
-    EXPECT_LE(worst, 2);
-    EXPECT_EQ(off, 0);
+    EXPECT_LE(d.worst, 2);
+    EXPECT_EQ(d.over, 0);
 }
 
 TEST(MsdfGpu, MtsdfUsesTrueDistanceWhenMinified) {

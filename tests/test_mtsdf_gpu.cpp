@@ -8,11 +8,12 @@
 #include <algorithm>
 #include <cmath>
 
+#include "field_gpu_helpers.h"
 #include "field_renderer.h"
 #include "gpu_test_env.h"
 #include "msdf_generator.h"
-#include "offscreen_render.h"
 #include "quality_test_helpers.h"
+#include "render_test_helpers.h"
 #include "test_helpers.h"
 
 using namespace gs;
@@ -23,23 +24,6 @@ const char* kGlyphs = "HMWakgs&@";  // stems, diagonals, curves, corners, a thin
 
 double rmseOf(const std::string& method, const Settings& s, double size, const char* glyphs = kGlyphs) {
     return test::measureQuality(method, s, "OpenSans-Regular.ttf", size, glyphs).rmse.mean;
-}
-
-struct ImageDiff {
-    double rmse = 0;
-    int maxDiff = 0;
-};
-
-ImageDiff compare(const GreyImage& a, const GreyImage& b) {
-    ImageDiff d;
-    double sum = 0;
-    for (std::size_t i = 0; i < a.pixels.size(); ++i) {
-        int e = std::abs(static_cast<int>(a.pixels[i]) - static_cast<int>(b.pixels[i]));
-        d.maxDiff = std::max(d.maxDiff, e);
-        sum += static_cast<double>(e) * e;
-    }
-    d.rmse = std::sqrt(sum / static_cast<double>(a.pixels.size()));
-    return d;
 }
 
 // "Rag&W" at `size` px, drawn by `renderer` under a rotation of `rotateDeg`, as grey.
@@ -55,20 +39,13 @@ GreyImage draw(MethodRenderer& renderer, double size, double rotateDeg) {
         x += 0.75 * size;
     }
     EXPECT_TRUE(renderer.setScene(scene).ok());
-    RenderRequest req;
-    req.width = static_cast<int>(x + 0.5 * size);
-    req.height = static_cast<int>(1.45 * size + 10);
-    req.transform = imageTransform(req.width, req.height, rotateDeg);
-    OffscreenTarget target;
-    auto rgba = renderRgba(renderer, target, req);
-    EXPECT_TRUE(rgba.ok()) << rgba.error();
-    return rgba.ok() ? greyFromRgba(rgba.value(), req.width, req.height) : GreyImage{};
+    int w = static_cast<int>(x + 0.5 * size), h = static_cast<int>(1.45 * size + 10);
+    return test::drawGrey(renderer, w, h, imageTransform(w, h, rotateDeg));
 }
 
 GreyImage draw(const std::string& method, const Settings& s, double size, double rotateDeg = 0) {
-    auto r = createRenderer(method, s);
-    EXPECT_TRUE(r.ok()) << r.error();
-    return r.ok() ? draw(*r.value(), size, rotateDeg) : GreyImage{};
+    auto r = test::makeRenderer(method, s);
+    return r ? draw(*r, size, rotateDeg) : GreyImage{};
 }
 
 }  // namespace
@@ -121,8 +98,8 @@ TEST(MtsdfGpu, HardwareFilterOf16BitsDrawsTheGatherPixels) {
     for (double size : {12.0, 48.0, 150.0}) {
         GreyImage hw = draw("mtsdf", Settings{}, size), sw = draw("mtsdf", gather, size);
         ASSERT_EQ(hw.pixels.size(), sw.pixels.size());
-        ImageDiff d = compare(hw, sw);
-        EXPECT_LE(d.maxDiff, 1) << size;
+        test::GreyDiff d = test::compareGrey(hw, sw, 1);
+        EXPECT_LE(d.worst, 1) << size;
         EXPECT_LT(d.rmse, 0.05) << size;
     }
 }
@@ -146,10 +123,10 @@ TEST(MtsdfGpu, BoxQuadsDrawTheFieldQuadsPixels) {
             };
             GreyImage box = make(true), field = make(false);
             ASSERT_EQ(box.pixels.size(), field.pixels.size());
-            ImageDiff d = compare(box, field);
+            test::GreyDiff d = test::compareGrey(box, field, 4);
             // Measured: at most 3 grey levels apart (a few pixels at the box's edge where the
             // field, not the outline, reaches past half a pixel), RMSE at most 0.011.
-            EXPECT_LE(d.maxDiff, 4) << size << " px, " << rotate << "°";
+            EXPECT_LE(d.worst, 4) << size << " px, " << rotate << "°";
             EXPECT_LT(d.rmse, 0.05) << size << " px, " << rotate << "°";
         }
 }
@@ -158,38 +135,14 @@ TEST(MtsdfGpu, MedianOf16BitsMatchesTheCpuReconstruction) {
     GS_REQUIRE_GPU();
     // With the linear step and the true distance never mixed in, the shader draws the median of
     // the hardware-filtered 16-bit channels, which the CPU reconstruction models exactly.
-    auto font = test::loadFont("OpenSans-Regular.ttf");
-    ASSERT_TRUE(font);
-    const double size = 150;
     Settings s;
     s.mtsdf.step = FieldStep::Linear;
     s.mtsdf.blendFromTexels = 16;
-    auto r = createRenderer("mtsdf", s);
-    ASSERT_TRUE(r.ok()) << r.error();
-    uint32_t glyph = font->glyphIndex('R');
-    Scene scene{font, {{glyph, {10.3, 170.6}}}, size};
-    ASSERT_TRUE(r.value()->setScene(scene).ok());
-    RenderRequest req;
-    req.width = 140;
-    req.height = 200;
-    req.transform = imageTransform(req.width, req.height);
-    OffscreenTarget target;
-    auto rgba = renderRgba(*r.value(), target, req);
-    ASSERT_TRUE(rgba.ok()) << rgba.error();
-    GreyImage gpu = greyFromRgba(rgba.value(), req.width, req.height);
-    DistanceField f = generateMsdf(font->glyph(glyph).value()->outline, mtsdfGeneratorSettings(s));
+    test::FieldView v = test::drawFieldView("mtsdf", s);
+    DistanceField f = generateMsdf(v.outline, mtsdfGeneratorSettings(s));
     ASSERT_TRUE(f.is16Bit());
-    int off = 0, worst = 0;
-    for (int y = 0; y < req.height; ++y)
-        for (int x = 0; x < req.width; ++x) {
-            Vec2 em((x + 0.5 - 10.3) / size, (170.6 - (y + 0.5)) / size);
-            double d = reconstructTexels(f, em) / (f.grid.res / size);
-            int cpu = coverageToGrey(std::clamp(d + 0.5, 0.0, 1.0));
-            int diff = std::abs(cpu - gpu.at(x, y));
-            worst = std::max(worst, diff);
-            off += diff > 1;
-        }
+    test::GreyDiff d = test::againstReconstruction(v, f, 1);
     // Measured: at most 1 grey level apart.
-    EXPECT_LE(worst, 2);
-    EXPECT_LE(off, 3);
+    EXPECT_LE(d.worst, 2);
+    EXPECT_LE(d.over, 3);
 }

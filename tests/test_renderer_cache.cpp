@@ -9,47 +9,11 @@
 #include <glm/gtc/matrix_transform.hpp>
 
 #include "gpu_test_env.h"
-#include "offscreen_render.h"
+#include "render_test_helpers.h"
 #include "settings.h"
 #include "test_helpers.h"
-#include "text_layout.h"
 
 using namespace gs;
-
-namespace {
-
-Scene sceneOf(const std::shared_ptr<Font>& font, const std::u32string& text, double size) {
-    auto layout = layoutText(*font, text, size, defaultOrigin(*font, size));
-    EXPECT_TRUE(layout.ok()) << layout.error();
-    Scene s;
-    s.font = font;
-    s.sizePx = size;
-    for (const auto& g : layout.value().glyphs) s.glyphs.push_back({g.glyph, g.penPx});
-    return s;
-}
-
-// What the renderer draws now, as RGBA8 (its scene as it stands), under `transform`.
-std::vector<uint8_t> shotWith(MethodRenderer& r, int w, int h, const glm::mat4& transform) {
-    OffscreenTarget target;
-    RenderRequest req;
-    req.width = w;
-    req.height = h;
-    req.transform = transform;
-    auto px = renderRgba(r, target, req);
-    EXPECT_TRUE(px.ok()) << px.error();
-    return px.ok() ? px.value() : std::vector<uint8_t>{};
-}
-
-// The same, upright.
-std::vector<uint8_t> shot(MethodRenderer& r, int w, int h) { return shotWith(r, w, h, imageTransform(w, h)); }
-
-std::vector<uint8_t> draw(MethodRenderer& r, const Scene& scene, int w, int h) {
-    auto set = r.setScene(scene);
-    EXPECT_TRUE(set.ok()) << set.error();
-    return shot(r, w, h);
-}
-
-}  // namespace
 
 TEST(RendererCache, AnotherFontWithTheSameGlyphIndicesIsRebuilt) {
     GS_REQUIRE_GPU();
@@ -57,18 +21,17 @@ TEST(RendererCache, AnotherFontWithTheSameGlyphIndicesIsRebuilt) {
     auto blankenburg = test::loadFont("Blankenburg_UNZ1A.ttf");
     ASSERT_TRUE(openSans && blankenburg);
     // The same glyph indices in both fonts: the first font's text, drawn by index in the second.
-    Scene first = sceneOf(openSans, U"Hamburg", 40);
+    Scene first = test::sceneOf(openSans, U"Hamburg", 40);
     Scene second = first;
     second.font = blankenburg;
     const int w = 220, h = 64;
     for (const MethodInfo& info : methodList()) {
         const std::string& method = info.id;
-        auto reused = createRenderer(method, Settings{});
-        auto fresh = createRenderer(method, Settings{});
-        ASSERT_TRUE(reused.ok() && fresh.ok()) << method;
-        std::vector<uint8_t> a = draw(*reused.value(), first, w, h);
-        std::vector<uint8_t> b = draw(*reused.value(), second, w, h);
-        std::vector<uint8_t> c = draw(*fresh.value(), second, w, h);
+        auto reused = test::makeRenderer(method), fresh = test::makeRenderer(method);
+        ASSERT_TRUE(reused && fresh) << method;
+        std::vector<uint8_t> a = test::drawSceneRgba(*reused, first, w, h);
+        std::vector<uint8_t> b = test::drawSceneRgba(*reused, second, w, h);
+        std::vector<uint8_t> c = test::drawSceneRgba(*fresh, second, w, h);
         ASSERT_EQ(b.size(), c.size());
         int differing = 0;
         for (std::size_t i = 0; i < b.size(); i += 4) differing += b[i] != c[i];
@@ -87,24 +50,23 @@ TEST(RendererStages, PrepareOnAWorkerThenUploadMatchesSetSceneForEveryMethod) {
     GS_REQUIRE_GPU();
     auto openSans = test::loadFont("OpenSans-Regular.ttf");
     ASSERT_TRUE(openSans);
-    Scene first = sceneOf(openSans, U"Hamburg", 40);
-    Scene second = sceneOf(openSans, U"fonts", 32);
+    Scene first = test::sceneOf(openSans, U"Hamburg", 40);
+    Scene second = test::sceneOf(openSans, U"fonts", 32);
     const int w = 220, h = 64;
     for (const MethodInfo& info : methodList()) {
         const std::string& method = info.id;
-        auto staged = createRenderer(method, Settings{});
-        auto direct = createRenderer(method, Settings{});
-        ASSERT_TRUE(staged.ok() && direct.ok()) << method;
-        std::vector<uint8_t> before = draw(*staged.value(), first, w, h);
+        auto staged = test::makeRenderer(method), direct = test::makeRenderer(method);
+        ASSERT_TRUE(staged && direct) << method;
+        std::vector<uint8_t> before = test::drawSceneRgba(*staged, first, w, h);
         Result<std::shared_ptr<PreparedScene>> prepared = makeError("not run");
-        std::thread worker([&] { prepared = staged.value()->prepare(second, nullptr); });
+        std::thread worker([&] { prepared = staged->prepare(second, nullptr); });
         worker.join();
         ASSERT_TRUE(prepared.ok()) << method << ": " << prepared.error();
         EXPECT_TRUE(prepared.value()) << method << " has no CPU stage: its whole build would run on the GL thread";
-        EXPECT_EQ(shot(*staged.value(), w, h), before) << method << ": prepare() changed what draw() shows";
-        auto up = staged.value()->upload(second, prepared.value());
+        EXPECT_EQ(test::drawRgba(*staged, w, h), before) << method << ": prepare() changed what draw() shows";
+        auto up = staged->upload(second, prepared.value());
         ASSERT_TRUE(up.ok()) << method << ": " << up.error();
-        EXPECT_EQ(shot(*staged.value(), w, h), draw(*direct.value(), second, w, h))
+        EXPECT_EQ(test::drawRgba(*staged, w, h), test::drawSceneRgba(*direct, second, w, h))
             << method << ": upload(prepare()) differs from setScene";
     }
 }
@@ -130,7 +92,7 @@ TEST(RendererStages, UploadChecksWhatItIsGiven) {
     GS_REQUIRE_GPU();
     auto openSans = test::loadFont("OpenSans-Regular.ttf");
     ASSERT_TRUE(openSans);
-    Scene first = sceneOf(openSans, U"Ham", 24), again = sceneOf(openSans, U"Hamm", 24);
+    Scene first = test::sceneOf(openSans, U"Ham", 24), again = test::sceneOf(openSans, U"Hamm", 24);
     // The first scene's glyph indices in another font: a scene of it drops the first font's glyphs.
     Scene other = first;
     other.font = test::loadFont("Blankenburg_UNZ1A.ttf");
@@ -156,14 +118,14 @@ TEST(RendererStages, UploadChecksWhatItIsGiven) {
         EXPECT_EQ(cancelled.error(), method + ": the build was cancelled.");
 
         ASSERT_TRUE(r.value()->upload(first, nullptr).ok()) << method;
-        EXPECT_EQ(shot(*r.value(), w, h), draw(*fresh.value(), first, w, h)) << method << ": upload(null) is not setScene";
+        EXPECT_EQ(test::drawRgba(*r.value(), w, h), test::drawSceneRgba(*fresh.value(), first, w, h)) << method << ": upload(null) is not setScene";
 
         auto stale = r.value()->prepare(again, nullptr);  // counts on first's glyphs
         ASSERT_TRUE(stale.ok()) << method << ": " << stale.error();
         ASSERT_TRUE(r.value()->setScene(other).ok()) << method;
         auto up = r.value()->upload(again, stale.value());
         ASSERT_TRUE(up.ok()) << method << ": " << up.error();
-        EXPECT_EQ(shot(*r.value(), w, h), draw(*fresh.value(), again, w, h))
+        EXPECT_EQ(test::drawRgba(*r.value(), w, h), test::drawSceneRgba(*fresh.value(), again, w, h))
             << method << ": a prepared scene that counted on dropped glyphs drew something else";
     }
 }
@@ -194,15 +156,14 @@ TEST(HybridSelectorTiles, SplitQuadsDrawTheSamePixelsAsOneQuadPerGlyph) {
     {
         // A fine field at a small size: the field's margin is under a pixel, so each glyph falls
         // back to one quad (the tiles would miss the dilated fringe).
-        auto font = test::loadFont("OpenSans-Regular.ttf");
-        ASSERT_TRUE(font);
-        Scene scene = sceneOf(font, U"Hamburgefonstiv", 12);
+        Scene scene = test::sceneOf("OpenSans-Regular.ttf", U"Hamburgefonstiv", 12);
+        ASSERT_TRUE(scene.font);
         Settings fine;
         fine.hybrid.sdfRes = 256;
         auto one = withSelectorTiles("hybrid-combined", fine, "0", nullptr);
         auto tiled = withSelectorTiles("hybrid-combined", fine, "1", nullptr);
         ASSERT_TRUE(one.ok() && tiled.ok());
-        EXPECT_EQ(draw(*one.value(), scene, 160, 36), draw(*tiled.value(), scene, 160, 36));
+        EXPECT_EQ(test::drawSceneRgba(*one.value(), scene, 160, 36), test::drawSceneRgba(*tiled.value(), scene, 160, 36));
         EXPECT_EQ(tiled.value()->stats().drawCalls, 1);
     }
     struct Variant {
@@ -220,7 +181,7 @@ TEST(HybridSelectorTiles, SplitQuadsDrawTheSamePixelsAsOneQuadPerGlyph) {
         auto font = test::loadFont(fontName);
         ASSERT_TRUE(font);
         for (double size : {12.0, 48.0, 160.0}) {
-            Scene scene = sceneOf(font, size > 100 ? U"Wag" : U"Hamburgefonstiv", size);
+            Scene scene = test::sceneOf(font, size > 100 ? U"Wag" : U"Hamburgefonstiv", size);
             const int w = size > 100 ? 520 : 40 + static_cast<int>(9 * size), h = static_cast<int>(1.6 * size) + 16;
             for (const Variant& v : variants) {
                 const std::string method = std::string(v.method) + (v.tiles ? std::string(" tiles=") + v.tiles : "") +
@@ -231,7 +192,7 @@ TEST(HybridSelectorTiles, SplitQuadsDrawTheSamePixelsAsOneQuadPerGlyph) {
                 // Tiles from 16 px (a margin of 4 texels of 1/64 em reaches a pixel); by
                 // default from 1.5 px a texel, 96 px.
                 const bool split = v.tiles ? size >= 16 : size >= 96;
-                std::vector<uint8_t> a = draw(*one.value(), scene, w, h), b = draw(*tiled.value(), scene, w, h);
+                std::vector<uint8_t> a = test::drawSceneRgba(*one.value(), scene, w, h), b = test::drawSceneRgba(*tiled.value(), scene, w, h);
                 EXPECT_EQ(tiled.value()->stats().drawCalls, split ? 2 : 1) << method << " " << size << " px";
                 ASSERT_EQ(a.size(), b.size());
                 int worst = 0, differing = 0;
@@ -256,9 +217,8 @@ TEST(HybridSelectorTiles, ViewsThatTilesCannotMatchDrawOneQuadPerGlyph) {
     // fringe, 40 pixels over 8 offsets), rotated, and in perspective (T-junctions between tiles
     // left hairline cracks: a full-ink pixel drawn empty). Each must equal one quad exactly.
     GS_REQUIRE_GPU();
-    auto font = test::loadFont("OpenSans-Regular.ttf");
-    ASSERT_TRUE(font);
-    Scene scene = sceneOf(font, U"WagHE", 160);
+    Scene scene = test::sceneOf("OpenSans-Regular.ttf", U"WagHE", 160);
+    ASSERT_TRUE(scene.font);
     const int w = 820, h = 272;
     auto one = withSelectorTiles("hybrid-error", Settings{}, "0", nullptr);
     auto tiled = withSelectorTiles("hybrid-error", Settings{}, nullptr, nullptr);
@@ -274,7 +234,7 @@ TEST(HybridSelectorTiles, ViewsThatTilesCannotMatchDrawOneQuadPerGlyph) {
     views.emplace_back("rotated", imageTransform(w, h, 17));
     views.emplace_back("tilted", cameraTransform(w, h, 35, 50, 1.6));
     for (const auto& [name, transform] : views) {
-        std::vector<uint8_t> a = shotWith(*one.value(), w, h, transform), b = shotWith(*tiled.value(), w, h, transform);
+        std::vector<uint8_t> a = test::drawRgba(*one.value(), w, h, transform), b = test::drawRgba(*tiled.value(), w, h, transform);
         int ink = 0;
         for (std::size_t i = 0; i < a.size(); i += 4) ink += a[i] < 128;
         EXPECT_GT(ink, name == "tilted" || name == "rotated" ? 1000 : 10) << name << ": the text must be in view";

@@ -20,10 +20,7 @@ using namespace gs::test::slug;
 
 namespace {
 
-class SlugExactGpu : public ::testing::Test {
-protected:
-    void SetUp() override { GS_REQUIRE_GPU(); }
-};
+class SlugExactGpu : public test::GpuTest {};
 
 struct Diff {
     double rmse = 0, worst = 0;
@@ -137,7 +134,7 @@ TEST_F(SlugExactGpu, ExactUnderRotationAndShear) {
             glm::mat4 m = imageTransform(w, h, deg);
             CoverageImage ref(w, h);
             rasterizeScene(*font, placed(scene), size, layoutToImage(m, w, h), 1.0, ref);
-            Diff d = diff(renderGrey(*r, w, h, m), ref);
+            Diff d = diff(test::drawGrey(*r, w, h, m), ref);
             EXPECT_LE(d.rmse, 0.3) << size << " px " << deg << "°";
             EXPECT_LE(d.worst, 1.5) << size << " px " << deg << "° at (" << d.worstX << ", " << d.worstY << ")";
         }
@@ -159,7 +156,7 @@ TEST_F(SlugExactGpu, PixelsSpanningManyBandsAddUpOnce) {
         glm::mat4 m = imageTransform(w, h);
         CoverageImage ref(w, h);
         rasterizeScene(*font, placed(scene), size, layoutToImage(m, w, h), 1.0, ref);
-        Diff d = diff(renderGrey(*r, w, h, m), ref);
+        Diff d = diff(test::drawGrey(*r, w, h, m), ref);
         EXPECT_LE(d.worst, 1.0) << size << " px at (" << d.worstX << ", " << d.worstY << ")";
     }
 }
@@ -181,22 +178,16 @@ TEST_F(SlugExactGpu, TortureOutlinesMatchTheReference) {
         const Outline& outline = font->glyph(kShape).value()->outline;
         double worstShape = 0;
         for (double size : sizes) {
-            int cell = static_cast<int>(std::ceil(size)) + 10;
-            Scene scene{font, {}, size};
-            for (int j = 0; j < 4; ++j)
-                for (int i = 0; i < 4; ++i)
-                    scene.glyphs.push_back({kShape, Vec2(i * cell + 5 + 0.25 * i, j * cell + 5 + size + 0.25 * j)});
+            int cell = 0;
+            Scene scene = tortureGrid(font, size, cell);
             int w = 4 * cell, h = 4 * cell;
             CoverageImage ref(w, h);
-            for (const auto& g : scene.glyphs) {
-                CoverageImage one(w, h);
-                rasterizeReference(outline, placeGlyph(g.penPx, size), size, one);
+            for (const CoverageImage& one : glyphReferences(outline, scene, w, h))
                 for (std::size_t k = 0; k < one.coverage.size(); ++k) ref.coverage[k] += one.coverage[k];
-            }
             ASSERT_TRUE(r->setScene(scene).ok());
-            GreyImage img = renderGrey(*r, w, h, imageTransform(w, h));
+            GreyImage img = test::drawGrey(*r, w, h, imageTransform(w, h));
             Probe probe = renderProbe(*r, w, h, imageTransform(w, h));
-            int nans = 0, bad = 0, partial = 0;
+            int bad = 0, partial = 0;
             double ink = 0, inkRef = 0;
             for (int y = 0; y < h; ++y)
                 for (int x = 0; x < w; ++x) {
@@ -205,12 +196,11 @@ TEST_F(SlugExactGpu, TortureOutlinesMatchTheReference) {
                     ink += 255 - img.at(x, y);
                     inkRef += 255 - rv;
                     partial += ref.at(x, y) > 1e-9 && ref.at(x, y) < 1 - 1e-9;
-                    nans += probe.nan(x, y) > 0.5f;
                     if (e > 1.5 && bad++ < 3)
                         ADD_FAILURE() << shape.name << " " << size << " px: pixel (" << x << ", " << y << ") off by " << e;
                     worstShape = std::max(worstShape, e);
                 }
-            EXPECT_EQ(nans, 0) << shape.name << " " << size << " px";
+            EXPECT_EQ(probe.nans(), 0) << shape.name << " " << size << " px";
             EXPECT_GT(inkRef, 255.0 * 16 * 2) << shape.name;
             EXPECT_NEAR(ink, inkRef, 0.5 * partial + 1e-3 * inkRef) << shape.name << " " << size << " px";
         }
@@ -267,8 +257,8 @@ TEST_F(SlugExactGpu, PerspectiveErrorStaysWithinTheAffineBound) {
         glm::mat4 m = cameraTransform(w, h, v.yaw, v.pitch, v.dist);
         CoverageImage ref(w, h);
         rasterizeScene(*font, placed(scene), scene.sizePx, layoutToImage(m, w, h), 3.0, ref);
-        GreyImage img = renderGrey(*exact, w, h, m);
-        Diff de = diff(img, ref), dw = diff(renderGrey(*wa, w, h, m), ref);
+        GreyImage img = test::drawGrey(*exact, w, h, m);
+        Diff de = diff(img, ref), dw = diff(test::drawGrey(*wa, w, h, m), ref);
         int over = 0;
         double rhoMax = 0, worstExcess = -1e9;
         for (int y = 0; y < h; ++y)
@@ -305,40 +295,28 @@ TEST_F(SlugExactGpu, CellShortcutAndDirectionChoiceChangeNoPixel) {
             Scene scene = textScene(font, U"a@Bg%", size, w, h);
             ASSERT_TRUE(fast->setScene(scene).ok());
             ASSERT_TRUE(plain->setScene(scene).ok());
-            for (double deg : {0.0, 23.0}) {
-                glm::mat4 m = imageTransform(w, h, deg);
-                GreyImage a = renderGrey(*fast, w, h, m), b = renderGrey(*plain, w, h, m);
-                int differ = 0;
-                for (std::size_t i = 0; i < a.pixels.size(); ++i) differ += std::abs(int(a.pixels[i]) - int(b.pixels[i])) > 1;
-                EXPECT_EQ(differ, 0) << size << " px " << deg << "° bands " << bands;
-            }
-            Probe pf = renderProbe(*fast, w, h, imageTransform(w, h)), pp = renderProbe(*plain, w, h, imageTransform(w, h));
-            double cf = 0, cp = 0;
-            for (int y = 0; y < h; ++y)
-                for (int x = 0; x < w; ++x) cf += pf.cost(x, y), cp += pp.cost(x, y);
+            for (double deg : {0.0, 23.0})
+                EXPECT_EQ(pixelsApart(*fast, *plain, w, h, imageTransform(w, h, deg)), 0)
+                    << size << " px " << deg << "° bands " << bands;
+            double cf = renderProbe(*fast, w, h, imageTransform(w, h)).totalCost();
+            double cp = renderProbe(*plain, w, h, imageTransform(w, h)).totalCost();
             EXPECT_LT(cf, 0.9 * cp) << size << " px bands " << bands;
         }
     }
 }
 
 TEST_F(SlugExactGpu, EvenOddEmptiesDoublyWoundRegions) {
-    Outline o = test::square(0.125, 0.125, 0.75);
-    o.contours.push_back(test::square(0.375, 0.375, 0.25).contours[0]);  // same direction: winding 2
-    auto font = shapeFont("nested", o);
-    const int w = 48, h = 48;
+    const Vec2 pen(4.3, 44.6);
     for (bool evenOdd : {false, true}) {
         auto r = makeSlug(SlugAa::Exact, 32, evenOdd);
         ASSERT_TRUE(r);
-        ASSERT_TRUE(r->setScene({font, {{kShape, Vec2(4.3, 44.6)}}, 40}).ok());
-        GreyImage img = renderGrey(*r, w, h, imageTransform(w, h));
-        EXPECT_EQ(img.at(24, 24), evenOdd ? 255 : 0);  // inside both squares
-        EXPECT_EQ(img.at(12, 24), 0);                   // inside the outer square only
-        EXPECT_EQ(img.at(1, 1), 255);
+        GreyImage img = drawNestedSquares(*r, pen);
+        expectNestedSquaresFill(img, evenOdd);
         // Even-odd is exact here too: every pixel holds windings 0 and 1, or 1 and 2, only.
-        CoverageImage outer(w, h), inner(w, h);
-        rasterizeReference(test::square(0.125, 0.125, 0.75), placeGlyph(Vec2(4.3, 44.6), 40), 40, outer);
-        rasterizeReference(test::square(0.375, 0.375, 0.25), placeGlyph(Vec2(4.3, 44.6), 40), 40, inner);
-        CoverageImage expect(w, h);
+        CoverageImage outer(img.width, img.height), inner(img.width, img.height);
+        rasterizeReference(outerSquare(), placeGlyph(pen, 40), 40, outer);
+        rasterizeReference(innerSquare(), placeGlyph(pen, 40), 40, inner);
+        CoverageImage expect(img.width, img.height);
         for (std::size_t k = 0; k < expect.coverage.size(); ++k)
             expect.coverage[k] = evenOdd ? outer.coverage[k] - inner.coverage[k] : outer.coverage[k];
         EXPECT_LE(diff(img, expect).worst, 1.0) << (evenOdd ? "evenodd" : "nonzero");
@@ -346,25 +324,14 @@ TEST_F(SlugExactGpu, EvenOddEmptiesDoublyWoundRegions) {
 }
 
 TEST_F(SlugExactGpu, CostViewCountsTheCurvesWalked) {
-    auto font = test::loadFont("OpenSans-Regular.ttf");
-    ASSERT_TRUE(font);
     auto r = makeSlug(SlugAa::Exact);
     ASSERT_TRUE(r);
     EXPECT_TRUE(r->supports(DebugView::Cost));
-    ASSERT_TRUE(r->setScene({font, {{font->glyphIndex('@'), {4, 60}}}, 64}).ok());
-    const int w = 80, h = 80;
-    Probe p = renderProbe(*r, w, h, imageTransform(w, h));
-    float maxCost = 0;
-    int nans = 0;
-    for (int y = 0; y < h; ++y)
-        for (int x = 0; x < w; ++x) {
-            maxCost = std::max(maxCost, p.cost(x, y));
-            nans += p.nan(x, y) > 0.5f;
-        }
-    EXPECT_GE(maxCost, 4.0f);
+    Probe p = probeAtSign(*r);
+    EXPECT_GE(p.maxCost(), 4.0f);
     // One direction only, at most two bands at this size.
-    EXPECT_LE(maxCost, static_cast<float>(2 * r->data().glyphs[0].hMaxCurves));
-    EXPECT_EQ(nans, 0);
+    EXPECT_LE(p.maxCost(), static_cast<float>(2 * r->data().glyphs[0].hMaxCurves));
+    EXPECT_EQ(p.nans(), 0);
 }
 
 TEST_F(SlugExactGpu, CurvesWalkedPerPixelBesideWa) {

@@ -24,10 +24,7 @@ using namespace gs::test::slug;
 
 namespace {
 
-class SlugGpu : public ::testing::Test {
-protected:
-    void SetUp() override { GS_REQUIRE_GPU(); }
-};
+class SlugGpu : public test::GpuTest {};
 
 }  // namespace
 
@@ -103,25 +100,14 @@ TEST_F(SlugGpu, TortureOutlinesHaveNoSpecklesStreaksOrNans) {
         auto font = shapeFont(shape.name, shape.outline);
         const Outline& outline = font->glyph(kShape).value()->outline;
         for (double size : sizes) {
-            int cell = static_cast<int>(std::ceil(size)) + 10;
-            Scene scene{font, {}, size};
-            std::vector<Vec2> pens;
-            for (int j = 0; j < 4; ++j)
-                for (int i = 0; i < 4; ++i) {
-                    Vec2 pen(i * cell + 5 + 0.25 * i, j * cell + 5 + size + 0.25 * j);
-                    pens.push_back(pen);
-                    scene.glyphs.push_back({kShape, pen});
-                }
+            int cell = 0;
+            Scene scene = tortureGrid(font, size, cell);
+            const std::size_t pens = scene.glyphs.size();
             int w = 4 * cell, h = 4 * cell;
-            std::vector<CoverageImage> refs;
+            std::vector<CoverageImage> refs = glyphReferences(outline, scene, w, h);
             std::vector<double> dist(static_cast<std::size_t>(w) * h, INFINITY);  // px to the nearest copy
-            for (Vec2 pen : pens) {
-                CoverageImage ref(w, h);
-                rasterizeReference(outline, placeGlyph(pen, size), size, ref);
-                refs.push_back(std::move(ref));
-            }
-            for (std::size_t k = 0; k < pens.size(); ++k) {
-                auto curves = curvesPx(outline, pens[k], size);
+            for (std::size_t k = 0; k < pens; ++k) {
+                auto curves = curvesPx(outline, scene.glyphs[k].penPx, size);
                 int x0 = static_cast<int>(k % 4) * cell, y0 = static_cast<int>(k / 4) * cell;
                 for (int y = y0; y < y0 + cell; ++y)
                     for (int x = x0; x < x0 + cell; ++x)
@@ -130,11 +116,11 @@ TEST_F(SlugGpu, TortureOutlinesHaveNoSpecklesStreaksOrNans) {
             for (int m = 0; m < 3; ++m) {
                 auto& r = renderers[m];
                 ASSERT_TRUE(r->setScene(scene).ok());
-                GreyImage img = renderGrey(*r, w, h, imageTransform(w, h));
+                GreyImage img = test::drawGrey(*r, w, h, imageTransform(w, h));
                 Probe probe = renderProbe(*r, w, h, imageTransform(w, h));
-                int far = 0, nans = 0;
+                int far = 0;
                 double nearMax = 0, ink = 0, inkRef = 0;
-                for (std::size_t k = 0; k < pens.size(); ++k) {
+                for (std::size_t k = 0; k < pens; ++k) {
                     int x0 = static_cast<int>(k % 4) * cell, y0 = static_cast<int>(k / 4) * cell;
                     for (int y = y0; y < y0 + cell; ++y)
                         for (int x = x0; x < x0 + cell; ++x) {
@@ -142,7 +128,6 @@ TEST_F(SlugGpu, TortureOutlinesHaveNoSpecklesStreaksOrNans) {
                             double err = std::abs(img.at(x, y) - ref);
                             ink += 255 - img.at(x, y);
                             inkRef += 255 - ref;
-                            nans += probe.nan(x, y) > 0.5f;
                             if (dist[static_cast<std::size_t>(y) * w + x] > 1.0) {
                                 if (err > 1.0) {
                                     if (far < 3)
@@ -161,7 +146,7 @@ TEST_F(SlugGpu, TortureOutlinesHaveNoSpecklesStreaksOrNans) {
                 EXPECT_GT(ink, 0.5 * inkRef) << shape.name << " " << size << " px " << aaName(SlugAa(m));
                 EXPECT_LT(ink, 2.0 * inkRef) << shape.name << " " << size << " px " << aaName(SlugAa(m));
                 EXPECT_EQ(far, 0) << shape.name << " " << size << " px " << aaName(SlugAa(m));
-                EXPECT_EQ(nans, 0) << shape.name << " " << size << " px " << aaName(SlugAa(m));
+                EXPECT_EQ(probe.nans(), 0) << shape.name << " " << size << " px " << aaName(SlugAa(m));
                 worstNear[m][shape.name] = std::max(worstNear[m][shape.name], nearMax);
             }
         }
@@ -200,15 +185,14 @@ TEST_F(SlugGpu, SixteenBitCurvesFailAtAnEmOfTwentyThousandPixels) {
         auto r = makeSlug(SlugAa::Wa, precision);
         ASSERT_TRUE(r);
         ASSERT_TRUE(r->setScene({font, {{kShape, pen}}, size}).ok());
-        GreyImage img = renderGrey(*r, w, h, imageTransform(w, h));
-        double worstDist = 0, sum2 = 0;
+        GreyImage img = test::drawGrey(*r, w, h, imageTransform(w, h));
+        double worstDist = 0;
         for (int y = 0; y < h; ++y)
             for (int x = 0; x < w; ++x) {
                 double err = std::abs(img.at(x, y) - 255.0 * (1.0 - ref.at(x, y)));
-                sum2 += err * err;
                 if (err > 127.5) worstDist = std::max(worstDist, distancePx(curves, {x + 0.5, y + 0.5}));
             }
-        double rmse = std::sqrt(sum2 / (w * h));
+        double rmse = compareToReference(img, 0, 0, ref).rmse;
         std::printf("precision %d at %.0f px/em: RMSE %.2f, wrong pixels up to %.2f px from the outline "
                     "(half-float step here moves points by up to %.2f px)\n",
                     precision, size, rmse, worstDist, moved16);
@@ -250,7 +234,7 @@ TEST_F(SlugGpu, DilationCoversEveryTouchedPixelUnderRotationAndPerspective) {
         ASSERT_TRUE(ra->setScene({fa, {{kShape, pen}}, size}).ok());
         ASSERT_TRUE(rb->setScene({fb, {{kShape, pen}}, size}).ok());
         for (const auto& v : views) {
-            GreyImage a = renderGrey(*ra, w, h, v.m), b = renderGrey(*rb, w, h, v.m);
+            GreyImage a = test::drawGrey(*ra, w, h, v.m), b = test::drawGrey(*rb, w, h, v.m);
             // The extra triangle may show in steep views: skip pixels within 3 px of its ink.
             CoverageImage extra(w, h);
             rasterizeScene(*fb, {{kShape, pen}}, size, layoutToImage(v.m, w, h), 3.0, extra);
@@ -272,14 +256,7 @@ TEST_F(SlugGpu, DilationCoversEveryTouchedPixelUnderRotationAndPerspective) {
             EXPECT_EQ(differ, 0) << v.name << " " << aaName(aa);
             EXPECT_GT(ink, 400) << v.name;
             // And against the exact reference of the transformed scene.
-            const CoverageImage& ref = square;
-            double sum2 = 0;
-            for (int y = 0; y < h; ++y)
-                for (int x = 0; x < w; ++x) {
-                    double e = a.at(x, y) - 255.0 * (1.0 - ref.at(x, y));
-                    sum2 += e * e;
-                }
-            EXPECT_LT(std::sqrt(sum2 / (w * h)), 6.0) << v.name << " " << aaName(aa);
+            EXPECT_LT(compareToReference(a, 0, 0, square).rmse, 6.0) << v.name << " " << aaName(aa);
         }
     }
 }
@@ -321,24 +298,14 @@ TEST_F(SlugGpu, CellShortcutsAndTwoWayRaysChangeNoPixel) {
                         ASSERT_TRUE(fast->setScene(scene).ok());
                         ASSERT_TRUE(plain->setScene(scene).ok());
                         for (double deg : {0.0, 23.0}) {
-                            glm::mat4 m = imageTransform(w, h, deg);
-                            GreyImage a = renderGrey(*fast, w, h, m), b = renderGrey(*plain, w, h, m);
-                            int differ = 0;
-                            for (std::size_t i = 0; i < a.pixels.size(); ++i)
-                                differ += std::abs(int(a.pixels[i]) - int(b.pixels[i])) > 1;
-                            EXPECT_EQ(differ, 0) << aaName(aa) << (evenOdd ? " evenodd " : " ") << size << " px "
-                                                 << deg << "° bands " << bands;
+                            EXPECT_EQ(pixelsApart(*fast, *plain, w, h, imageTransform(w, h, deg)), 0)
+                                << aaName(aa) << (evenOdd ? " evenodd " : " ") << size << " px " << deg << "° bands "
+                                << bands;
                             ++compared;
                         }
                         // The shortcut must actually fire somewhere (the probe counts no curve there).
-                        Probe pf = renderProbe(*fast, w, h, imageTransform(w, h));
-                        Probe pp = renderProbe(*plain, w, h, imageTransform(w, h));
-                        double cf = 0, cp = 0;
-                        for (int y = 0; y < h; ++y)
-                            for (int xx = 0; xx < w; ++xx) {
-                                cf += pf.cost(xx, y);
-                                cp += pp.cost(xx, y);
-                            }
+                        double cf = renderProbe(*fast, w, h, imageTransform(w, h)).totalCost();
+                        double cp = renderProbe(*plain, w, h, imageTransform(w, h)).totalCost();
                         EXPECT_LE(cf, cp);
                         skippedSome += cf < 0.9 * cp;
                     }
@@ -351,49 +318,27 @@ TEST_F(SlugGpu, CellShortcutsAndTwoWayRaysChangeNoPixel) {
 // [SECTION] fill rules and debug views
 
 TEST_F(SlugGpu, EvenOddEmptiesDoublyWoundRegions) {
-    Outline o = test::square(0.125, 0.125, 0.75);
-    o.contours.push_back(test::square(0.375, 0.375, 0.25).contours[0]);  // same direction: winding 2
-    auto font = shapeFont("nested", o);
-    const int w = 48, h = 48;
     for (bool evenOdd : {false, true}) {
         auto r = makeSlug(SlugAa::Avg, 16, evenOdd);
         ASSERT_TRUE(r);
-        ASSERT_TRUE(r->setScene({font, {{kShape, Vec2(4, 44)}}, 40}).ok());
-        GreyImage img = renderGrey(*r, w, h, imageTransform(w, h));
-        EXPECT_EQ(img.at(24, 24), evenOdd ? 255 : 0);  // the centre: inside both squares
-        EXPECT_EQ(img.at(12, 24), 0);                   // inside the outer square only
-        EXPECT_EQ(img.at(1, 1), 255);
+        expectNestedSquaresFill(drawNestedSquares(*r, Vec2(4, 44)), evenOdd);
     }
 }
 
 TEST_F(SlugGpu, CostAndBandViewsColourThePixels) {
-    auto font = test::loadFont("OpenSans-Regular.ttf");
-    ASSERT_TRUE(font);
     auto r = makeSlug(SlugAa::Avg);
     ASSERT_TRUE(r);
     EXPECT_TRUE(r->supports(DebugView::Cost));
     EXPECT_TRUE(r->supports(DebugView::Bands));
     EXPECT_FALSE(r->supports(DebugView::Regions));
-    ASSERT_TRUE(r->setScene({font, {{font->glyphIndex('@'), {4, 60}}}, 64}).ok());
-    const int w = 80, h = 80;
-    Probe p = renderProbe(*r, w, h, imageTransform(w, h));
-    float maxCost = 0;
-    for (int y = 0; y < h; ++y)
-        for (int x = 0; x < w; ++x) maxCost = std::max(maxCost, p.cost(x, y));
-    EXPECT_GE(maxCost, 4.0f);
-    EXPECT_LE(maxCost, static_cast<float>(r->data().glyphs[0].hMaxCurves + r->data().glyphs[0].vMaxCurves));
-    static OffscreenTarget target;
+    Probe p = probeAtSign(*r);
+    EXPECT_GE(p.maxCost(), 4.0f);
+    EXPECT_LE(p.maxCost(), static_cast<float>(r->data().glyphs[0].hMaxCurves + r->data().glyphs[0].vMaxCurves));
     for (DebugView view : {DebugView::Cost, DebugView::Bands}) {
-        RenderRequest req;
-        req.width = w;
-        req.height = h;
-        req.transform = imageTransform(w, h);
-        req.debug = view;
-        auto rgba = renderRgba(*r, target, req);
-        ASSERT_TRUE(rgba.ok());
+        std::vector<uint8_t> rgba = test::drawRgba(*r, 80, 80, imageTransform(80, 80), view);  // the probe's view
+        ASSERT_FALSE(rgba.empty());
         std::set<uint32_t> colours;
-        for (std::size_t i = 0; i < rgba.value().size(); i += 4)
-            colours.insert(rgba.value()[i] | rgba.value()[i + 1] << 8 | rgba.value()[i + 2] << 16);
+        for (std::size_t i = 0; i < rgba.size(); i += 4) colours.insert(rgba[i] | rgba[i + 1] << 8 | rgba[i + 2] << 16);
         EXPECT_GT(colours.size(), 8u);
     }
 }
