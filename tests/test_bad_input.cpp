@@ -4,13 +4,12 @@
 // spawns glyphscope-bench (every build has it); BadInputCli spawns glyphscope (the inspector
 // build only: the sanitizer run of test.sh leaves it out). Fonts: tests/bad_input/.
 #include <gtest/gtest.h>
-#include <unistd.h>
 
 #include <cmath>
 #include <filesystem>
 #include <fstream>
-#include <sstream>
 
+#include "cli_test_helpers.h"
 #include "corner_detection.h"
 #include "font_loader.h"
 #include "gl_objects.h"
@@ -29,73 +28,54 @@ namespace {
 
 namespace fs = std::filesystem;
 
-std::string scratch(const std::string& name) {
-    // One folder per process: ctest runs the cases of this file in parallel.
-    static const fs::path dir = fs::temp_directory_path() / ("glyphscope-bad-input-" + std::to_string(getpid()));
-    fs::create_directories(dir);
-    return (dir / name).string();
-}
+using gs::test::CommandResult;
+using gs::test::lineCount;
+using gs::test::runBinary;
+using gs::test::scratchPath;
+using gs::test::shellQuote;
 
 std::string badFont(const std::string& name) { return std::string(GS_SOURCE_DIR) + "/tests/bad_input/" + name; }
 
-struct Exec {
-    int code;
-    std::string err;
-};
-
-std::string quote(const std::string& s) {
-    std::string q = "'";
-    for (char c : s) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
-    return q + "'";
-}
-
-Exec run(const std::string& binary, const std::string& args, const std::string& env = "") {
-    static int counter = 0;
-    std::string errFile = scratch("stderr-" + std::to_string(counter++) + ".txt");
-    std::string cmd = env + " " + std::string(GS_BINARY_DIR) + "/" + binary + " " + args + " >/dev/null 2>" + errFile;
-    int status = std::system(cmd.c_str());
-    std::ifstream in(errFile);
-    std::stringstream ss;
-    ss << in.rdbuf();
-    return {WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status), ss.str()};
-}
-
-int lines(const std::string& s) {
-    int n = 0;
-    for (char c : s) n += c == '\n';
-    return n;
-}
-
 /// The error contract of docs/cli.md: exit `code`, exactly one line, "glyphscope: ", naming `mention`.
-void expectError(const Exec& r, int code, const std::string& mention, const std::string& what) {
+void expectError(const CommandResult& r, int code, const std::string& mention, const std::string& what) {
     EXPECT_EQ(r.code, code) << what << "\n" << r.err;
-    EXPECT_EQ(lines(r.err), 1) << what << "\n" << r.err;
+    EXPECT_EQ(lineCount(r.err), 1) << what << "\n" << r.err;
     EXPECT_EQ(r.err.rfind("glyphscope: ", 0), 0u) << what << "\n" << r.err;
     EXPECT_NE(r.err.find(mention), std::string::npos) << what << ": should name '" << mention << "'\n" << r.err;
+}
+
+/// Each of `options` (an option and its bad value: "--sizes 0") after `command` is a usage error
+/// naming the option; `tail` (the output option) ends each command line.
+void expectOptionsRefused(const std::string& binary, const std::string& command, const std::vector<std::string>& options,
+                          const std::string& tail) {
+    for (const std::string& o : options) {
+        const std::string args = command + " " + o;
+        expectError(runBinary(binary, args + tail), 2, o.substr(0, o.find(' ')), args);
+    }
 }
 
 std::string openSans() { return gs::test::fontPath("OpenSans-Regular.ttf"); }
 
 // The bad font files every command must refuse: (path, what the message must name).
 std::vector<std::pair<std::string, std::string>> badFontFiles() {
-    std::string empty = scratch("empty.ttf");
+    std::string empty = scratchPath("empty.ttf");
     std::ofstream(empty, std::ios::binary).flush();
-    std::string truncated = scratch("truncated.ttf");
+    std::string truncated = scratchPath("truncated.ttf");
     {
         std::ifstream in(openSans(), std::ios::binary);
         std::vector<char> bytes(1000);
         in.read(bytes.data(), static_cast<std::streamsize>(bytes.size()));
         std::ofstream(truncated, std::ios::binary).write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
     }
-    std::string text = scratch("not-a-font.ttf");
+    std::string text = scratchPath("not-a-font.ttf");
     std::ofstream(text) << "This is a text file, not a font.\n";
-    std::string dir = scratch("a-directory.ttf");
+    std::string dir = scratchPath("a-directory.ttf");
     fs::create_directories(dir);
     return {{empty, "empty.ttf"},
             {truncated, "truncated.ttf"},
             {text, "not-a-font.ttf"},
             {dir, "a-directory.ttf"},
-            {scratch("missing.ttf"), "missing.ttf"},
+            {scratchPath("missing.ttf"), "missing.ttf"},
             {badFont("bitmap-only.bdf"), "bitmap-only.bdf"},
             {badFont("huge.ttf"), "huge.ttf"}};
 }
@@ -116,7 +96,7 @@ TEST(BadInputFont, EveryBadFileIsOneSentenceNamingIt) {
     auto bdf = gs::Font::load(badFont("bitmap-only.bdf"));
     ASSERT_FALSE(bdf.ok());
     EXPECT_NE(bdf.error().find("no scalable outlines"), std::string::npos) << bdf.error();
-    auto dir = gs::Font::load(scratch("a-directory.ttf"));
+    auto dir = gs::Font::load(scratchPath("a-directory.ttf"));
     EXPECT_NE(dir.error().find("directory"), std::string::npos) << dir.error();
 }
 
@@ -404,70 +384,52 @@ TEST(BadInputSettings, EveryRegistryKeyRefusesOutOfRangeValuesByName) {
 
 // A glyph that does not load (huge.ttf's 'A') is a bad font for quality too, not a skipped glyph.
 TEST(BadInputBench, BadFontFilesExitOneForEveryCommand) {
-    std::string json = scratch("out.json");
+    std::string json = scratchPath("out.json");
     for (const auto& [path, name] : badFontFiles()) {
         for (const std::string cmd : {"quality --methods sdf --sizes 24 --glyphs AB", "bench --methods sdf --sizes 24 --frames 1 --warmup 0 --repeats 1",
                                       "stability --methods sdf --quick --tests torture"}) {
             if (name == "huge.ttf" && cmd.rfind("quality", 0) != 0) continue;  // only quality draws 'A' alone
-            Exec r = run("glyphscope-bench", cmd + " --font " + quote(path) + " --json " + json);
+            CommandResult r = runBinary("glyphscope-bench", cmd + " --font " + shellQuote(path) + " --json " + json);
             expectError(r, 1, name, cmd + " " + path);
         }
     }
 }
 
 TEST(BadInputBench, SizesAndCountsOutOfRangeAreUsageErrors) {
-    std::string f = quote(openSans()), json = " --json " + scratch("out.json");
-    struct Case {
-        std::string args, mention;
-    } cases[] = {
-        {"quality --font " + f + " --methods sdf --sizes 0", "--sizes"},
-        {"quality --font " + f + " --methods sdf --sizes -12", "--sizes"},
-        {"quality --font " + f + " --methods sdf --sizes nan", "--sizes"},
-        {"quality --font " + f + " --methods sdf --sizes inf", "--sizes"},
-        {"quality --font " + f + " --methods sdf --sizes 1e9", "--sizes"},
-        {"quality --font " + f + " --methods sdf --sizes 24,,48", "--sizes"},
-        {"quality --font " + f + " --methods sdf --sizes ''", "--sizes"},
-        {"quality --font " + f + " --methods sdf --face -1", "--face"},
-        {"quality --font " + f + " --methods sdf --face nan", "--face"},
-        {"bench --font " + f + " --methods sdf --sizes 0", "--sizes"},
-        {"bench --font " + f + " --methods sdf --sizes 1e9", "--sizes"},
-        {"bench --font " + f + " --methods sdf --sizes nan", "--sizes"},
-        {"bench --font " + f + " --methods sdf --frames 0", "--frames"},
-        {"bench --font " + f + " --methods sdf --frames 1.5", "--frames"},
-        {"bench --font " + f + " --methods sdf --warmup -1", "--warmup"},
-        {"bench --font " + f + " --methods sdf --repeats 0", "--repeats"},
-        {"bench --font " + f + " --methods sdf --width 0", "--width"},
-        {"bench --font " + f + " --methods sdf --width 1e9", "--width"},
-        {"bench --font " + f + " --methods sdf --height nan", "--height"},
-        {"stability --font " + f + " --methods sdf --sizes 0", "--sizes"},
-        {"stability --font " + f + " --methods sdf --sizes 1e9", "--sizes"},
-        {"stability --font " + f + " --methods sdf --sizes -1", "--sizes"},
-        {"stability --font " + f + " --methods sdf --magnify-em nan", "--magnify-em"},
-        {"stability --font " + f + " --methods sdf --target rgb", "--target"},
-    };
-    for (const auto& c : cases) expectError(run("glyphscope-bench", c.args + json), 2, c.mention, c.args);
+    std::string f = shellQuote(openSans()), json = " --json " + scratchPath("out.json");
+    const std::string bench = "glyphscope-bench";
+    expectOptionsRefused(bench, "quality --font " + f + " --methods sdf",
+                         {"--sizes 0", "--sizes -12", "--sizes nan", "--sizes inf", "--sizes 1e9", "--sizes 24,,48",
+                          "--sizes ''", "--face -1", "--face nan"},
+                         json);
+    expectOptionsRefused(bench, "bench --font " + f + " --methods sdf",
+                         {"--sizes 0", "--sizes 1e9", "--sizes nan", "--frames 0", "--frames 1.5", "--warmup -1",
+                          "--repeats 0", "--width 0", "--width 1e9", "--height nan"},
+                         json);
+    expectOptionsRefused(bench, "stability --font " + f + " --methods sdf",
+                         {"--sizes 0", "--sizes 1e9", "--sizes -1", "--magnify-em nan", "--target rgb"}, json);
 }
 
 TEST(BadInputBench, EverySetKeyOutOfRangeIsAUsageErrorNamingIt) {
-    std::string f = quote(openSans()), json = " --json " + scratch("out.json");
+    std::string f = shellQuote(openSans()), json = " --json " + scratchPath("out.json");
     for (const auto& p : gs::paramRegistry()) {
         // One process per key (BadInputSettings tries every bad value in process): past the
         // range where there is one, else a word that is no choice.
         for (const std::string v : {p.kind != gs::ParamKind::Choice ? "1e9" : "garbage"}) {
-            std::string args = "quality --font " + f + " --methods all --sizes 24 --set " + quote(p.key + "=" + v) + json;
-            expectError(run("glyphscope-bench", args), 2, p.key, args);
+            std::string args = "quality --font " + f + " --methods all --sizes 24 --set " + shellQuote(p.key + "=" + v) + json;
+            expectError(runBinary("glyphscope-bench", args), 2, p.key, args);
         }
     }
     // A sweep with one bad value fails before any work.
-    expectError(run("glyphscope-bench", "quality --font " + f + " --methods sdf --set sdf.res=32,64,5000" + json), 2,
+    expectError(runBinary("glyphscope-bench", "quality --font " + f + " --methods sdf --set sdf.res=32,64,5000" + json), 2,
                 "sdf.res", "sweep");
 }
 
 TEST(BadInputBench, NoGlContextIsARuntimeErrorForEveryCommand) {
-    std::string f = quote(openSans()), json = " --json " + scratch("out.json");
+    std::string f = shellQuote(openSans()), json = " --json " + scratchPath("out.json");
     for (const std::string cmd : {"quality --methods sdf --sizes 24 --glyphs A", "bench --methods sdf --sizes 24 --frames 1",
                                   "stability --methods sdf --quick --tests torture"}) {
-        Exec r = run("glyphscope-bench", cmd + " --font " + f + json, "__EGL_VENDOR_LIBRARY_FILENAMES=/nonexistent.json");
+        CommandResult r = runBinary("glyphscope-bench", cmd + " --font " + f + json, "__EGL_VENDOR_LIBRARY_FILENAMES=/nonexistent.json");
         expectError(r, 1, "OpenGL", cmd);
     }
 }
@@ -478,9 +440,9 @@ TEST(BadInputBench, FieldAtlasPastTheGpuLimitIsARuntimeError) {
     GLint maxTex = 0;
     glGetIntegerv(GL_MAX_TEXTURE_SIZE, &maxTex);
     ASSERT_LT(maxTex, 120 * 140) << "this GPU takes the tall field; the case needs a larger one";
-    std::string head = "quality --font " + quote(badFont("tall.ttf")) + " --sizes 12 --glyphs I --json " + scratch("out.json");
+    std::string head = "quality --font " + shellQuote(badFont("tall.ttf")) + " --sizes 12 --glyphs I --json " + scratchPath("out.json");
     for (const std::string m : {"sdf --set sdf.res=140", "msdf --set msdf.res=140", "hybrid-stencil --set hybrid.sdf_res=140"}) {
-        Exec r = run("glyphscope-bench", head + " --methods " + m);
+        CommandResult r = runBinary("glyphscope-bench", head + " --methods " + m);
         expectError(r, 1, std::to_string(maxTex), m);
         EXPECT_NE(r.err.find("past this GPU's limit"), std::string::npos) << m << ": " << r.err;
     }
@@ -489,22 +451,22 @@ TEST(BadInputBench, FieldAtlasPastTheGpuLimitIsARuntimeError) {
 TEST(BadInputBench, AtlasPastTheGpuLimitIsARuntimeErrorBeforeRasterizing) {
     // ASCII at 4096 px per em: each bitmap fits 16384, the 94 together (~8e8 texels) do not; the
     // check comes before the atlas rasterizes them (gigabytes of doubles, minutes).
-    std::string args = "quality --font " + quote(openSans()) + " --methods atlas --sizes 4096 --json " + scratch("out.json");
-    expectError(run("glyphscope-bench", args), 1, "atlas", args);
+    std::string args = "quality --font " + shellQuote(openSans()) + " --methods atlas --sizes 4096 --json " + scratchPath("out.json");
+    expectError(runBinary("glyphscope-bench", args), 1, "atlas", args);
 }
 
 TEST(BadInputBench, SlugBandDataPastSixteenBitOffsetsIsARuntimeError) {
     // many-curves.ttf's 'A' (FreeType loads it: 30,001 points) is a comb of 30,000 segments, each
     // spanning the glyph's height: every one of the 16 horizontal bands lists all of them (and
     // their reverse), far past the 65,536 entries 16-bit offsets address. Its 'B' (a box) draws.
-    std::string head = "quality --font " + quote(badFont("many-curves.ttf")) + " --sizes 12 --json " + scratch("out.json");
+    std::string head = "quality --font " + shellQuote(badFont("many-curves.ttf")) + " --sizes 12 --json " + scratchPath("out.json");
     for (const std::string m : {"slug", "hybrid-stencil"}) {
-        Exec r = run("glyphscope-bench", head + " --glyphs A --methods " + m);
+        CommandResult r = runBinary("glyphscope-bench", head + " --glyphs A --methods " + m);
         expectError(r, 1, "many-curves.ttf", m);
         EXPECT_NE(r.err.find("glyph 1"), std::string::npos) << m << ": should name the glyph\n" << r.err;
         EXPECT_NE(r.err.find("65,536"), std::string::npos) << m << ": should name the limit\n" << r.err;
     }
-    Exec b = run("glyphscope-bench", head + " --glyphs B --methods slug");
+    CommandResult b = runBinary("glyphscope-bench", head + " --glyphs B --methods slug");
     EXPECT_EQ(b.code, 0) << b.err;
 }
 
@@ -512,100 +474,71 @@ TEST(BadInputBench, SlugBandDataPastSixteenBitOffsetsIsARuntimeError) {
 
 // huge.ttf loads but its 'A' does not: a runtime error (1), not a usage error (2).
 TEST(BadInputCli, BadFontFilesExitOneForEveryCommand) {
-    std::string png = " --out " + scratch("x.png");
+    std::string png = " --out " + scratchPath("x.png");
     for (const auto& [path, name] : badFontFiles())
         for (const std::string cmd : {"render --method sdf --text A", "reference --text A", "compare --methods sdf --text A"}) {
-            Exec r = run("glyphscope", cmd + " --font " + quote(path) + png);
+            CommandResult r = runBinary("glyphscope", cmd + " --font " + shellQuote(path) + png);
             expectError(r, 1, name, cmd + " " + path);
         }
 }
 
 TEST(BadInputCli, SizesAndGeometryOutOfRangeAreUsageErrors) {
-    std::string f = quote(openSans()), png = " --out " + scratch("x.png");
-    std::string render = "render --font " + f + " --method sdf ";
-    struct Case {
-        std::string args, mention;
-    } cases[] = {
-        {render + "--size 0", "--size"},
-        {render + "--size -48", "--size"},
-        {render + "--size nan", "--size"},
-        {render + "--size inf", "--size"},
-        {render + "--size 1e9", "--size"},
-        {render + "--size 48px", "--size"},
-        {render + "--width 0", "--width"},
-        {render + "--width -5", "--width"},
-        {render + "--height 1e9", "--height"},
-        {render + "--height nan", "--height"},
-        {render + "--width 10.5", "--width"},
-        {render + "--origin 1", "--origin"},
-        {render + "--origin 1,2,3", "--origin"},
-        {render + "--origin nan,0", "--origin"},
-        {render + "--origin 1e9,0", "--origin"},
-        {render + "--rotate nan", "--rotate"},
-        {render + "--rotate 1e9", "--rotate"},
-        {render + "--rotate abc", "--rotate"},
-        {render + "--camera 0,0", "--camera"},
-        {render + "--camera 0,0,0", "--camera"},
-        {render + "--camera 90,0,1", "--camera"},
-        {render + "--camera nan,0,1", "--camera"},
-        {render + "--camera 0,0,1e9", "--camera"},
-        {render + "--fg 12345g", "--fg"},
-        {render + "--bg 0,0,300", "--bg"},
-        {render + "--overlay sparkles", "--overlay"},
-        {render + "--face -1", "--face"},
-        {"reference --font " + f + " --size 0", "--size"},
-        {"reference --font " + f + " --size 1e9", "--size"},
-        {"reference --font " + f + " --samples 0", "--samples"},
-        {"reference --font " + f + " --samples nan", "--samples"},
-        {"compare --font " + f + " --methods sdf --size nan", "--size"},
-        {"compare --font " + f + " --methods sdf --size -1", "--size"},
-    };
-    for (const auto& c : cases) expectError(run("glyphscope", c.args + png), 2, c.mention, c.args);
+    std::string f = shellQuote(openSans()), png = " --out " + scratchPath("x.png");
+    expectOptionsRefused("glyphscope", "render --font " + f + " --method sdf",
+                         {"--size 0", "--size -48", "--size nan", "--size inf", "--size 1e9", "--size 48px", "--width 0",
+                          "--width -5", "--height 1e9", "--height nan", "--width 10.5", "--origin 1", "--origin 1,2,3",
+                          "--origin nan,0", "--origin 1e9,0", "--rotate nan", "--rotate 1e9", "--rotate abc",
+                          "--camera 0,0", "--camera 0,0,0", "--camera 90,0,1", "--camera nan,0,1", "--camera 0,0,1e9",
+                          "--fg 12345g", "--bg 0,0,300", "--overlay sparkles", "--face -1"},
+                         png);
+    expectOptionsRefused("glyphscope", "reference --font " + f,
+                         {"--size 0", "--size 1e9", "--samples 0", "--samples nan"}, png);
+    expectOptionsRefused("glyphscope", "compare --font " + f + " --methods sdf", {"--size nan", "--size -1"}, png);
 }
 
 TEST(BadInputCli, EverySetKeyOutOfRangeIsAUsageErrorNamingIt) {
-    std::string f = quote(openSans()), png = " --out " + scratch("x.png");
+    std::string f = shellQuote(openSans()), png = " --out " + scratchPath("x.png");
     for (const auto& p : gs::paramRegistry()) {
         const auto users = gs::usersOf(p.key);
         std::string method = users.empty() ? "sdf" : users.front();
         std::string v = p.kind != gs::ParamKind::Choice ? "1e9" : "garbage";
-        std::string args = "render --font " + f + " --method " + method + " --set " + quote(p.key + "=" + v);
-        expectError(run("glyphscope", args + png), 2, p.key, args);
+        std::string args = "render --font " + f + " --method " + method + " --set " + shellQuote(p.key + "=" + v);
+        expectError(runBinary("glyphscope", args + png), 2, p.key, args);
     }
 }
 
 TEST(BadInputCli, MissingCharacterIsNotdefWithOneWarning) {
-    std::string out = scratch("notdef.png");
-    Exec r = run("glyphscope", "render --font " + quote(badFont("tiny.ttf")) + " --method slug --text 'AxIxy' --out " + out);
+    std::string out = scratchPath("notdef.png");
+    CommandResult r = runBinary("glyphscope", "render --font " + shellQuote(badFont("tiny.ttf")) + " --method slug --text 'AxIxy' --out " + out);
     EXPECT_EQ(r.code, 0) << r.err;
-    EXPECT_EQ(lines(r.err), 2) << r.err;  // 'x' and 'y', each named once
+    EXPECT_EQ(lineCount(r.err), 2) << r.err;  // 'x' and 'y', each named once
     EXPECT_NE(r.err.find("'x'"), std::string::npos) << r.err;
     EXPECT_NE(r.err.find("warning"), std::string::npos) << r.err;
     EXPECT_TRUE(fs::exists(out));
 }
 
 TEST(BadInputCli, ImageOrAtlasPastTheGpuLimitIsARuntimeErrorNotACrash) {
-    std::string f = quote(openSans()), png = " --out " + scratch("x.png");
+    std::string f = shellQuote(openSans()), png = " --out " + scratchPath("x.png");
     // The fitted image at 3000 px per em is wider than 16384 px: refused before any work.
-    expectError(run("glyphscope", "render --font " + f + " --method sdf --size 3000" + png), 2, "--size", "image");
+    expectError(runBinary("glyphscope", "render --font " + f + " --method sdf --size 3000" + png), 2, "--size", "image");
     // 'W' at 100,000 px per em (the largest --size) in a small image: the atlas method would
     // rasterize a 100,000-pixel-square bitmap (80 GB of doubles) before it checks the GPU limit.
-    Exec atlas = run("glyphscope", "render --font " + f + " --method atlas --size 100000 --width 64 --height 64 --text W" + png);
+    CommandResult atlas = runBinary("glyphscope", "render --font " + f + " --method atlas --size 100000 --width 64 --height 64 --text W" + png);
     expectError(atlas, 1, "atlas", "atlas past the limit");
     EXPECT_NE(atlas.err.find("glyph 'W'"), std::string::npos) << atlas.err;
     // Each bitmap within the side limit, all together past what one texture holds.
-    Exec area = run("glyphscope", "render --font " + f + " --method atlas --size 20000 --width 64 --height 64 --text Hamburg" + png);
+    CommandResult area = runBinary("glyphscope", "render --font " + f + " --method atlas --size 20000 --width 64 --height 64 --text Hamburg" + png);
     expectError(area, 1, "atlas", "atlas area past the limit");
     // tall.ttf's 'I' (120 em) at 140 texels per em: its field is taller than the GPU's limit.
-    std::string tall = quote(badFont("tall.ttf"));
-    expectError(run("glyphscope", "render --font " + tall + " --method sdf --set sdf.res=140 --width 64 --height 64 --text I" + png),
+    std::string tall = shellQuote(badFont("tall.ttf"));
+    expectError(runBinary("glyphscope", "render --font " + tall + " --method sdf --set sdf.res=140 --width 64 --height 64 --text I" + png),
                 1, "16384", "sdf field past the limit");
 }
 
 TEST(BadInputCli, NoGlContextIsARuntimeErrorForEveryCommand) {
-    std::string f = quote(openSans()), png = " --out " + scratch("x.png");
+    std::string f = shellQuote(openSans()), png = " --out " + scratchPath("x.png");
     for (const std::string cmd : {"render --method sdf", "compare --methods sdf"}) {
-        Exec r = run("glyphscope", cmd + " --font " + f + png, "__EGL_VENDOR_LIBRARY_FILENAMES=/nonexistent.json");
+        CommandResult r = runBinary("glyphscope", cmd + " --font " + f + png, "__EGL_VENDOR_LIBRARY_FILENAMES=/nonexistent.json");
         expectError(r, 1, "OpenGL", cmd);
     }
 }
@@ -642,38 +575,38 @@ std::vector<TextCase> badTextOptions() {
 }  // namespace
 
 TEST(BadInputBench, ShapingAndVariationsAreUsageErrorsNamingThem) {
-    std::string json = " --json " + scratch("out.json");
+    std::string json = " --json " + scratchPath("out.json");
     for (const auto& c : badTextOptions()) {
-        std::string f = " --font " + quote(c.font) + " --methods sdf --sizes 24 ";
+        std::string f = " --font " + shellQuote(c.font) + " --methods sdf --sizes 24 ";
         for (const std::string& cmd : {"bench" + f + "--frames 1 --warmup 0 --repeats 1", "stability" + f + "--quick --tests shimmer"}) {
             std::string args = cmd + " " + c.options + json;
-            expectError(run("glyphscope-bench", args), 2, c.mention, args);
+            expectError(runBinary("glyphscope-bench", args), 2, c.mention, args);
         }
     }
     // quality lays out no text (one glyph per character), but takes --variations like every command with --font.
     for (const auto& c : badTextOptions()) {
         if (c.options.rfind("--variations", 0) != 0) continue;
-        std::string args = "quality --font " + quote(c.font) + " --methods sdf --sizes 24 " + c.options + json;
-        expectError(run("glyphscope-bench", args), 2, c.mention, args);
+        std::string args = "quality --font " + shellQuote(c.font) + " --methods sdf --sizes 24 " + c.options + json;
+        expectError(runBinary("glyphscope-bench", args), 2, c.mention, args);
     }
-    expectError(run("glyphscope-bench", "quality --font " + quote(openSans()) + " --methods sdf --features smcp" + json), 2,
+    expectError(runBinary("glyphscope-bench", "quality --font " + shellQuote(openSans()) + " --methods sdf --features smcp" + json), 2,
                 "--features", "quality has no layout");
 }
 
 TEST(BadInputCli, ShapingAndVariationsAreUsageErrorsNamingThem) {
-    std::string png = " --out " + scratch("x.png");
+    std::string png = " --out " + scratchPath("x.png");
     for (const auto& c : badTextOptions())
         for (const std::string cmd : {"render --method sdf", "reference", "compare --methods sdf"}) {
-            std::string args = cmd + " --font " + quote(c.font) + " " + c.options + png;
-            expectError(run("glyphscope", args), 2, c.mention, args);
+            std::string args = cmd + " --font " + shellQuote(c.font) + " " + c.options + png;
+            expectError(runBinary("glyphscope", args), 2, c.mention, args);
         }
 }
 
 TEST(BadInputCli, AFeatureTheFontLacksIsAWarningNotAnError) {
     // smcp is registered but Open Sans has no small capitals: drawn, with one warning naming it.
-    Exec r = run("glyphscope", "render --font " + quote(openSans()) + " --method sdf --text Hamburg --features smcp --out " +
-                                   scratch("smcp.png"));
+    CommandResult r = runBinary("glyphscope", "render --font " + shellQuote(openSans()) + " --method sdf --text Hamburg --features smcp --out " +
+                                   scratchPath("smcp.png"));
     EXPECT_EQ(r.code, 0) << r.err;
-    EXPECT_EQ(lines(r.err), 1) << r.err;
+    EXPECT_EQ(lineCount(r.err), 1) << r.err;
     EXPECT_NE(r.err.find("'smcp'"), std::string::npos) << r.err;
 }

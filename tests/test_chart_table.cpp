@@ -3,30 +3,22 @@
 // series colours where the panels and the legend are, and the tables' rows with the thesis's
 // values beside ours (tests/data/measure_thesis.csv).
 #include <gtest/gtest.h>
-#include <sys/wait.h>
 
-#include <cstdlib>
-#include <fstream>
 #include <iterator>
 #include <sstream>
 #include <string>
 
+#include "cli_test_helpers.h"
+
 namespace {
 
-const std::string kBin = std::string(GS_BINARY_DIR) + "/glyphscope";
 const std::string kData = std::string(GS_SOURCE_DIR) + "/tests/data/";
 const std::string kReports = kData + "measure_bench.json " + kData + "measure_quality.json " + kData + "measure_stability.json";
 
-int run(const std::string& args) {
-    std::string cmd = kBin + " " + args + " 2>" + GS_BINARY_DIR + "/test_chart_table.stderr";
-    int status = std::system(cmd.c_str());
-    return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-}
+using gs::test::readFile;
 
-std::string readFile(const std::string& path) {
-    std::ifstream in(path, std::ios::binary);
-    return std::string(std::istreambuf_iterator<char>(in), {});
-}
+// `glyphscope` with `args`; its exit code.
+int run(const std::string& args) { return gs::test::runBinary("glyphscope", args).code; }
 
 uint32_t bigEndian(const std::string& s, std::size_t at) {
     uint32_t v = 0;

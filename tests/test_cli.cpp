@@ -6,64 +6,45 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
-#include <iterator>
 #include <nlohmann/json.hpp>
-#include <sstream>
-#include <unistd.h>
 
+#include "cli_test_helpers.h"
 #include "test_helpers.h"
 
 namespace {
 
-struct CmdResult {
-    int code;
-    std::string err, out;
-};
-
-std::string tmpPath(const std::string& name) {
-    // One folder per test process: ctest runs tests in parallel.
-    auto dir = std::filesystem::temp_directory_path() / ("glyphscope-tests-" + std::to_string(getpid()));
-    std::filesystem::create_directories(dir);
-    return (dir / name).string();
-}
-
-CmdResult run(const std::string& binary, const std::string& args, const std::string& env = "") {
-    std::string errFile = tmpPath("stderr.txt"), outFile = tmpPath("stdout.txt");
-    std::string cmd = env + " " + std::string(GS_BINARY_DIR) + "/" + binary + " " + args + " >" + outFile + " 2>" + errFile;
-    int status = std::system(cmd.c_str());
-    auto slurp = [](const std::string& p) {
-        std::ifstream in(p);
-        std::stringstream ss;
-        ss << in.rdbuf();
-        return ss.str();
-    };
-    return {WEXITSTATUS(status), slurp(errFile), slurp(outFile)};
-}
-
-int lines(const std::string& s) {
-    int n = 0;
-    for (char c : s) n += c == '\n';
-    return n;
-}
+using gs::test::CommandResult;
+using gs::test::lineCount;
+using gs::test::runBinary;
+using gs::test::scratchPath;
 
 std::string font(const std::string& name) { return gs::test::fontPath(name); }
+
+// The report of `glyphscope-bench quality` with `args`, written to the scratch file `name`; null,
+// and the test failed, where the command failed.
+nlohmann::json quality(const std::string& args, const std::string& name) {
+    const std::string out = scratchPath(name);
+    CommandResult r = runBinary("glyphscope-bench", "quality " + args + " --json " + out);
+    EXPECT_EQ(r.code, 0) << r.err;
+    return r.code == 0 ? gs::test::loadJson(out) : nlohmann::json();
+}
 
 }  // namespace
 
 TEST(Cli, BadFontFilesAreRuntimeErrorsOnOneLine) {
-    std::string truncated = tmpPath("truncated.ttf");
+    std::string truncated = scratchPath("truncated.ttf");
     {
         std::ifstream in(font("OpenSans-Regular.ttf"), std::ios::binary);
         std::vector<char> bytes(4000);
         in.read(bytes.data(), bytes.size());
         std::ofstream(truncated, std::ios::binary).write(bytes.data(), bytes.size());
     }
-    std::string notFont = tmpPath("not-a-font.ttf");
+    std::string notFont = scratchPath("not-a-font.ttf");
     std::ofstream(notFont) << "hello, this is not a font\n";
-    for (const std::string& path : {truncated, notFont, tmpPath(""), tmpPath("missing.ttf")}) {
-        CmdResult r = run("glyphscope", "render --font " + path + " --method sdf --out " + tmpPath("x.png"));
+    for (const std::string& path : {truncated, notFont, scratchPath(""), scratchPath("missing.ttf")}) {
+        CommandResult r = runBinary("glyphscope", "render --font " + path + " --method sdf --out " + scratchPath("x.png"));
         EXPECT_EQ(r.code, 1) << path << ": " << r.err;
-        EXPECT_EQ(lines(r.err), 1) << r.err;
+        EXPECT_EQ(lineCount(r.err), 1) << r.err;
         EXPECT_NE(r.err.find("glyphscope: "), std::string::npos);
         std::string name = std::filesystem::path(path).filename().string();
         if (!name.empty()) {
@@ -96,37 +77,35 @@ TEST(Cli, UsageErrorsExitTwoAndNameTheParameter) {
         {"frobnicate", "frobnicate"},
     };
     for (const auto& c : cases) {
-        CmdResult r = run("glyphscope", c.args);
+        CommandResult r = runBinary("glyphscope", c.args);
         EXPECT_EQ(r.code, 2) << c.args << ": " << r.err;
-        EXPECT_EQ(lines(r.err), 1) << c.args << ": " << r.err;
+        EXPECT_EQ(lineCount(r.err), 1) << c.args << ": " << r.err;
         EXPECT_NE(r.err.find(c.mention), std::string::npos) << c.args << ": " << r.err;
     }
 }
 
 TEST(Cli, MissingCharacterIsNotdefWithOneWarning) {
-    std::string out = tmpPath("notdef.png");
-    CmdResult r = run("glyphscope", "render --font " + font("EBGaramond-Initials.ttf") + " --method sdf --text 'AzzD' --out " + out);
+    std::string out = scratchPath("notdef.png");
+    CommandResult r = runBinary("glyphscope", "render --font " + font("EBGaramond-Initials.ttf") + " --method sdf --text 'AzzD' --out " + out);
     EXPECT_EQ(r.code, 0) << r.err;
-    EXPECT_EQ(lines(r.err), 1) << r.err;  // 'z' named once, though it appears twice
+    EXPECT_EQ(lineCount(r.err), 1) << r.err;  // 'z' named once, though it appears twice
     EXPECT_NE(r.err.find("'z'"), std::string::npos) << r.err;
     EXPECT_TRUE(std::filesystem::exists(out));
 }
 
 TEST(Cli, NoContextIsARuntimeError) {
     // No EGL vendor library: the context cannot be made; a clear line and exit 1.
-    CmdResult r = run("glyphscope", "render --font " + font("OpenSans-Regular.ttf") + " --method sdf --out " + tmpPath("x.png"),
+    CommandResult r = runBinary("glyphscope", "render --font " + font("OpenSans-Regular.ttf") + " --method sdf --out " + scratchPath("x.png"),
                 "__EGL_VENDOR_LIBRARY_FILENAMES=/nonexistent.json");
     EXPECT_EQ(r.code, 1) << r.err;
-    EXPECT_EQ(lines(r.err), 1) << r.err;
+    EXPECT_EQ(lineCount(r.err), 1) << r.err;
     EXPECT_NE(r.err.find("OpenGL"), std::string::npos) << r.err;
 }
 
 TEST(Cli, QualityJsonHasTheDesignShape) {
-    std::string out = tmpPath("q.json");
-    CmdResult r = run("glyphscope-bench", "quality --font " + font("OpenSans-Regular.ttf") +
-                                        " --methods atlas,sdf --sizes 24 --glyphs ab --set sdf.res=32,64 --json " + out);
-    ASSERT_EQ(r.code, 0) << r.err;
-    auto j = nlohmann::json::parse(std::ifstream(out));
+    auto j = quality("--font " + font("OpenSans-Regular.ttf") + " --methods atlas,sdf --sizes 24 --glyphs ab --set sdf.res=32,64",
+                     "q.json");
+    ASSERT_TRUE(j.is_object());
     for (const char* k : {"kind", "tool_version", "command", "date", "font", "face", "device", "results"})
         EXPECT_TRUE(j.contains(k)) << k;
     EXPECT_EQ(j["kind"], "quality");
@@ -153,11 +132,10 @@ TEST(Cli, QualityJsonHasTheDesignShape) {
 }
 
 TEST(Cli, QualityJsonGivesTheCubicApproximationOfACffFont) {
-    std::string out = tmpPath("q-cff.json");
-    CmdResult r = run("glyphscope-bench", "quality --font " + font("LinLibertine_R.otf") +
-                                        " --methods sdf --sizes 24,400 --glyphs SQ --set font.cubic_tolerance_em=0.002 --json " + out);
-    ASSERT_EQ(r.code, 0) << r.err;
-    auto j = nlohmann::json::parse(std::ifstream(out));
+    auto j = quality("--font " + font("LinLibertine_R.otf") +
+                         " --methods sdf --sizes 24,400 --glyphs SQ --set font.cubic_tolerance_em=0.002",
+                     "q-cff.json");
+    ASSERT_TRUE(j.is_object());
     ASSERT_EQ(j["results"].size(), 2u);
     for (const auto& res : j["results"]) {
         double size = res["size_px"].get<double>(), em = res["cubic_error_em"].get<double>();
@@ -182,32 +160,31 @@ TEST(Cli, QualityJsonGivesTheCubicApproximationOfACffFont) {
 TEST(Cli, ImageFilesNeedTheImageModuleBesideTheExecutable) {
     // glyphscope opens glyphscope-imageio.so from its own directory on the first image write:
     // a copy of the executable alone still runs every command but says why it writes no PNG.
-    std::string dir = tmpPath("lonely");
+    std::string dir = scratchPath("lonely");
     std::filesystem::create_directories(dir);
     std::filesystem::copy_file(std::string(GS_BINARY_DIR) + "/glyphscope", dir + "/glyphscope",
                                std::filesystem::copy_options::overwrite_existing);
-    std::string out = tmpPath("lonely.png");
+    std::string out = scratchPath("lonely.png");
     std::string args = " reference --font " + font("OpenSans-Regular.ttf") + " --text A --size 12 --out " + out;
-    int status = std::system((dir + "/glyphscope" + args + " 2>" + tmpPath("lonely.txt")).c_str());
-    std::ifstream in(tmpPath("lonely.txt"));
-    std::string err((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-    EXPECT_EQ(WEXITSTATUS(status), 1) << err;
-    EXPECT_EQ(lines(err), 1) << err;
+    int code = gs::test::runLine(dir + "/glyphscope" + args + " 2>" + scratchPath("lonely.txt"));
+    std::string err = gs::test::readFile(scratchPath("lonely.txt"));
+    EXPECT_EQ(code, 1) << err;
+    EXPECT_EQ(lineCount(err), 1) << err;
     EXPECT_NE(err.find("glyphscope-imageio.so"), std::string::npos) << err;
     EXPECT_FALSE(std::filesystem::exists(out));
     EXPECT_EQ(std::system((dir + "/glyphscope --help >/dev/null").c_str()), 0);
     // Beside its module the same command writes the image.
-    CmdResult r = run("glyphscope", args);
+    CommandResult r = runBinary("glyphscope", args);
     EXPECT_EQ(r.code, 0) << r.err;
     EXPECT_TRUE(std::filesystem::exists(out));
 }
 
 TEST(Cli, HelpVersionAndMethods) {
-    EXPECT_EQ(run("glyphscope", "--version").code, 0);
-    CmdResult h = run("glyphscope", "--help");
+    EXPECT_EQ(runBinary("glyphscope", "--version").code, 0);
+    CommandResult h = runBinary("glyphscope", "--help");
     EXPECT_EQ(h.code, 0);
     EXPECT_NE(h.out.find("quality"), std::string::npos);
-    CmdResult m = run("glyphscope-bench", "methods --json");
+    CommandResult m = runBinary("glyphscope-bench", "methods --json");
     ASSERT_EQ(m.code, 0);
     auto j = nlohmann::json::parse(m.out);
     EXPECT_GE(j["methods"].size(), 2u);

@@ -10,28 +10,16 @@
 #include FT_OUTLINE_H
 #include FT_BBOX_H
 
-#include <sys/wait.h>
-#include <unistd.h>
-
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
-#include <fstream>
-#include <future>
 #include <map>
 #include <nlohmann/json.hpp>
 #include <sstream>
 
-#define STB_IMAGE_STATIC
-#define STB_IMAGE_IMPLEMENTATION
-#pragma GCC diagnostic push
-#pragma GCC diagnostic ignored "-Wunused-function"
-#pragma GCC diagnostic ignored "-Wmissing-field-initializers"
-#pragma GCC diagnostic ignored "-Wshadow"
-#include <stb/stb_image.h>
-#pragma GCC diagnostic pop
-
+#include "cli_test_helpers.h"
 #include "method_table.h"
+#include "png_test_helpers.h"
 #include "settings.h"
 #include "test_helpers.h"
 
@@ -47,50 +35,13 @@ const char* kFont = "OpenSans-Regular.ttf";
 // One frame for both: explicit, so the loader need not know how `render` fits its image.
 const char* kFrame = "--size 48 --origin 8,60 --width 500 --height 84";
 
-struct Grey {
-    int width = 0, height = 0;
-    std::vector<uint8_t> px;
-};
+using gs::test::lineCount;
+using gs::test::loadJson;
+using gs::test::readFile;
 
-Grey loadGrey(const std::string& path) {
-    Grey g;
-    int n = 0;
-    unsigned char* p = stbi_load(path.c_str(), &g.width, &g.height, &n, 1);
-    if (!p) return g;
-    g.px.assign(p, p + static_cast<std::size_t>(g.width) * g.height);
-    stbi_image_free(p);
-    return g;
-}
-
-json loadJson(const std::string& path) {
-    std::ifstream in(path);
-    if (!in) return json();
-    return json::parse(in, nullptr, false);
-}
-
-std::string slurp(const std::string& path) {
-    std::ifstream in(path, std::ios::binary);
-    std::stringstream ss;
-    ss << in.rdbuf();
-    return ss.str();
-}
-
-int lines(const std::string& s) { return static_cast<int>(std::count(s.begin(), s.end(), '\n')); }
-
-class Export : public ::testing::Test {
+class Export : public gs::test::GlyphscopeFolderTest {
 protected:
-    void SetUp() override {
-        if (!fs::exists(std::string(GS_BINARY_DIR) + "/glyphscope"))
-            GTEST_SKIP() << "this build has no glyphscope binary (GLYPHSCOPE_INSPECTOR=OFF).";
-        dir_ = fs::temp_directory_path() / ("gs_export_" + std::to_string(::getpid()) + "_" +
-                                            ::testing::UnitTest::GetInstance()->current_test_info()->name());
-        fs::remove_all(dir_);
-        fs::create_directories(dir_);
-    }
-    void TearDown() override {
-        if (!HasFailure() && !dir_.empty()) fs::remove_all(dir_);
-    }
-    std::string path(const std::string& name) const { return (dir_ / name).string(); }
+    Export() : GlyphscopeFolderTest("gs_export_") {}
 
     struct Run {
         int code = -1;
@@ -101,15 +52,14 @@ protected:
         return std::string(GS_BINARY_DIR) + "/" + binary + " " + args + " > " + path(tag + ".out") + " 2> " +
                path(tag + ".err");
     }
-    Run result(int status, const std::string& tag) const {
-        return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, slurp(path(tag + ".out")), slurp(path(tag + ".err"))};
+    /// The exit code `code` of the line of `tag`, with what it printed.
+    Run result(int code, const std::string& tag) const {
+        return {code, readFile(path(tag + ".out")), readFile(path(tag + ".err"))};
     }
     Run run(const std::string& binary, const std::string& args, const std::string& tag = "cmd") const {
-        return result(std::system(line(binary, args, tag).c_str()), tag);
+        return result(gs::test::runLine(line(binary, args, tag)), tag);
     }
     std::string font(const std::string& name = kFont) const { return gs::test::fontPath(name); }
-
-    fs::path dir_;
 };
 
 // [SECTION] round trips
@@ -150,7 +100,7 @@ TEST_F(Export, EveryMethodsLoaderImageMatchesRender) {
         {"error_exact", "hybrid-error", "--set hybrid.slug_aa=exact", 0.5 / 12},
     };
     // Every case in parallel: most of the time is starting the binaries and building.
-    std::vector<std::future<int>> jobs;
+    std::vector<std::string> chains;
     for (const Case& c : cases) {
         std::string out = path(c.name);
         std::string chain = line("glyphscope", "export --font " + font() + " --method " + c.method + " " + c.sets +
@@ -160,15 +110,16 @@ TEST_F(Export, EveryMethodsLoaderImageMatchesRender) {
                             " && " + line("glyphscope", "render --font " + font() + " --method " + c.method + " " + c.sets + " " +
                                                             kFrame + " --out " + out + "_render.png",
                                           c.name + "_render");
-        jobs.push_back(std::async(std::launch::async, [chain] { return std::system(chain.c_str()); }));
+        chains.push_back(chain);
     }
+    std::vector<int> codes = gs::test::runAll(chains);
     for (std::size_t i = 0; i < cases.size(); ++i) {
         const Case& c = cases[i];
         SCOPED_TRACE(c.name);
-        int status = jobs[i].get();
-        ASSERT_EQ(WIFEXITED(status) ? WEXITSTATUS(status) : -1, 0)
-            << slurp(path(c.name + "_export.err")) << slurp(path(c.name + "_loader.err")) << slurp(path(c.name + "_render.err"));
-        Grey a = loadGrey(path(c.name) + "_loader.png"), b = loadGrey(path(c.name) + "_render.png");
+        ASSERT_EQ(codes[i], 0)
+            << readFile(path(c.name + "_export.err")) << readFile(path(c.name + "_loader.err")) << readFile(path(c.name + "_render.err"));
+        gs::test::PngImage a = gs::test::loadPng(path(c.name) + "_loader.png", 1),
+                           b = gs::test::loadPng(path(c.name) + "_render.png", 1);
         ASSERT_EQ(a.width, 500);
         ASSERT_EQ(a.height, 84);
         ASSERT_EQ(b.width, a.width);
@@ -186,7 +137,7 @@ TEST_F(Export, EveryMethodsLoaderImageMatchesRender) {
         }
         if (c.name == "sdf16" || c.name == "msdf16" || c.name == "mtsdf_method") {
             // The PNG's IHDR bit depth (byte 24), and the layout of the method's own settings.
-            const std::string png = slurp(path(c.name) + "/atlas.png");
+            const std::string png = readFile(path(c.name) + "/atlas.png");
             ASSERT_GT(png.size(), 25u);
             EXPECT_EQ(static_cast<int>(png[24]), 16);
             json atlas = loadJson(path(c.name) + "/atlas.json")["atlas"];
@@ -311,11 +262,11 @@ TEST_F(Export, AtlasJsonAgreesWithFreeTypeTheImageAndTheBmfontFile) {
         EXPECT_GT((atlas["yOrigin"] == "top" ? -1 : 1) * j["metrics"]["ascender"].get<double>(), 0.5);
         ASSERT_EQ(j["glyphs"].size(), 95u);  // U+0020–U+007E
         auto ft = freetypeMetrics(font(), j["glyphs"]);
-        int img = 0, h = 0, n = 0;
-        unsigned char* png = stbi_load((out + "/atlas.png").c_str(), &img, &h, &n, 1);
-        ASSERT_NE(png, nullptr);
-        ASSERT_EQ(img, W);
-        ASSERT_EQ(h, H);
+        gs::test::PngImage image = gs::test::loadPng(out + "/atlas.png", 1);
+        ASSERT_FALSE(image.px.empty());
+        ASSERT_EQ(image.width, W);
+        ASSERT_EQ(image.height, H);
+        const std::vector<uint8_t>& png = image.px;
         // Texels that belong to a glyph's box (image rows, top-down).
         std::vector<uint8_t> owned(static_cast<std::size_t>(W) * H, 0);
         for (const auto& g : j["glyphs"]) {
@@ -363,10 +314,9 @@ TEST_F(Export, AtlasJsonAgreesWithFreeTypeTheImageAndTheBmfontFile) {
         int stray = 0;
         for (std::size_t i = 0; i < owned.size(); ++i) stray += !owned[i] && png[i] != 0;
         EXPECT_EQ(stray, 0) << "texels outside every glyph's atlasBounds";
-        stbi_image_free(png);
 
         std::map<std::string, std::string> header;
-        auto chars = parseFnt(slurp(out + "/atlas.fnt"), header);
+        auto chars = parseFnt(readFile(out + "/atlas.fnt"), header);
         EXPECT_EQ(header["common.scaleW"], std::to_string(W));
         EXPECT_EQ(header["common.scaleH"], std::to_string(H));
         if (f.method == "sdf") {
@@ -417,7 +367,7 @@ TEST_F(Export, TheManifestAloneReproducesTheExport) {
     for (const auto& f : m["files"]) {
         std::string name = f;
         if (name == "manifest.json") continue;
-        EXPECT_EQ(slurp(a + "/" + name), slurp(b + "/" + name)) << name << " differs in the replay";
+        EXPECT_EQ(readFile(a + "/" + name), readFile(b + "/" + name)) << name << " differs in the replay";
     }
 }
 
@@ -431,13 +381,11 @@ TEST_F(Export, ATextExportHoldsTheGlyphsItsShapingDraws) {
         "export --font " + libertine + " --text office" + sdf + path("liga"),
         "export --font " + libertine + " --text office --features liga=0" + sdf + path("noliga"),
     };
-    std::vector<std::future<int>> jobs;
+    std::vector<std::string> shell;
+    for (std::size_t i = 0; i < lines.size(); ++i) shell.push_back(line("glyphscope", lines[i], "job" + std::to_string(i)));
+    std::vector<int> codes = gs::test::runAll(shell);
     for (std::size_t i = 0; i < lines.size(); ++i) {
-        std::string l = line("glyphscope", lines[i], "job" + std::to_string(i));
-        jobs.push_back(std::async(std::launch::async, [l] { return std::system(l.c_str()); }));
-    }
-    for (std::size_t i = 0; i < lines.size(); ++i) {
-        Run r = result(jobs[i].get(), "job" + std::to_string(i));
+        Run r = result(codes[i], "job" + std::to_string(i));
         ASSERT_EQ(r.code, 0) << lines[i] << "\n" << r.err;
     }
     auto indexOnly = [](const json& glyphs) {
@@ -455,12 +403,12 @@ TEST_F(Export, ATextExportHoldsTheGlyphsItsShapingDraws) {
         EXPECT_TRUE(g.contains("atlasBounds")) << "the ligature is in the atlas";
     }
     std::map<std::string, std::string> header;
-    EXPECT_EQ(parseFnt(slurp(path("liga") + "/atlas.fnt"), header).size(), 5u) << "BMFont: the characters alone";
+    EXPECT_EQ(parseFnt(readFile(path("liga") + "/atlas.fnt"), header).size(), 5u) << "BMFont: the characters alone";
     EXPECT_EQ(loadJson(path("noliga") + "/manifest.json")["shaping"]["features"], "liga=0");
     // The manifest shapes the text again: the ligature comes back.
     Run replay = run("glyphscope", "export --manifest " + path("liga") + "/manifest.json --out " + path("again"));
     ASSERT_EQ(replay.code, 0) << replay.err;
-    EXPECT_EQ(slurp(path("again") + "/atlas.json"), slurp(path("liga") + "/atlas.json"));
+    EXPECT_EQ(readFile(path("again") + "/atlas.json"), readFile(path("liga") + "/atlas.json"));
 }
 
 TEST_F(Export, AVariableFontExportsTheInstanceAskedForAndItsManifestReplaysIt) {
@@ -473,14 +421,14 @@ TEST_F(Export, AVariableFontExportsTheInstanceAskedForAndItsManifestReplaysIt) {
     EXPECT_EQ(m["variations"], "wght=900");
     EXPECT_EQ(loadJson(regular + "/manifest.json")["variations"], "");
     // The heavier instance's fields differ and its advances are wider (the stems grow).
-    EXPECT_NE(slurp(regular + "/atlas.png"), slurp(bold + "/atlas.png"));
+    EXPECT_NE(readFile(regular + "/atlas.png"), readFile(bold + "/atlas.png"));
     json lightGlyphs = loadJson(regular + "/atlas.json")["glyphs"], boldGlyphs = loadJson(bold + "/atlas.json")["glyphs"];
     ASSERT_EQ(lightGlyphs.size(), boldGlyphs.size());
     EXPECT_GT(boldGlyphs[0]["advance"].get<double>(), lightGlyphs[0]["advance"].get<double>());
     // The manifest replays the instance, and --variations beside --manifest is refused.
     r = run("glyphscope", "export --manifest " + bold + "/manifest.json --out " + again);
     ASSERT_EQ(r.code, 0) << r.err;
-    EXPECT_EQ(slurp(bold + "/atlas.png"), slurp(again + "/atlas.png"));
+    EXPECT_EQ(readFile(bold + "/atlas.png"), readFile(again + "/atlas.png"));
     EXPECT_EQ(run("glyphscope", "export --manifest " + bold + "/manifest.json --variations wght=100 --out " + path("vf_x")).code, 2);
     EXPECT_EQ(run("glyphscope", "export --font " + vf + " --method sdf --variations wght=5000 --out " + path("vf_y")).code, 2);
 }
@@ -513,17 +461,15 @@ TEST_F(Export, BadInputIsOneLineWithTheContractsExitCode) {
              path("x"),
          "many-curves.ttf", 1},
     };
-    std::vector<std::future<int>> jobs;
-    for (std::size_t i = 0; i < cases.size(); ++i) {
-        std::string l = line("glyphscope", cases[i].args, "bad" + std::to_string(i));
-        jobs.push_back(std::async(std::launch::async, [l] { return std::system(l.c_str()); }));
-    }
+    std::vector<std::string> shell;
+    for (std::size_t i = 0; i < cases.size(); ++i) shell.push_back(line("glyphscope", cases[i].args, "bad" + std::to_string(i)));
+    std::vector<int> codes = gs::test::runAll(shell);
     for (std::size_t i = 0; i < cases.size(); ++i) {
         const Bad& c = cases[i];
         SCOPED_TRACE(c.args);
-        Run r = result(jobs[i].get(), "bad" + std::to_string(i));
+        Run r = result(codes[i], "bad" + std::to_string(i));
         EXPECT_EQ(r.code, c.code) << r.err;
-        EXPECT_EQ(lines(r.err), 1) << r.err;
+        EXPECT_EQ(lineCount(r.err), 1) << r.err;
         EXPECT_NE(r.err.find(c.mention), std::string::npos) << r.err;
         EXPECT_FALSE(fs::exists(path("x")));
     }
@@ -538,9 +484,9 @@ TEST_F(Export, AFolderThatIsNotAnExportIsLeftAlone) {
     std::ofstream(out + "/notes.txt") << "keep me\n";
     Run r = run("glyphscope", "export --font " + font() + " --method sdf --out " + out);
     EXPECT_EQ(r.code, 1) << r.err;
-    EXPECT_EQ(lines(r.err), 1) << r.err;
+    EXPECT_EQ(lineCount(r.err), 1) << r.err;
     EXPECT_NE(r.err.find("precious"), std::string::npos) << r.err;
-    EXPECT_EQ(slurp(out + "/notes.txt"), "keep me\n");
+    EXPECT_EQ(readFile(out + "/notes.txt"), "keep me\n");
     EXPECT_FALSE(fs::exists(out + "/manifest.json"));
     // An earlier export is replaced whole.
     std::string again = path("again");
@@ -558,7 +504,7 @@ TEST_F(Export, CharactersTheFontLacksAreNotdefWithOneWarningEach) {
     Run r = run("glyphscope", "export --font " + font("EBGaramond-Initials.ttf") + " --method sdf --set sdf.res=16 "
                                   "--charset ABZ --out " + out);
     ASSERT_EQ(r.code, 0) << r.err;
-    EXPECT_EQ(lines(r.err), 2) << r.err;
+    EXPECT_EQ(lineCount(r.err), 2) << r.err;
     EXPECT_NE(r.err.find("U+0042 'B'"), std::string::npos) << r.err;
     EXPECT_NE(r.err.find("U+005A 'Z'"), std::string::npos) << r.err;
     EXPECT_NE(r.err.find(".notdef"), std::string::npos) << r.err;

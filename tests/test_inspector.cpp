@@ -5,29 +5,17 @@
 // which sets ImGui's mouse and keyboard input each frame. Without DISPLAY these tests skip.
 #include <gtest/gtest.h>
 
-#include <sys/wait.h>
-#include <unistd.h>
-
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
-#include <fstream>
 #include <functional>
-#include <future>
 #include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
 
-#define STB_IMAGE_STATIC
-#define STB_IMAGE_IMPLEMENTATION
-#pragma GCC diagnostic push
-#pragma GCC diagnostic ignored "-Wunused-function"
-#pragma GCC diagnostic ignored "-Wmissing-field-initializers"
-#pragma GCC diagnostic ignored "-Wshadow"
-#include <stb/stb_image.h>
-#pragma GCC diagnostic pop
-
+#include "cli_test_helpers.h"
 #include "method_table.h"
+#include "png_test_helpers.h"
 
 namespace {
 
@@ -40,44 +28,23 @@ using nlohmann::json;
 constexpr double kMaxRmseGrey = 0.5;
 constexpr int kMaxPixelDiff = 16;
 
-struct Image {
-    int width = 0, height = 0;
-    std::vector<uint8_t> rgb;
-    const uint8_t* at(int x, int y) const { return &rgb[(static_cast<std::size_t>(y) * width + x) * 3]; }
-};
+using gs::test::loadJson;
+using gs::test::PngImage;
+using gs::test::runAll;
+using gs::test::runLine;
 
-Image loadPng(const std::string& path) {
-    Image img;
-    int n = 0;
-    unsigned char* p = stbi_load(path.c_str(), &img.width, &img.height, &n, 3);
-    if (!p) return img;
-    img.rgb.assign(p, p + static_cast<std::size_t>(img.width) * img.height * 3);
-    stbi_image_free(p);
-    return img;
-}
+PngImage loadPng(const std::string& path) { return gs::test::loadPng(path, 3); }
 
-json loadJson(const std::string& path) {
-    std::ifstream in(path);
-    if (!in) return json();
-    return json::parse(in, nullptr, false);
-}
-
-class InspectorWindow : public ::testing::Test {
+class InspectorWindow : public gs::test::GlyphscopeFolderTest {
 protected:
+    InspectorWindow() : GlyphscopeFolderTest("gs_inspector_") {}
     void SetUp() override {
         const char* d = std::getenv("DISPLAY");
         if (!d || !*d) GTEST_SKIP() << "no DISPLAY: the inspector window tests need an X server (test.sh runs ctest under xvfb-run).";
-        if (!fs::exists(std::string(GS_BINARY_DIR) + "/glyphscope"))
-            GTEST_SKIP() << "this build has no inspector (GLYPHSCOPE_INSPECTOR=OFF).";
-        dir_ = fs::temp_directory_path() / ("gs_inspector_" + std::to_string(::getpid()) + "_" +
-                                            ::testing::UnitTest::GetInstance()->current_test_info()->name());
-        fs::remove_all(dir_);
+        GlyphscopeFolderTest::SetUp();
+        if (IsSkipped()) return;
         fs::create_directories(dir_ / "config");
     }
-    void TearDown() override {
-        if (!HasFailure() && !dir_.empty()) fs::remove_all(dir_);
-    }
-    std::string path(const std::string& name) const { return (dir_ / name).string(); }
 
     /// The shell line that runs the inspector with this test's config directory, output in `logName`.
     std::string inspectorLine(const std::string& args, const std::string& logName = "log.txt") const {
@@ -85,11 +52,8 @@ protected:
                path(logName) + " 2>&1";
     }
     /// Runs the inspector; the exit status.
-    int inspector(const std::string& args) const { return run(inspectorLine(args)); }
-    std::string log(const std::string& name = "log.txt") const {
-        std::ifstream in(path(name));
-        return std::string(std::istreambuf_iterator<char>(in), {});
-    }
+    int inspector(const std::string& args) const { return runLine(inspectorLine(args)); }
+    std::string log(const std::string& name = "log.txt") const { return gs::test::readFile(path(name)); }
 
     /// The shell line of a `glyphscope render` command as the inspector printed it, writing `out`.
     std::string renderLine(std::string line, const std::string& out) const {
@@ -100,28 +64,13 @@ protected:
         return std::string(GS_BINARY_DIR) + "/glyphscope render" + line.substr(head.size(), at - head.size()) +
                "--out " + out + " > " + out + ".log 2>&1";
     }
-    int render(const std::string& line, const std::string& out) const { return run(renderLine(line, out)); }
-
-    static int run(const std::string& line) {
-        int rc = std::system(line.c_str());
-        return WIFEXITED(rc) ? WEXITSTATUS(rc) : -1;
-    }
-    /// Runs shell lines at once (starting `glyphscope` is mostly loading its shared libraries).
-    static std::vector<int> runAll(const std::vector<std::string>& lines) {
-        std::vector<std::future<int>> jobs;
-        for (const auto& l : lines) jobs.push_back(std::async(std::launch::async, [l] { return run(l); }));
-        std::vector<int> rcs;
-        for (auto& j : jobs) rcs.push_back(j.get());
-        return rcs;
-    }
-
-    fs::path dir_;
+    int render(const std::string& line, const std::string& out) const { return runLine(renderLine(line, out)); }
 };
 
 // The window's pane `pane` against `render` of its command: RMSE and worst channel difference.
-void expectPaneMatchesRender(const Image& window, const json& pane, const std::string& out, int renderRc) {
+void expectPaneMatchesRender(const PngImage& window, const json& pane, const std::string& out, int renderRc) {
     ASSERT_EQ(renderRc, 0) << pane["render_command"];
-    Image ref = loadPng(out);
+    PngImage ref = loadPng(out);
     int x0 = pane["rect"]["x"], y0 = pane["rect"]["y"], w = pane["rect"]["width"], h = pane["rect"]["height"];
     ASSERT_EQ(ref.width, w);
     ASSERT_EQ(ref.height, h);
@@ -140,7 +89,7 @@ void expectPaneMatchesRender(const Image& window, const json& pane, const std::s
 }
 
 // The side panel is drawn: ImGui's dark window background with light text on it.
-void expectPanelDrawn(const Image& window, int panelWidth) {
+void expectPanelDrawn(const PngImage& window, int panelWidth) {
     int background = 0, text = 0;
     for (int y = 0; y < window.height; ++y)
         for (int x = 0; x < panelWidth; ++x) {
@@ -153,7 +102,7 @@ void expectPanelDrawn(const Image& window, int panelWidth) {
     EXPECT_GT(text, 300) << "the side panel has no text";
 }
 
-int countPixels(const Image& img, const json& pane, const std::function<bool(const uint8_t*)>& pred) {
+int countPixels(const PngImage& img, const json& pane, const std::function<bool(const uint8_t*)>& pred) {
     int x0 = pane["rect"]["x"], y0 = pane["rect"]["y"], w = pane["rect"]["width"], h = pane["rect"]["height"];
     int n = 0;
     for (int y = y0; y < y0 + h; ++y)
@@ -199,7 +148,7 @@ TEST_F(InspectorWindow, EveryMethodOpensMatchesRenderAndShowsItsDebugViews) {
         EXPECT_GE(pane["builds"].get<int>(), 1);
         EXPECT_GT(pane["glyph_count"].get<int>(), 10);
         EXPECT_GT(pane["gpu_bytes"].get<long>(), 0);
-        Image window = loadPng(plain);
+        PngImage window = loadPng(plain);
         ASSERT_EQ(window.width, 1000);
         expectPanelDrawn(window, j["panel"]["width"]);
         EXPECT_GT(countPixels(window, pane, [](const uint8_t* p) { return p[0] < 100; }), 2000) << "the text is drawn";
@@ -216,7 +165,7 @@ TEST_F(InspectorWindow, EveryMethodOpensMatchesRenderAndShowsItsDebugViews) {
     for (std::size_t i = 0; i < checks.size(); ++i) {
         const Check& c = checks[i];
         SCOPED_TRACE(c.method + " " + c.view);
-        Image img = loadPng(c.shot);
+        PngImage img = loadPng(c.shot);
         if (!c.view.empty()) {
             int coloured = countPixels(img, c.pane, [](const uint8_t* p) {
                 return std::max({p[0], p[1], p[2]}) - std::min({p[0], p[1], p[2]}) > 60;
@@ -288,7 +237,7 @@ TEST_F(InspectorWindow, ScriptChangesMethodAndParametersAndRebuilds) {
     // F12 saved the view (the pane alone) with a JSON of every setting; the button copied the command.
     std::string saved = after["last_screenshot"];
     EXPECT_EQ(fs::path(saved).parent_path(), fs::path(path("shots")));
-    Image savedView = loadPng(saved);
+    PngImage savedView = loadPng(saved);
     EXPECT_EQ(savedView.width, after["panes_status"][0]["rect"]["width"].get<int>());
     json savedJson = loadJson(fs::path(saved).replace_extension(".json").string());
     EXPECT_EQ(savedJson["panes"][0]["params"]["sdf.res"], "24");
@@ -321,12 +270,12 @@ TEST_F(InspectorWindow, OverlaysPutTheirPixelsOnTheView) {
     auto cyan = [](const uint8_t* p) { return p[0] == 0 && p[1] == 190 && p[2] == 230; };
     // Field texels: the grey of "just outside" (encoded distance between 1 and 3 texels out).
     auto fieldGrey = [](const uint8_t* p) { return p[0] == p[1] && p[1] == p[2] && p[0] > 40 && p[0] < 110; };
-    Image plain = loadPng(path("plain.png"));
+    PngImage plain = loadPng(path("plain.png"));
     EXPECT_EQ(countPixels(plain, pane, red) + countPixels(plain, pane, blue), 0);
     EXPECT_EQ(countPixels(plain, pane, green), 0);
     EXPECT_EQ(countPixels(plain, pane, cyan), 0);
     int plainGrey = countPixels(plain, pane, fieldGrey);
-    Image error = loadPng(path("error.png"));
+    PngImage error = loadPng(path("error.png"));
     EXPECT_GT(countPixels(error, pane, red) + countPixels(error, pane, blue), 20) << "error overlay";
     json je = loadJson(path("error.png") + ".json");
     EXPECT_GT(je["panes_status"][0]["error_rmse"].get<double>(), 0.0);
@@ -350,7 +299,7 @@ TEST_F(InspectorWindow, ComparePanesEachMatchTheirOwnCommand) {
         << log();
     json j = loadJson(shot + ".json");
     ASSERT_EQ(j["panes_status"].size(), 4u);
-    Image window = loadPng(shot);
+    PngImage window = loadPng(shot);
     std::vector<std::string> renders;
     for (int i = 0; i < 4; ++i)
         renders.push_back(renderLine(j["panes_status"][i]["render_command"], path("pane" + std::to_string(i) + ".png")));
@@ -362,7 +311,7 @@ TEST_F(InspectorWindow, ComparePanesEachMatchTheirOwnCommand) {
         // One locked camera: every pane has the same size and the same transform.
         EXPECT_EQ(pane["rect"]["width"], j["panes_status"][0]["rect"]["width"]);
         ASSERT_EQ(rcs[static_cast<std::size_t>(i)], 0);
-        Image ref = loadPng(path("pane" + std::to_string(i) + ".png"));
+        PngImage ref = loadPng(path("pane" + std::to_string(i) + ".png"));
         // Pane labels sit in the top-left corner and the active pane has a border: compare inside.
         double sum = 0;
         int x0 = pane["rect"]["x"], y0 = pane["rect"]["y"], w = pane["rect"]["width"], h = pane["rect"]["height"];
@@ -379,7 +328,7 @@ TEST_F(InspectorWindow, ComparePanesEachMatchTheirOwnCommand) {
 }
 
 // Window px of the pane `pane` of `img` against those of `other`, rows [0, rows): RMSE.
-double paneRmse(const Image& img, const Image& other, const json& pane, int rows) {
+double paneRmse(const PngImage& img, const PngImage& other, const json& pane, int rows) {
     int x0 = pane["rect"]["x"], y0 = pane["rect"]["y"], w = pane["rect"]["width"];
     double sum = 0;
     for (int y = y0; y < y0 + rows; ++y)
@@ -451,7 +400,7 @@ TEST_F(InspectorWindow, ChartPanelRunsQualityAndBenchAndDrawsTheChart) {
     ASSERT_TRUE(c.contains("rect")) << c.dump();
     // The chart window shows the chart at 1:1: its series colours (chart.cpp's palette, exact in
     // the markers' interiors and the legend): atlas baseline 0 (bench only), SDF 1 orange, Slug 2 green.
-    Image window = loadPng(end);
+    PngImage window = loadPng(end);
     json rect = {{"rect", c["rect"]}};
     auto exact = [](int r, int g, int b) {
         return [=](const uint8_t* p) { return p[0] == r && p[1] == g && p[2] == b; };
@@ -464,10 +413,10 @@ TEST_F(InspectorWindow, ChartPanelRunsQualityAndBenchAndDrawsTheChart) {
     std::string saved = c["saved"];
     ASSERT_TRUE(fs::exists(saved)) << saved;
     std::string base = saved.substr(0, saved.size() - 4), again = path("again.png");
-    ASSERT_EQ(run(std::string(GS_BINARY_DIR) + "/glyphscope chart " + base + ".bench.json " + base +
+    ASSERT_EQ(runLine(std::string(GS_BINARY_DIR) + "/glyphscope chart " + base + ".bench.json " + base +
                   ".quality.json --width 1100 --height 480 --out " + again + " > " + again + ".log 2>&1"),
               0);
-    Image a = loadPng(saved), b = loadPng(again);
+    PngImage a = loadPng(saved), b = loadPng(again);
     ASSERT_EQ(a.width, b.width);
     ASSERT_EQ(a.height, b.height);
     json whole = {{"rect", {{"x", 0}, {"y", 0}, {"width", a.width}, {"height", a.height}}}};
@@ -488,7 +437,7 @@ TEST_F(InspectorWindow, HybridFieldOverlayShowsItsSdfAndSelector) {
     // The SDF's ramp just outside the outline (1–3 texels out) is this grey.
     auto rampGrey = [](const uint8_t* p) { return p[0] == p[1] && p[1] == p[2] && p[0] > 40 && p[0] < 110; };
     int plain = countPixels(loadPng(path("plain.png")), pane, rampGrey);
-    Image field = loadPng(path("field.png")), selector = loadPng(path("selector.png"));
+    PngImage field = loadPng(path("field.png")), selector = loadPng(path("selector.png"));
     EXPECT_GT(countPixels(field, pane, rampGrey), plain + 2000) << "the hybrids' SDF texels";
     // The selector is another picture: dark inside the stems (far from corners) where the SDF is
     // white, and above 1/2 (Slug) around the corners.
@@ -721,8 +670,7 @@ TEST_F(InspectorWindow, ExportButtonWritesTheCommandsFiles) {
         for (const auto& f : a["files"]) {
             std::string name = f;
             if (name == "manifest.json") continue;
-            std::ifstream x(button + "/" + name, std::ios::binary), y(command + "/" + name, std::ios::binary);
-            std::string bx((std::istreambuf_iterator<char>(x)), {}), by((std::istreambuf_iterator<char>(y)), {});
+            std::string bx = gs::test::readFile(button + "/" + name), by = gs::test::readFile(command + "/" + name);
             EXPECT_FALSE(bx.empty()) << name;
             EXPECT_TRUE(bx == by) << name << " differs between the button's export and the command's";
         }

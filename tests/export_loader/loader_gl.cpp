@@ -82,6 +82,19 @@ void writeGreyPng(const std::string& path, int width, int height, const std::vec
 
 namespace {
 
+// Throws `failure` and the object's info log where its `status` (a shader's or a program's,
+// through the query GL has for each) is false.
+template <class GetIv, class GetLog>
+void checkStatus(GLuint object, GLenum status, GetIv getIv, GetLog getLog, const std::string& failure) {
+    GLint ok = 0;
+    getIv(object, status, &ok);
+    if (!ok) {
+        char log[4096] = {};
+        getLog(object, sizeof log, nullptr, log);
+        throw Failure(failure + log);
+    }
+}
+
 GLuint compile(GLenum stage, const std::string& path) {
     std::vector<uint8_t> bytes = readFile(path);
     std::string text(bytes.begin(), bytes.end());
@@ -89,13 +102,7 @@ GLuint compile(GLenum stage, const std::string& path) {
     const char* p = text.c_str();
     glShaderSource(s, 1, &p, nullptr);
     glCompileShader(s);
-    GLint ok = 0;
-    glGetShaderiv(s, GL_COMPILE_STATUS, &ok);
-    if (!ok) {
-        char log[4096] = {};
-        glGetShaderInfoLog(s, sizeof log, nullptr, log);
-        throw Failure(path + " does not compile: " + log);
-    }
+    checkStatus(s, GL_COMPILE_STATUS, glGetShaderiv, glGetShaderInfoLog, path + " does not compile: ");
     return s;
 }
 
@@ -109,13 +116,7 @@ GLuint program(const std::string& vertPath, const std::string& fragPath) {
     glLinkProgram(p);
     glDeleteShader(vs);
     glDeleteShader(fs);
-    GLint ok = 0;
-    glGetProgramiv(p, GL_LINK_STATUS, &ok);
-    if (!ok) {
-        char log[4096] = {};
-        glGetProgramInfoLog(p, sizeof log, nullptr, log);
-        throw Failure(vertPath + " + " + fragPath + " do not link: " + log);
-    }
+    checkStatus(p, GL_LINK_STATUS, glGetProgramiv, glGetProgramInfoLog, vertPath + " + " + fragPath + " do not link: ");
     return p;
 }
 
