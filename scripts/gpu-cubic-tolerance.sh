@@ -19,3 +19,4 @@ for tol in 0.001 0.0005 0.0001 0.00005; do
     --set slug.aa=avg,wa,exact --sizes 12,24,48,96,192,1024 --set font.cubic_tolerance_em=$tol \
     --json "$out/quality-$tol.json"
 done
+pack

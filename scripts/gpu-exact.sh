@@ -35,4 +35,5 @@ if has variants; then
       --methods slug --set slug.aa=wa,exact $timing --json "$out/bench-general-only-$f.json"
   done
 fi
+pack
 exit 0

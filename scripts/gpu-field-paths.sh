@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Runs on the NVIDIA device machine (after `. .gpu-bundle/env.sh`, see README): the distance-field
 # methods' filtering paths in one call, time and quality of the same configurations, JSON into OUT.
-# Usage: scripts/gpu-field-paths.sh OUT_DIR [PARTS]
+# Usage: scripts/gpu-field-paths.sh OUT_DIR [PARTS] [quick]
 #   PARTS: comma-separated, any of bench,quality,stability (default all, in that order)
 #   bench:     atlas, sdf (8 / 16 bits), msdf (8 / 16 bits × gather / hardware filter) and mtsdf
 #              (8 / 16 bits × gather / hardware × footprint filter from 0 (never) / 1.5 / 3 texels a
@@ -12,21 +12,12 @@
 #   stability: the stability suite of sdf, msdf, mtsdf and mtsdf without the footprint filter
 # Typical: a few minutes in all on the H100; each step has its own time limit (status.txt).
 set -uo pipefail
-out=${1:?output folder}; parts=${2:-bench,quality,stability}
-has() { [[ ",$parts," == *",$1,"* ]]; }
-mkdir -p "$out"
-nvidia-smi --query-gpu=name,driver_version,clocks.sm,clocks.max.sm --format=csv > "$out/gpu.txt" 2>&1 || true
-timing="--frames 200 --warmup 20 --repeats 3 --budget 1.5"
+GS_DEFAULT_PARTS=bench,quality,stability
+. "$(dirname "$0")/gpu-common.sh"
 fonts="OpenSans-Regular Blankenburg_UNZ1A"
 paths=(--set sdf.bits=8,16 --set msdf.bits=8,16 --set msdf.filter=gather,hardware
        --set mtsdf.bits=8,16 --set mtsdf.filter=gather,hardware --set mtsdf.footprint_from=0,1.5,3)
 initials=(--font fonts/EBGaramond-Initials.ttf --set sdf.res=64,128 --set mtsdf.res=64,128 --set mtsdf.footprint_from=0,3)
-step() {  # name, limit in s, command...
-  local name=$1 limit=$2; shift 2
-  local t0=$SECONDS
-  timeout "$limit" "$@" 2> "$out/$name.log"
-  echo "$name rc=$? $((SECONDS - t0))s" >> "$out/status.txt"
-}
 if has bench; then
   for f in $fonts; do
     step "bench-$f" 150 glyphscope-bench bench --font fonts/$f.ttf --methods atlas,sdf,msdf,mtsdf \
@@ -55,4 +46,5 @@ if has stability; then
       --set mtsdf.footprint_from=0,3 --json "$out/stability-$f.json"
   done
 fi
+pack
 exit 0

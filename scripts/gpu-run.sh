@@ -26,4 +26,5 @@ for f in $fonts; do
   has stability && step "stability-$base" 90 glyphscope-bench stability --font fonts/$f --methods all \
     --set slug.aa=avg,ss,wa --json "$out/stability-$base.json"
 done
+pack
 exit 0
