@@ -177,6 +177,18 @@ Result<std::shared_ptr<Font>> Font::load(const std::string& path, int face, doub
     return font;
 }
 
+Result<std::shared_ptr<const Font>> Font::withCubicTolerance(double toleranceEm) const {
+    if (!isCff_ || toleranceEm == cubicToleranceEm_) return shared_from_this();
+    std::lock_guard<std::mutex> lock(siblingsMutex_);
+    auto it = siblings_.find(toleranceEm);
+    if (it != siblings_.end()) return it->second;
+    auto sibling = load(path_, faceIndex_, toleranceEm, requested_);
+    if (!sibling.ok()) return makeError(sibling.error());
+    std::shared_ptr<const Font> made = std::move(sibling.value());
+    siblings_[toleranceEm] = made;
+    return made;
+}
+
 std::shared_ptr<Font> Font::synthetic(const std::string& name, std::vector<Glyph> glyphs,
                                       std::vector<uint32_t> codepoints, double ascenderEm, double descenderEm) {
     std::shared_ptr<Font> font(new Font());

@@ -32,14 +32,14 @@ struct FreeTypeBitmap {
     std::vector<uint8_t> pixels;
 };
 
-class Font {
+class Font : public std::enable_shared_from_this<Font> {
 public:
     /// Opens face `face` of `path`; cubics are split into quadratics within `cubicToleranceEm`.
     /// `variations` picks an instance of a variable font (checkVariations' rules): its outlines,
     /// advances and shaping; each instance is its own Font, so caches keyed by the font are
     /// keyed by the instance.
     static Result<std::shared_ptr<Font>> load(const std::string& path, int face = 0,
-                                              double cubicToleranceEm = FontSettings{}.cubicToleranceEm,
+                                              double cubicToleranceEm = kAutoCubicToleranceEm,
                                               const std::vector<AxisValue>& variations = {});
     /// A font of given outlines (tests, torture shapes): glyph i answers code point `codepoints[i]`.
     /// Each outline is validated here; glyph() returns the error for one that fails.
@@ -62,6 +62,10 @@ public:
     /// The family and style names ("Open Sans Regular"), or the file name when the font has none.
     const std::string& familyName() const { return familyName_; }
     double cubicToleranceEm() const { return cubicToleranceEm_; }
+    /// The same face and instance with its cubics split within `toleranceEm` (Slug's exact
+    /// coverage draws finer curves than the other methods): this font when it has no cubics or
+    /// already splits them so, else a sibling loaded on first use and kept with this font.
+    Result<std::shared_ptr<const Font>> withCubicTolerance(double toleranceEm) const;
     int glyphCount() const { return glyphCount_; }
     double unitsPerEm() const { return unitsPerEm_; }  // 1 for a synthetic font
 
@@ -90,7 +94,7 @@ private:
     std::string path_, fileName_;
     int faceIndex_ = 0;
     bool isCff_ = false;
-    double ascenderEm_ = 0, descenderEm_ = 0, lineHeightEm_ = 0, cubicToleranceEm_ = FontSettings{}.cubicToleranceEm;
+    double ascenderEm_ = 0, descenderEm_ = 0, lineHeightEm_ = 0, cubicToleranceEm_ = kAutoCubicToleranceEm;
     double underlineYEm_ = 0, underlineThicknessEm_ = 0;
     std::string familyName_;
     int glyphCount_ = 0;
@@ -98,6 +102,8 @@ private:
     FaceVariations variations_;
     std::vector<AxisValue> requested_;
     std::shared_ptr<hb_font_t> harfBuzz_;
+    mutable std::mutex siblingsMutex_;
+    mutable std::map<double, std::shared_ptr<const Font>> siblings_;  // withCubicTolerance's
     mutable std::mutex mutex_;
     mutable std::map<uint32_t, std::unique_ptr<Glyph>> glyphs_;
     std::map<uint32_t, uint32_t> syntheticCmap_;  // code point → glyph, synthetic fonts only

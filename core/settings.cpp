@@ -194,8 +194,10 @@ std::vector<ParamSpec> buildRegistry() {
     // the method table's (method_table.cpp).
     std::vector<ParamSpec> r;
     // font
-    r.push_back(number("font.cubic_tolerance_em", "em", 1e-6, 0.1, "max deviation when splitting cubics into quadratics",
-                       &S::font, &FontSettings::cubicToleranceEm));
+    r.push_back(numberOrAuto("font.cubic_tolerance_em", "em", 1e-6, 0.1,
+                             "max deviation when splitting cubics into quadratics; auto = 5e-4, and for Slug's "
+                             "exact coverage 1e-4 (16-bit curves) or 5e-5 (32-bit)",
+                             &S::font, &FontSettings::cubicToleranceEm));
     // atlas
     r.push_back(numberOrAuto("atlas.px", "px/em", 4, 1024, "raster size; auto = the display size (a glyph cache)",
                              &S::atlas, &AtlasSettings::px));

@@ -21,11 +21,24 @@ enum class FieldFilter { Gather, Hardware };
 enum class FieldStep { Linear, Smooth, Box };
 
 struct FontSettings {
-    // em, (0, 0.1]: max deviation when splitting cubics into the methods' quadratics. 5·10⁻⁴ by
-    // measurement (RESULTS.md, "Cubic tolerance"): the largest that adds at most 0.05 grey
-    // levels to Slug's RMSE at 192 px on Linux Libertine.
-    double cubicToleranceEm = 5e-4;
+    // em, 1e-6–0.1: max deviation when splitting cubics into the methods' quadratics; 0 = auto
+    // (outlineToleranceEm, exactCurveToleranceEm). A TrueType font has no cubics: no effect.
+    double cubicToleranceEm = 0;
 };
+/// font.cubic_tolerance_em=auto, by measurement (RESULTS.md, "Cubic tolerance"; Linux Libertine):
+/// 5·10⁻⁴ em, the largest tolerance that adds at most 0.05 grey levels to Slug's RMSE at 192 px;
+/// Slug's exact coverage (slug.aa=exact, hybrid.slug_aa=exact) has no AA error to hide the split
+/// under, and the same rule on its own table gives 10⁻⁴ em with 16-bit curves, 5·10⁻⁵ with 32-bit.
+inline constexpr double kAutoCubicToleranceEm = 5e-4;
+/// The tolerance of the outlines every method draws (the font as loaded).
+inline double outlineToleranceEm(const FontSettings& f) {
+    return f.cubicToleranceEm > 0 ? f.cubicToleranceEm : kAutoCubicToleranceEm;
+}
+/// The tolerance of the curves Slug's exact coverage draws with `precisionBits`-bit curves.
+inline double exactCurveToleranceEm(const FontSettings& f, int precisionBits) {
+    if (f.cubicToleranceEm > 0) return f.cubicToleranceEm;
+    return precisionBits >= 32 ? 5e-5 : 1e-4;
+}
 struct AtlasSettings {
     double px = 0;                    // px per em, 4–1024; 0 = auto (rasterize at the display size)
     AtlasSource source = AtlasSource::Reference;

@@ -458,6 +458,12 @@ Result<SlugData> buildSlugData(const std::vector<const Outline*>& outlines, cons
     return d;
 }
 
+Result<std::shared_ptr<const Font>> slugCurvesFont(const std::shared_ptr<const Font>& font, const FontSettings& fontSettings,
+                                                   const SlugSettings& slug) {
+    if (slug.aa != SlugAa::Exact) return font;
+    return font->withCubicTolerance(exactCurveToleranceEm(fontSettings, slug.precision));
+}
+
 Result<SlugData> buildSlugData(const Font& font, const std::vector<uint32_t>& glyphs, const SlugSettings& settings,
                                double autoBudget) {
     std::vector<const Outline*> outlines;

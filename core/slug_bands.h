@@ -119,6 +119,10 @@ std::vector<std::vector<QuadCurve>> quantiseOutline(const Outline& outline, int 
 Result<SlugData> buildSlugData(const std::vector<const Outline*>& outlines, const std::vector<uint32_t>& ids,
                                const SlugSettings& settings, const std::string& where,
                                double autoBudget = kSlugAutoBudget);
+/// The font whose curves Slug draws with `slug`: `font`, or for the exact coverage its sibling at
+/// exactCurveToleranceEm (font.cubic_tolerance_em=auto splits a CFF font's cubics finer there).
+Result<std::shared_ptr<const Font>> slugCurvesFont(const std::shared_ptr<const Font>& font, const FontSettings& fontSettings,
+                                                   const SlugSettings& slug);
 /// The same for glyphs of a font (outlines loaded through the font's cache).
 Result<SlugData> buildSlugData(const Font& font, const std::vector<uint32_t>& glyphs, const SlugSettings& settings,
                                double autoBudget = kSlugAutoBudget);

@@ -86,7 +86,7 @@ TEST(AddingAMethod, TheCommandLinePicksUpItsRow) {
         EXPECT_NE(gs::cli::methodsText().find("dummy            Dummy 64"), std::string::npos) << gs::cli::methodsText();
         // The reports' params: the row's keys, numbers as numbers.
         nlohmann::json params = gs::cli::paramsJson("dummy", swept.value()[0].settings);
-        EXPECT_EQ(params, (nlohmann::json{{"font.cubic_tolerance_em", gs::FontSettings{}.cubicToleranceEm}, {"sdf.res", 32}, {"sdf.spread", 4}}));
+        EXPECT_EQ(params, (nlohmann::json{{"font.cubic_tolerance_em", "auto"}, {"sdf.res", 32}, {"sdf.spread", 4}}));
     }
     EXPECT_FALSE(gs::isMethod("dummy")) << "the guard takes the row away again";
     EXPECT_FALSE(gs::cli::parseMethods("dummy").ok());

@@ -375,7 +375,7 @@ TEST_F(InspectorWindow, ComparePanesEachMatchTheirOwnCommand) {
         EXPECT_LE(std::sqrt(sum / (3.0 * (w - 4) * (h - 26))), kMaxRmseGrey);
     }
     EXPECT_EQ(j["panes"][1]["params"]["font.cubic_tolerance_em"], "0.002");
-    EXPECT_EQ(j["panes"][0]["params"]["font.cubic_tolerance_em"], "0.0005");
+    EXPECT_EQ(j["panes"][0]["params"]["font.cubic_tolerance_em"], "auto");
 }
 
 // Window px of the pane `pane` of `img` against those of `other`, rows [0, rows): RMSE.

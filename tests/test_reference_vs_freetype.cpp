@@ -59,7 +59,7 @@ Vec2 penAt(double sizePx) { return Vec2(3.3125, 2.0 + std::floor(1.1 * sizePx) +
 
 // Checks every printable ASCII glyph the font has at each size, or only those of `chars`.
 void checkFont(const std::string& path, const std::vector<double>& sizes,
-               double cubicTolEm = FontSettings{}.cubicToleranceEm, const std::u32string& chars = U"") {
+               double cubicTolEm = kAutoCubicToleranceEm, const std::u32string& chars = U"") {
     auto font = Font::load(path, 0, cubicTolEm);
     ASSERT_TRUE(font.ok()) << font.error();
     const Font& f = *font.value();

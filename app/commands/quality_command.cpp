@@ -71,10 +71,15 @@ int runQuality(const std::vector<std::string>& argv, const std::string& commandL
             r["rmse_mean"] = q.rmse.mean;
             r["rmse_var"] = q.rmse.variance;
             r["rmse_max"] = q.rmse.max;
-            // What the reference (the font's cubics) and the methods (quadratics) differ by.
-            CurveApproximation curves = curveApproximation(*s.font, glyphs);
+            // What the reference (the font's cubics) and the method's quadratics differ by: the
+            // font's, or the finer ones Slug's exact coverage drew (MethodStats::curveToleranceEm).
+            auto curvesFont = drawnCurvesFont(s.font, q.stats);
+            if (!curvesFont.ok()) return fail(kExitRuntime, curvesFont.error());
+            const std::shared_ptr<const Font>& drawn = curvesFont.value();
+            r["cubic_tolerance_em"] = drawn->cubicToleranceEm();
+            CurveApproximation curves = curveApproximation(*drawn, glyphs);
             addCurveApproximation(r, curves, size);
-            r["cubic_error_glyph"] = curves.errorEm > 0 ? s.font->glyph(curves.worstGlyph).value()->name : std::string();
+            r["cubic_error_glyph"] = curves.errorEm > 0 ? drawn->glyph(curves.worstGlyph).value()->name : std::string();
             int speckles = 0;
             nlohmann::json per = nlohmann::json::array();
             for (const auto& g : q.glyphs) {
@@ -84,7 +89,7 @@ int runQuality(const std::vector<std::string>& argv, const std::string& commandL
                                      {"rmse", g.error.rmse},
                                      {"max_abs", g.error.maxAbs},
                                      {"speckles", g.error.speckles}};
-                addCurveApproximation(pg, curveApproximation(*s.font, {g.glyph.glyph}), size);
+                addCurveApproximation(pg, curveApproximation(*drawn, {g.glyph.glyph}), size);
                 per.push_back(pg);
                 speckles += g.error.speckles;
             }

@@ -18,7 +18,7 @@ int selectInstance(std::shared_ptr<const Font>& font, const std::vector<AxisValu
 
 int Session::open(const std::string& path, int face, const FontSettings& fs, const std::vector<AxisValue>& variations,
                   std::unique_ptr<Session>& out) {
-    auto loaded = Font::load(path, face, fs.cubicToleranceEm);
+    auto loaded = Font::load(path, face, outlineToleranceEm(fs));
     if (!loaded.ok()) return fail(kExitRuntime, loaded.error());
     std::shared_ptr<const Font> font = loaded.value();
     if (int rc = selectInstance(font, variations)) return rc;

@@ -67,7 +67,7 @@ InspectorApp::InspectorApp(GLFWwindow* window, ui::InspectorState state, std::st
     status_.fonts = listFonts();
     if (state_.doc.fontPath.empty()) state_.doc.fontPath = defaultFontPath();
     // The starting font: the asked one, else the default (with the reason shown).
-    auto f = loadFont(state_.doc.fontPath, state_.doc.face, state_.panes[0].settings.font.cubicToleranceEm);
+    auto f = loadFont(state_.doc.fontPath, state_.doc.face, outlineToleranceEm(state_.panes[0].settings.font));
     if (!f.ok()) {
         status_.fontError = f.error() + " Showing " + std::filesystem::path(defaultFontPath()).filename().string() + ".";
         std::fprintf(stderr, "glyphscope: %s\n", status_.fontError.c_str());
@@ -98,7 +98,7 @@ Result<std::shared_ptr<const Font>> InspectorApp::loadFont(const std::string& pa
 }
 
 std::shared_ptr<const Font> InspectorApp::paneFont(int pane) {
-    const double tol = state_.panes[pane].settings.font.cubicToleranceEm;
+    const double tol = outlineToleranceEm(state_.panes[pane].settings.font);
     auto f = loadFont(state_.doc.fontPath, state_.doc.face, tol, state_.doc.variations);
     if (f.ok()) return f.value();
     // Settings this font cannot take (a saved instance of another font): its default instance.
@@ -122,7 +122,7 @@ void InspectorApp::openFont(const std::string& path) {
     std::error_code ec;
     std::string abs = std::filesystem::absolute(path, ec).string();
     if (ec) abs = path;
-    auto f = loadFont(abs, 0, state_.panes[0].settings.font.cubicToleranceEm);
+    auto f = loadFont(abs, 0, outlineToleranceEm(state_.panes[0].settings.font));
     if (!f.ok()) {
         // Keep drawing the last good font; say why the new one did not open.
         status_.fontError = f.error();

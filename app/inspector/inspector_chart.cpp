@@ -104,11 +104,14 @@ Result<void> ChartRun::run(const Step& s) {
         j["rmse_mean"] = q.value().rmse.mean;
         j["rmse_var"] = q.value().rmse.variance;
         j["rmse_max"] = q.value().rmse.max;
-        cli::addCurveApproximation(j, curveApproximation(*font_, glyphs), s.sizePx);
+        auto drawn = drawnCurvesFont(font_, q.value().stats);
+        if (!drawn.ok()) return makeError(drawn.error());
+        const Font& curves = *drawn.value();
+        cli::addCurveApproximation(j, curveApproximation(curves, glyphs), s.sizePx);
         nlohmann::json per = nlohmann::json::array();
         for (const auto& g : q.value().glyphs) {
             nlohmann::json pg = {{"codepoint", static_cast<uint32_t>(g.glyph.codepoint)}, {"rmse", g.error.rmse}};
-            cli::addCurveApproximation(pg, curveApproximation(*font_, {g.glyph.glyph}), s.sizePx);
+            cli::addCurveApproximation(pg, curveApproximation(curves, {g.glyph.glyph}), s.sizePx);
             per.push_back(pg);
         }
         j["per_glyph"] = per;

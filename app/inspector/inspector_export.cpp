@@ -29,7 +29,7 @@ Result<std::string> InspectorApp::exportActivePane(const std::string& dir) {
     auto request = cli::readExportRequest(args, exportCommandLine(args));
     if (!request.ok()) return makeError(request.error());
     const cli::ExportRequest& r = request.value();
-    auto font = loadFont(r.fontPath, r.face, r.settings.font.cubicToleranceEm, r.variations);
+    auto font = loadFont(r.fontPath, r.face, outlineToleranceEm(r.settings.font), r.variations);
     if (!font.ok()) return makeError(font.error());
     auto summary = cli::exportMethod(r, font.value());
     if (!summary.ok()) return makeError(summary.error());

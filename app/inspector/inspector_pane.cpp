@@ -202,8 +202,10 @@ void PaneView::finishJob(bool wanted) {
 void PaneView::noteCurves() {
     std::vector<uint32_t> glyphs;
     for (const auto& g : scene_->scene.glyphs) glyphs.push_back(g.glyph);
-    status.curves = curveApproximation(*builtFont_, glyphs);
-    status.worstCurveGlyph = status.curves.errorEm > 0 ? builtFont_->glyph(status.curves.worstGlyph).value()->name : "";
+    auto drawn = drawnCurvesFont(builtFont_, status.stats);
+    const Font& font = drawn.ok() ? *drawn.value() : *builtFont_;  // the sibling loaded for the build
+    status.curves = curveApproximation(font, glyphs);
+    status.worstCurveGlyph = status.curves.errorEm > 0 ? font.glyph(status.curves.worstGlyph).value()->name : "";
 }
 
 void PaneView::update(const ui::PaneState& want, const std::shared_ptr<const Font>& font, const std::string& text,

@@ -339,7 +339,9 @@ Result<std::shared_ptr<PreparedScene>> HybridRenderer::prepare(const Scene& scen
     slug.aa = settings_.hybrid.slugAa;
     auto bandsStart = std::chrono::steady_clock::now();
     bool bandsReused = false;
-    auto built = cachedSlugData(cache_, scene.font, slugGlyphs, slug, slugAutoBudget(), bandsReused);
+    auto curves = slugCurvesFont(scene.font, settings_.font, slug);
+    if (!curves.ok()) return makeError(curves.error());
+    auto built = cachedSlugData(cache_, curves.value(), slugGlyphs, slug, slugAutoBudget(), bandsReused);
     if (!built.ok()) return makeError(built.error());
     out->slug = std::move(built.value());
     noteStage(out->stages, "bands", bandsReused ? 0 : 1, bandsReused ? 1 : 0, msSince(bandsStart));

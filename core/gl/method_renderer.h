@@ -66,7 +66,17 @@ struct MethodStats {
     int glyphCount = 0;            // glyph quads drawn
     int drawCalls = 1;
     StageLog stages;               // the last build's stages (programs: those of creation)
+    double curveToleranceEm = 0;   // the cubic tolerance of the curves Slug drew when not the
+                                   // scene font's (exact coverage: slugCurvesFont); 0 otherwise
 };
+
+/// The font whose quadratics a renderer's last scene drew from `font` (the scene's): `font`, or
+/// the finer sibling its stats name (curveToleranceEm) — what the curve-approximation figures of
+/// a report or the inspector's stats are measured on.
+inline Result<std::shared_ptr<const Font>> drawnCurvesFont(const std::shared_ptr<const Font>& font, const MethodStats& stats) {
+    if (stats.curveToleranceEm > 0) return font->withCubicTolerance(stats.curveToleranceEm);
+    return font;
+}
 
 /// A program draw() uses (debug views aside): its shaders/ files and the defines it was built
 /// with, for `glyphscope export` (core/gl/shader_source.h turns them into standalone text).

@@ -88,6 +88,7 @@ Result<std::unique_ptr<MethodRenderer>> SlugRenderer::create(const Settings& s, 
     std::unique_ptr<SlugRenderer> r(new SlugRenderer());
     r->cache_ = cache;
     r->settings_ = s.slug;
+    r->fontSettings_ = s.font;
     std::vector<std::string> defines = slugDefines(s.slug.aa, s.slug.evenOdd);
     if (plain) defines.push_back("SLUG_PLAIN");
     // Developer A/B timing of shader variants on a GPU (shaders/slug_common.glsl lists them):
@@ -121,7 +122,10 @@ Result<std::shared_ptr<PreparedScene>> SlugRenderer::prepare(const Scene& scene,
     std::vector<uint32_t> order(wanted.begin(), wanted.end());
     if (progress) progress->report("Slug bands", 0);
     bool reused = false;
-    auto built = cachedSlugData(cache_, scene.font, order, settings_, slugAutoBudget(), reused);
+    auto curves = slugCurvesFont(scene.font, fontSettings_, settings_);
+    if (!curves.ok()) return makeError(curves.error());
+    auto built = cachedSlugData(cache_, curves.value(), order, settings_, slugAutoBudget(), reused);
+    if (curves.value() != scene.font) out->curveToleranceEm = curves.value()->cubicToleranceEm();
     if (!built.ok()) return makeError(built.error());
     if (progress && progress->cancelled()) return makeError(id() + ": the build was cancelled.");
     out->data = std::move(built.value());
@@ -158,6 +162,7 @@ Result<void> SlugRenderer::uploadPrepared(const Scene& scene, Prepared& p) {
     buffer_.upload(verts.data(), verts.size(), sizeof(SlugVertex), slugVertexFormat());
     sizePx_ = static_cast<float>(s);
     stats_.glyphCount = drawn;
+    stats_.curveToleranceEm = p.curveToleranceEm;
     stats_.drawCalls = 1;
     stats_.gpuBytes = textures_.gpuBytes() + buffer_.gpuBytes();
     // The build's CPU and GL stages, not the time the result waited between them.

@@ -57,6 +57,7 @@ private:
     friend class StagedRenderer<SlugRenderer>;
     struct Prepared : PreparedScene {
         std::shared_ptr<const SlugData> data;
+        double curveToleranceEm = 0;  // MethodStats::curveToleranceEm
         StageLog stages;
         std::vector<SlugVertex> verts;
         int drawn = 0;
@@ -65,6 +66,7 @@ private:
     /// GL stage: the curve and band textures and the vertex buffer.
     Result<void> uploadPrepared(const Scene& scene, Prepared& p);
     SlugSettings settings_;
+    FontSettings fontSettings_;  // which curves exact coverage draws (slugCurvesFont)
     BuildCache* cache_ = nullptr;
     std::vector<std::string> defines_;  // program_'s
     std::shared_ptr<const Program> program_, debugProgram_;

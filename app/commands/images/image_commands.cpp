@@ -161,7 +161,7 @@ int runReference(const std::vector<std::string>& argv, const std::string&) {
     if (!face.ok()) return fail(kExitUsage, face.error());
     auto variations = readVariations(a);
     if (!variations.ok()) return fail(kExitUsage, variations.error());
-    auto font = Font::load(a.get("--font"), face.value(), st.font.cubicToleranceEm);
+    auto font = Font::load(a.get("--font"), face.value(), outlineToleranceEm(st.font));
     if (!font.ok()) return fail(kExitRuntime, font.error());
     std::shared_ptr<const Font> f = font.value();
     if (int rc = selectInstance(f, variations.value())) return rc;
