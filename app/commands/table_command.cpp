@@ -193,6 +193,21 @@ std::map<std::pair<std::string, double>, const nlohmann::json*> index(const Font
 
 std::string sizeHeader(double s) { return num(s) + " px"; }
 
+/// One row per variant, one cell per size from `cellOf(row, size)`; a row with no measured cell
+/// is left out.
+template <class CellOf>
+void addRows(Table& t, const std::vector<VariantRow>& rows, const std::vector<double>& sizes, CellOf cellOf) {
+    for (const auto& row : rows) {
+        std::vector<Cell> cells;
+        bool any = false;
+        for (double s : sizes) {
+            cells.push_back(cellOf(row, s));
+            any = any || cells.back().value.has_value();
+        }
+        if (any) t.rows.push_back({row.label, cells});
+    }
+}
+
 Table perfTable(const FontReports& f, const std::vector<VariantRow>& rows, const ThesisTable& thesis, bool ratio) {
     Table t;
     t.font = f.font;
@@ -224,27 +239,21 @@ Table perfTable(const FontReports& f, const std::vector<VariantRow>& rows, const
         t.columns.push_back(sizeHeader(s) + " (" + std::to_string(glyphs) + " glyphs)");
         t.columnKeys.push_back(num(s));
     }
-    for (const auto& row : rows) {
-        std::vector<Cell> cells;
-        bool any = false;
-        for (double s : sizes) {
-            Cell c;
-            auto it = idx.find({row.key, s});
-            if (it != idx.end()) {
-                const char* field = ratio ? "relative_to_atlas" : "gpu_ms_mean";
-                if (it->second->contains(field)) c.value = (*it->second)[field].get<double>();
-            }
-            // Only the default variant of a label stands for the thesis's row.
-            if (row.defaults && ratio) c.thesis = thesis.ratio(f.font, row.baseLabel, s);
-            const ThesisValue* v = row.defaults && !ratio ? thesis.find("perf", f.font, row.baseLabel, s) : nullptr;
-            if (v) c.thesis = v->value;
-            if (c.value) c.text = num(*c.value);
-            if (c.thesis) c.text += (c.value ? " / " : "— / ") + num(*c.thesis);
-            any = any || c.value.has_value();
-            cells.push_back(c);
+    addRows(t, rows, sizes, [&](const VariantRow& row, double s) {
+        Cell c;
+        auto it = idx.find({row.key, s});
+        if (it != idx.end()) {
+            const char* field = ratio ? "relative_to_atlas" : "gpu_ms_mean";
+            if (it->second->contains(field)) c.value = (*it->second)[field].get<double>();
         }
-        if (any) t.rows.push_back({row.label, cells});
-    }
+        // Only the default variant of a label stands for the thesis's row.
+        if (row.defaults && ratio) c.thesis = thesis.ratio(f.font, row.baseLabel, s);
+        const ThesisValue* v = row.defaults && !ratio ? thesis.find("perf", f.font, row.baseLabel, s) : nullptr;
+        if (v) c.thesis = v->value;
+        if (c.value) c.text = num(*c.value);
+        if (c.thesis) c.text += (c.value ? " / " : "— / ") + num(*c.thesis);
+        return c;
+    });
     return t;
 }
 
@@ -264,27 +273,21 @@ Table rmseTable(const FontReports& f, const std::vector<VariantRow>& rows, const
         t.columns.push_back(sizeHeader(s));
         t.columnKeys.push_back(num(s));
     }
-    for (const auto& row : rows) {
-        std::vector<Cell> cells;
-        bool any = false;
-        for (double s : sizes) {
-            Cell c;
-            auto it = idx.find({row.key, s});
-            if (it != idx.end() && it->second->contains("rmse_mean")) {
-                c.value = (*it->second)["rmse_mean"].get<double>();
-                c.variance = (*it->second).value("rmse_var", 0.0);
-                c.text = num(*c.value) + " (" + num(*c.variance) + ")";
-            }
-            if (const ThesisValue* v = row.defaults ? thesis.find("rmse", f.font, row.baseLabel, s) : nullptr) {
-                c.thesis = v->value;
-                if (v->variance >= 0) c.thesisVariance = v->variance;
-                c.text += (c.value ? " / " : "— / ") + num(v->value) + (v->variance >= 0 ? " (" + num(v->variance) + ")" : "");
-            }
-            any = any || c.value.has_value();
-            cells.push_back(c);
+    addRows(t, rows, sizes, [&](const VariantRow& row, double s) {
+        Cell c;
+        auto it = idx.find({row.key, s});
+        if (it != idx.end() && it->second->contains("rmse_mean")) {
+            c.value = (*it->second)["rmse_mean"].get<double>();
+            c.variance = (*it->second).value("rmse_var", 0.0);
+            c.text = num(*c.value) + " (" + num(*c.variance) + ")";
         }
-        if (any) t.rows.push_back({row.label, cells});
-    }
+        if (const ThesisValue* v = row.defaults ? thesis.find("rmse", f.font, row.baseLabel, s) : nullptr) {
+            c.thesis = v->value;
+            if (v->variance >= 0) c.thesisVariance = v->variance;
+            c.text += (c.value ? " / " : "— / ") + num(v->value) + (v->variance >= 0 ? " (" + num(v->variance) + ")" : "");
+        }
+        return c;
+    });
     return t;
 }
 
