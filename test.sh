@@ -4,7 +4,9 @@ set -euo pipefail
 cd "$(dirname "$0")"
 . ./scripts/setup-common.sh
 gs_install_packages
-gs_build build
+# gs_tests brings what the tests run: glyphscope (and its image module), glyphscope-bench and the
+# export loader; the CPU benchmarks (gs_cpu_bench) are not built here.
+gs_build build gs_tests
 cd build
 # Inspector tests need an X server; xvfb-run gives one.
 xvfb-run -a -s "-screen 0 1600x1000x24" ctest --output-on-failure --timeout 900 -j"$(nproc)"

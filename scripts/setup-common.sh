@@ -17,8 +17,9 @@ gs_install_packages() {
     fi
 }
 
-gs_build() {
+gs_build() {  # DIR [TARGET...]: configure DIR (Release) and build the targets, or everything
     local dir=$1; shift
-    cmake -S . -B "$dir" -DCMAKE_BUILD_TYPE=Release "$@"
-    cmake --build "$dir" -j"$(nproc)"
+    cmake -S . -B "$dir" -DCMAKE_BUILD_TYPE=Release
+    if [ $# -gt 0 ]; then cmake --build "$dir" -j"$(nproc)" --target "$@"
+    else cmake --build "$dir" -j"$(nproc)"; fi
 }
