@@ -1,4 +1,4 @@
-// End-to-end tests of the inspector window (app/inspector*.cpp, ui/): the built binary is
+// End-to-end tests of the inspector window (app/inspector/, ui/): the built binary is
 // started under the X server CTest runs in (test.sh: xvfb-run), saves a screenshot and a
 // JSON of its state, and the view is checked against `glyphscope render` of the command the
 // inspector itself reports ("copy as command"). UI changes are driven through --ui-script,
