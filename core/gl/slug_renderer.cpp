@@ -8,6 +8,7 @@
 #include <set>
 
 #include "build_cache.h"
+#include "glyph_store.h"
 #include "stopwatch.h"
 
 namespace gs {
@@ -117,8 +118,7 @@ Result<std::unique_ptr<MethodRenderer>> SlugRenderer::create(const Settings& s, 
 Result<std::shared_ptr<PreparedScene>> SlugRenderer::prepare(const Scene& scene, BuildProgress* progress) const {
     auto start = std::chrono::steady_clock::now();
     auto out = std::make_shared<Prepared>();
-    std::set<uint32_t> wanted;
-    for (const auto& g : scene.glyphs) wanted.insert(g.glyph);
+    const std::set<uint32_t> wanted = distinctGlyphs(scene);
     std::vector<uint32_t> order(wanted.begin(), wanted.end());
     if (progress) progress->report("Slug bands", 0);
     bool reused = false;
