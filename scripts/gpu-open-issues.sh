@@ -4,7 +4,7 @@
 #   fields:    every method at its defaults on the three fonts (issue 18's ≤ 2.0× the atlas, and
 #              the chart's time axis)
 #   exact:     issue 15: Slug wa beside exact, and hybrid-error with hybrid.slug_aa=wa,exact, on
-#              the three fonts
+#              the three fonts; exact without its straight and monotone shortcuts on Open Sans
 #   quality:   the RMSE protocol of the same configurations on this GPU (the chart's error axis)
 #   paths:     mtsdf's filtering paths (8 / 16 bits × gather / hardware), time and quality;
 #              the footprint filter from 0 / 1.5 / 3 texels a pixel; the initials at 128 per em
@@ -36,6 +36,8 @@ if has exact; then
     step "bench-hybrid-error-${f%.ttf}" 90 $B bench --font fonts/$f --methods atlas,hybrid-error "${hybrid[@]}" $timing \
       --json "$out/bench-hybrid-error-${f%.ttf}.json"
   done
+  GS_SLUG_DEFINES=SLUG_EXACT_GENERAL_ONLY step bench-slug-general-only-OpenSans-Regular 60 $B bench \
+    --font fonts/OpenSans-Regular.ttf --methods atlas,slug "${slug[@]}" $timing --json "$out/bench-slug-general-only-OpenSans-Regular.json"
 fi
 if has quality; then
   for f in $fonts; do
