@@ -7,7 +7,8 @@
 #              the three fonts; exact without its straight and monotone shortcuts on Open Sans
 #   quality:   the RMSE protocol of the same configurations on this GPU (the chart's error axis)
 #   paths:     mtsdf's filtering paths (8 / 16 bits × gather / hardware), time and quality;
-#              the footprint filter from 0 / 1.5 / 3 texels a pixel; the initials at 128 per em
+#              the footprint filter from 0 / 1.5 / 3 texels a pixel × box / linear step; the
+#              initials at 128 per em
 #   motion:    the stability suite of every method on the three fonts (the chart's right panel)
 #   tolerance: the cubic tolerance's cost on Linux Libertine (5e-4, 1e-4, 5e-5)
 # Usage (after `. .gpu-bundle/env.sh`, see README):
@@ -54,7 +55,7 @@ if has paths; then
   step quality-paths-OpenSans-Regular 60 $B quality --font fonts/OpenSans-Regular.ttf --methods mtsdf "${paths[@]}" \
     --json "$out/quality-paths-OpenSans-Regular.json"
   step bench-footprint-OpenSans-Regular 90 $B bench --font fonts/OpenSans-Regular.ttf --methods atlas,mtsdf \
-    --set mtsdf.footprint_from=0,1.5,3 $timing --json "$out/bench-footprint-OpenSans-Regular.json"
+    --set mtsdf.footprint_from=0,1.5,3 --set mtsdf.step=box,linear $timing --json "$out/bench-footprint-OpenSans-Regular.json"
   step bench-initials-128 90 $B bench "${initials[@]}" $timing --json "$out/bench-initials-128.json"
   step quality-initials-128 60 $B quality "${initials[@]}" --json "$out/quality-initials-128.json"
 fi
