@@ -18,7 +18,7 @@ struct OverlapOptions {
     bool fillLeft = false;  // also where nothing overlaps, the filled side on the left (y up):
                             // a clockwise glyph comes back reversed (the distance fields' edges)
     bool clean = false;     // first drop curves under 1e-9 em and make straight curves segments
-                            // (Outline::withoutDegenerateCurves): an edge needs a direction
+                            // (removeDegenerateCurves, outline.h): an edge needs a direction
 };
 
 struct OverlapRemoval {
