@@ -7,8 +7,8 @@
 #              the three fonts; exact without its straight and monotone shortcuts on Open Sans
 #   quality:   the RMSE protocol of the same configurations on this GPU (the chart's error axis)
 #   paths:     mtsdf's filtering paths (8 / 16 bits × gather / hardware), time and quality;
-#              the footprint filter from 0 / 1.5 / 3 texels a pixel × box / linear step; the
-#              initials at 128 per em
+#              the footprint filter from 0 / 1.5 / 3 texels a pixel; the box against the linear
+#              step without the footprint filter (the box step's own cost); the initials at 128
 #   motion:    the stability suite of every method on the three fonts (the chart's right panel)
 #   tolerance: the cubic tolerance's cost on Linux Libertine (5e-4, 1e-4, 5e-5)
 # Usage (after `. .gpu-bundle/env.sh`, see README):
@@ -18,8 +18,8 @@
 set -uo pipefail
 GS_DEFAULT_PARTS=fields,exact,quality,paths,motion,tolerance
 . "$(dirname "$0")/gpu-common.sh"
-frames=80; warmup=10; budget=0.6
-[ "$mode" = quick ] && frames=30 && warmup=5
+[ "$mode" = quick ] || { frames=80; warmup=10; }  # fewer frames than gpu-common.sh's full run; quick as there
+budget=0.6
 timing="--frames $frames --warmup $warmup --repeats $repeats --budget $budget"
 B=glyphscope-bench
 slug=(--set slug.aa=wa,exact --set slug.precision=16,32)
@@ -55,7 +55,9 @@ if has paths; then
   step quality-paths-OpenSans-Regular 60 $B quality --font fonts/OpenSans-Regular.ttf --methods mtsdf "${paths[@]}" \
     --json "$out/quality-paths-OpenSans-Regular.json"
   step bench-footprint-OpenSans-Regular 90 $B bench --font fonts/OpenSans-Regular.ttf --methods atlas,mtsdf \
-    --set mtsdf.footprint_from=0,1.5,3 --set mtsdf.step=box,linear $timing --json "$out/bench-footprint-OpenSans-Regular.json"
+    --set mtsdf.footprint_from=0,1.5,3 $timing --json "$out/bench-footprint-OpenSans-Regular.json"
+  step bench-step-OpenSans-Regular 60 $B bench --font fonts/OpenSans-Regular.ttf --methods atlas,mtsdf \
+    --set mtsdf.step=box,linear --set mtsdf.footprint_from=0 $timing --json "$out/bench-step-OpenSans-Regular.json"
   step bench-initials-128 90 $B bench "${initials[@]}" $timing --json "$out/bench-initials-128.json"
   step quality-initials-128 60 $B quality "${initials[@]}" --json "$out/quality-initials-128.json"
 fi
