@@ -63,9 +63,19 @@ float quantiseSlug(double v, int precision) {
 
 // [SECTION] quantised outline
 
+Vec2 slugCurveOrigin(const Outline& outline) {
+    Box b = outline.bounds();
+    if (b.empty()) return Vec2(0.0);
+    auto grid = [](double v) { return std::round(v * 64.0) / 64.0; };
+    return Vec2(grid(0.5 * (b.lo.x + b.hi.x)), grid(0.5 * (b.lo.y + b.hi.y)));
+}
+
 std::vector<std::vector<QuadCurve>> quantiseOutline(const Outline& outline, int precision) {
     std::vector<std::vector<QuadCurve>> out;
-    auto q = [precision](Vec2 p) { return Vec2(quantiseSlug(p.x, precision), quantiseSlug(p.y, precision)); };
+    const Vec2 o = slugCurveOrigin(outline);
+    auto q = [precision, o](Vec2 p) {
+        return Vec2(quantiseSlug(p.x - o.x, precision) + o.x, quantiseSlug(p.y - o.y, precision) + o.y);
+    };
     for (const auto& contour : outline.contours) {
         const auto& cs = contour.curves;
         std::vector<QuadCurve> qc;
@@ -262,15 +272,20 @@ GlyphBuild buildGlyph(const Outline& outline, uint32_t id, const SlugSettings& o
     g.info.glyph = id;
     // Exact sums areas: a region covered twice would count twice, so it stores the boundary of
     // the filled region instead (the other modes keep the font's contours, as the thesis).
-    g.contours = o.aa == SlugAa::Exact ? quantiseOutline(removeOverlaps(outline, {.evenOdd = o.evenOdd}).outline, o.precision)
-                                       : quantiseOutline(outline, o.precision);
+    const Outline drawn = o.aa == SlugAa::Exact ? removeOverlaps(outline, {.evenOdd = o.evenOdd}).outline : outline;
+    g.contours = quantiseOutline(drawn, o.precision);
+    // From here on, relative to the curve origin: the texture's values, bands and cells.
+    const Vec2 origin = slugCurveOrigin(drawn);
+    for (auto& contour : g.contours)
+        for (auto& c : contour) c = {c.p0 - origin, c.p1 - origin, c.p2 - origin};
     std::vector<QuadCurve> flat;
     for (const auto& c : g.contours) flat.insert(flat.end(), c.begin(), c.end());
     g.info.curves = static_cast<int>(flat.size());
     if (flat.empty()) return g;
     Box box;
     for (const auto& c : flat) box.add(curveBounds(c));
-    g.info.emBox = box;
+    g.info.originEm = origin;
+    g.info.emBox = {box.lo + origin, box.hi + origin};
     g.info.empty = false;
     int hb = 0, vb = 0;
     chooseSlugBandCounts(flat, box, o, autoBudget, hb, vb);

@@ -7,8 +7,11 @@
 //   curve ends at the next curve's start, texel k+1 is that next curve's first texel (shared).
 //   A curve never straddles two rows: a row with one texel left gets the end point and the
 //   contour resumes at the start of the next row. Unused texels are 0.
-// - Every coordinate is quantised once (half floats for precision 16); bands, bounds and sort
-//   keys are computed on the quantised values, exactly those the shader reads.
+// - Every coordinate is quantised once (half floats for precision 16) relative to the glyph's
+//   curve origin (slugCurveOrigin: its box centre on a 1/64 em grid), so a half float's step is
+//   that of half the glyph's extent, not of its far edge; bands, bounds and sort keys are
+//   computed on the quantised values, exactly those the shader reads. The band transform and
+//   the vertex's em coordinate are relative to the same origin (slugVertex subtracts it).
 // - Band texture, from a glyph's `bandStart`: hbands headers (count, offset) for horizontal
 //   bands (bottom to top), then vbands headers for vertical bands (left to right), then
 //   hbands × vbands cell texels (core/slug_cells.h; cell (bx, by) at by · vbands + bx), then
@@ -62,7 +65,8 @@ struct SlugGlyphInfo {
     bool empty = true;         // no curves: draw nothing
     uint32_t bandStart = 0;    // band texel index (linear) of the first header
     int hbands = 0, vbands = 0;
-    Box emBox;                 // exact bounds of the quantised curves, em: the quad, the band space
+    Box emBox;                 // exact bounds of the quantised curves, em: the quad
+    Vec2 originEm{0.0};        // the curves, bands and vertex em are relative to it (slugCurveOrigin)
     // Band index = floor(em · scale + offset), clamped; fp32 values exactly as the shader uses them.
     float bandScaleX = 0, bandScaleY = 0, bandOffsetX = 0, bandOffsetY = 0;
     // Statistics of this glyph.
@@ -108,8 +112,12 @@ SlugGlyphBands buildGlyphBands(const std::vector<QuadCurve>& curves, const Box& 
 void chooseSlugBandCounts(const std::vector<QuadCurve>& curves, const Box& emBox, const SlugSettings& settings,
                           double autoBudget, int& hbands, int& vbands);
 
-/// The curves of `outline` as the texture stores them: quantised, contours closed exactly,
-/// degenerate (single-point) curves dropped.
+/// The point a glyph's curves are stored relative to: the centre of `outline`'s bounds rounded
+/// to 1/64 em (exact in every format; (0, 0) for an empty outline).
+Vec2 slugCurveOrigin(const Outline& outline);
+/// The curves of `outline` as the shader sees them, in the glyph's em: each point quantised
+/// relative to slugCurveOrigin(outline) and the origin added back (exact in double), contours
+/// closed exactly, degenerate (single-point) curves dropped.
 std::vector<std::vector<QuadCurve>> quantiseOutline(const Outline& outline, int precision);
 
 /// Builds the textures for `outlines` (one per glyph, `ids[i]` naming it) with the settings'

@@ -1,7 +1,7 @@
 // The Slug vertex attributes, shared by slug.vert and hybrid.vert (core/gl/slug_vertex.h is the
 // C++ side; keep the two in step), and the dilation corner they carry.
 layout(location = 0) in vec2 aPos;    // layout px, y down
-layout(location = 1) in vec2 aEm;     // em, y up
+layout(location = 1) in vec2 aEm;     // em, y up, relative to the glyph's curve origin (its curves and bands too)
 layout(location = 2) in vec4 aGlyph;  // band start, horizontal bands, vertical bands, dilation (0 none, 1 + corner)
 layout(location = 3) in vec4 aBand;   // band transform: scale x, y, offset x, y
 

@@ -14,7 +14,7 @@ using namespace gs;
 
 namespace {
 
-// The curve at texel index `loc` of the curve texture, decoded.
+// The curve at texel index `loc` of the curve texture, decoded (relative to the glyph's curve origin).
 QuadCurve curveAt(const SlugData& d, uint32_t loc) {
     auto value = [&](std::size_t i) {
         return d.precision == 32 ? d.curveFloat[i] : floatFromHalf(d.curveHalf[i]);
@@ -28,7 +28,8 @@ uint32_t bandTexel(const SlugData& d, uint32_t i, int c) { return d.bandTexels[s
 // Crossing count of the shader's rule for the ray from p towards +x (vertical: +y), integer
 // version (pixels infinitely small), through the band the shader would pick, in float maths.
 int shaderWinding(const SlugData& d, const SlugGlyphInfo& g, Vec2 p, bool vertical, int* evaluated = nullptr) {
-    float px = static_cast<float>(p.x), py = static_cast<float>(p.y);
+    // The shader's em coordinate is relative to the curve origin, as the vertex gives it.
+    float px = static_cast<float>(p.x - g.originEm.x), py = static_cast<float>(p.y - g.originEm.y);
     int band = vertical ? static_cast<int>(std::floor(px * g.bandScaleX + g.bandOffsetX))
                         : static_cast<int>(std::floor(py * g.bandScaleY + g.bandOffsetY));
     int n = vertical ? g.vbands : g.hbands;
@@ -109,6 +110,51 @@ TEST(SlugHalf, RoundTripsEveryHalfAndRoundsToNearestEven) {
     EXPECT_EQ(quantiseSlug(1234.0 / 2048.0, 16), static_cast<float>(1234.0 / 2048.0));
 }
 
+TEST(SlugHalf, CurvesRelativeToTheBoxCentreKeepOpenSansHalfUnitsExactly) {
+    // TrueType's implied on-curve points fall on half units (k / 4096 em for Open Sans). A half
+    // float holds them only below 0.5 em (step 2^-12 em); from 0.5 em on its step is a whole
+    // unit. Relative to the box centre (a multiple of 1/64 em), every point of a glyph whose
+    // box is at most 1 em each way lies within 0.5 em: 16-bit curves are then the font's own.
+    auto font = test::loadFont("OpenSans-Regular.ttf");
+    ASSERT_TRUE(font);
+    int exact = 0, wouldRound = 0, small = 0;
+    for (char32_t ch = 33; ch < 127; ++ch) {
+        const Outline& o = font->glyph(font->glyphIndex(ch)).value()->outline;
+        const Box b = o.bounds();
+        const Vec2 origin = slugCurveOrigin(o);
+        EXPECT_EQ(origin * 64.0, glm::round(origin * 64.0));
+        bool inside = true, absoluteRounds = false;
+        for (const auto& k : o.contours)
+            for (const auto& c : k.curves)
+                for (Vec2 p : {c.p0, c.p1}) {
+                    inside = inside && std::abs(p.x - origin.x) < 0.5 && std::abs(p.y - origin.y) < 0.5;
+                    absoluteRounds = absoluteRounds || quantiseSlug(p.x, 16) != p.x || quantiseSlug(p.y, 16) != p.y;
+                }
+        if (!inside) continue;
+        ++small;
+        wouldRound += absoluteRounds;
+        std::size_t i = 0;
+        bool same = true;
+        auto q = quantiseOutline(o, 16);
+        for (const auto& k : o.contours) {
+            std::vector<QuadCurve> kept;
+            for (const auto& c : k.curves)
+                if (!(c.p0 == c.p1 && c.p1 == c.p2)) kept.push_back(c);
+            same = same && i < q.size() && q[i].size() == kept.size();
+            for (std::size_t j = 0; same && j < kept.size(); ++j)
+                same = q[i][j].p0 == kept[j].p0 && q[i][j].p1 == kept[j].p1 && q[i][j].p2 == kept[j].p2;
+            i += !kept.empty();
+        }
+        exact += same;
+        EXPECT_TRUE(same) << "glyph U+" << std::hex << static_cast<uint32_t>(ch) << " box " << b.size().x << " × " << b.size().y;
+    }
+    std::printf("%d of 94 ASCII glyphs lie within 0.5 em of their curve origin; all exact at 16 bits, where %d of "
+                "them would round in absolute em\n", small, wouldRound);
+    EXPECT_GE(small, 80);
+    EXPECT_GE(wouldRound, 10);  // the absolute coordinates were not exact for these: the origin is what keeps them
+    EXPECT_EQ(exact, small);
+}
+
 TEST(SlugBands, CurveTextureSharesEndPointsAndNeverSplitsACurve) {
     // A contour of 5000 curves must wrap: no curve may start in a row's last texel.
     Outline o;
@@ -146,8 +192,9 @@ TEST(SlugBands, CurveTextureSharesEndPointsAndNeverSplitsACurve) {
                 uint32_t x = bandTexel(data, g.bandStart + off + i, 0);
                 ASSERT_LT(x, static_cast<uint32_t>(kSlugTextureWidth - 1));
                 QuadCurve cv = curveAt(data, x + bandTexel(data, g.bandStart + off + i, 1) * kSlugTextureWidth);
-                EXPECT_TRUE(starts.count({cv.p0.x, cv.p0.y}));
-                EXPECT_TRUE(starts.count({cv.p2.x, cv.p2.y}));  // closed contours: every end is a start
+                const Vec2 a = cv.p0 + g.originEm, b = cv.p2 + g.originEm;
+                EXPECT_TRUE(starts.count({a.x, a.y}));
+                EXPECT_TRUE(starts.count({b.x, b.y}));  // closed contours: every end is a start
             }
         }
         EXPECT_GT(listed, n);

@@ -164,9 +164,9 @@ TEST_F(SlugGpu, TortureOutlinesHaveNoSpecklesStreaksOrNans) {
 }
 
 TEST_F(SlugGpu, SixteenBitCurvesFailAtAnEmOfTwentyThousandPixels) {
-    // Coordinates that half floats cannot hold: near 1 em their step is 2^-11 em, so a point
-    // moves by up to 2^-12 em = 4.9 px at 20,000 px per em (0.5 px from 2,048 px per em on).
-    // float32 moves it by 2^-25 em = 0.0006 px.
+    // Coordinates that half floats cannot hold: stored relative to the box centre they lie
+    // within 0.5 em of it, where the step is 2^-12 em, so a point moves by up to 2^-13 em =
+    // 2.4 px at 20,000 px per em (0.5 px from 4,096 px per em on). float32 moves it by 2^-26 em.
     Outline o;
     o.contours.push_back(test::polygon({{0.1234567, 0.1357913}, {0.9876543, 0.2468024}, {0.5555555, 0.9753197}}));
     auto font = shapeFont("precision", o);
@@ -177,10 +177,12 @@ TEST_F(SlugGpu, SixteenBitCurvesFailAtAnEmOfTwentyThousandPixels) {
     CoverageImage ref(w, h);
     rasterizeReference(o, placeGlyph(pen, size), size, ref);
     auto curves = curvesPx(o, pen, size);
+    // Points are stored relative to the glyph's curve origin (its box centre on a 1/64 em grid).
     double moved16 = 0;
+    const Vec2 origin = slugCurveOrigin(o);
     for (const auto& c : o.contours[0].curves)
-        moved16 = std::max({moved16, std::abs(quantiseSlug(c.p0.x, 16) - c.p0.x) * size,
-                            std::abs(quantiseSlug(c.p0.y, 16) - c.p0.y) * size});
+        moved16 = std::max({moved16, std::abs(quantiseSlug(c.p0.x - origin.x, 16) - (c.p0.x - origin.x)) * size,
+                            std::abs(quantiseSlug(c.p0.y - origin.y, 16) - (c.p0.y - origin.y)) * size});
     for (int precision : {16, 32}) {
         auto r = makeSlug(SlugAa::Wa, precision);
         ASSERT_TRUE(r);
@@ -205,21 +207,23 @@ TEST_F(SlugGpu, SixteenBitCurvesFailAtAnEmOfTwentyThousandPixels) {
         }
     }
     EXPECT_GT(moved16, 1.0);
-    EXPECT_LE(moved16, std::ldexp(1.0, -12) * size + 1e-9);
+    EXPECT_LE(moved16, std::ldexp(1.0, -13) * size + 1e-9);
 }
 
 // [SECTION] dilation and world space
 
 TEST_F(SlugGpu, DilationCoversEveryTouchedPixelUnderRotationAndPerspective) {
     // A square filling its own box, against the same square inside a bigger box (an extra
-    // triangle off screen): with enough dilation both images are the same everywhere.
+    // triangle off screen): with enough dilation both images are the same everywhere. 32-bit
+    // curves: the two boxes have different centres, so 16-bit curves would round differently.
     Outline tight = test::square(0.2, 0.2, 0.6);
     Outline loose = tight;
     loose.contours.push_back(test::polygon({{-2.5, -2.5}, {-2.4, -2.5}, {-2.4, -2.4}}));
     auto fa = shapeFont("tight", tight), fb = shapeFont("loose", loose);
     const int w = 160, h = 160;
     const double size = 64;
-    Vec2 pen(48.3, 111.7);
+    // No edge on a row or column of pixel centres (there the rays' answer turns on one rounding).
+    Vec2 pen(48.2, 111.6);
     struct View {
         const char* name;
         glm::mat4 m;
@@ -229,7 +233,7 @@ TEST_F(SlugGpu, DilationCoversEveryTouchedPixelUnderRotationAndPerspective) {
                  {"perspective", cameraTransform(w, h, 40, 35, 1.2)},
                  {"perspective steep", cameraTransform(w, h, -20, 65, 1.0)}};
     for (SlugAa aa : {SlugAa::Avg, SlugAa::Wa}) {
-        auto ra = makeSlug(aa), rb = makeSlug(aa);
+        auto ra = makeSlug(aa, 32), rb = makeSlug(aa, 32);
         ASSERT_TRUE(ra && rb);
         ASSERT_TRUE(ra->setScene({fa, {{kShape, pen}}, size}).ok());
         ASSERT_TRUE(rb->setScene({fb, {{kShape, pen}}, size}).ok());

@@ -8,8 +8,9 @@ SlugVertex slugVertex(Vec2 penPx, double sizePx, Vec2 em, const SlugGlyphInfo* s
     SlugVertex v{};
     v.x = static_cast<float>(penPx.x + em.x * sizePx);
     v.y = static_cast<float>(penPx.y - em.y * sizePx);
-    v.ex = static_cast<float>(em.x);
-    v.ey = static_cast<float>(em.y);
+    const Vec2 rel = slug && !slug->empty ? em - slug->originEm : em;
+    v.ex = static_cast<float>(rel.x);
+    v.ey = static_cast<float>(rel.y);
     if (slug && !slug->empty) {
         v.glyph[0] = static_cast<float>(slug->bandStart);
         v.glyph[1] = static_cast<float>(slug->hbands);

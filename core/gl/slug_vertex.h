@@ -12,7 +12,7 @@ namespace gs {
 
 struct SlugVertex {
     float x, y;      // layout px, y down (location 0)
-    float ex, ey;    // em, y up (location 1)
+    float ex, ey;    // em, y up, relative to the glyph's curve origin (location 1)
     float glyph[4];  // band start, horizontal bands, vertical bands, dilation: 0 none, else 1 + the
                      // corner of the em box it sits on (bit 0 right, bit 1 top) (location 2)
     float band[4];   // band transform: scale x, y, offset x, y (location 3)
@@ -22,7 +22,9 @@ struct SlugVertex {
 constexpr GLuint kSlugVertexLocations = 4;
 
 /// The vertex at em point `em` of a glyph instance with its pen at `penPx` and `sizePx` per em.
-/// `slug` null or empty: band fields zero (the shader must not draw that primitive with Slug).
+/// The em coordinate it carries is `em` − the glyph's curve origin (SlugGlyphInfo::originEm), the
+/// space of its curves and bands; `slug` null or empty: `em` itself and band fields zero (the
+/// shader must not draw that primitive with Slug).
 /// `dilateCorner` 0–3: the em-box corner the vertex sits on, to be moved out by half a pixel on
 /// screen (shaders/slug_dilate.glsl); −1: not dilated.
 SlugVertex slugVertex(Vec2 penPx, double sizePx, Vec2 em, const SlugGlyphInfo* slug, int dilateCorner = -1);

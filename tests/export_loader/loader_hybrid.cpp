@@ -19,18 +19,20 @@ void addPrimitives(std::vector<float>& out, const json& prims, const json& g, co
     const double fx = pb.at("left").get<double>(), fy = pb.at("bottom").get<double>();
     const double ax = ab.at("left").get<double>(), ay = ab.at("bottom").get<double>();
     float slugGlyph[3] = {0, 0, 0}, band[4] = {0, 0, 0, 0};
+    double ox = 0, oy = 0;  // the curve origin aEm is relative to
     if (!g.at("slug").is_null()) {
         const json &s = g.at("slug"), &t = s.at("bandTransform");
         slugGlyph[0] = s.at("bandStart").get<float>(), slugGlyph[1] = s.at("hBands").get<float>(),
         slugGlyph[2] = s.at("vBands").get<float>();
         band[0] = t.at("scaleX").get<float>(), band[1] = t.at("scaleY").get<float>(), band[2] = t.at("offsetX").get<float>(),
         band[3] = t.at("offsetY").get<float>();
+        ox = s.at("origin").at("x").get<double>(), oy = s.at("origin").at("y").get<double>();
     }
     for (const json& vtx : prims) {
         const double ex = vtx.at(0).get<double>(), ey = vtx.at(1).get<double>();
         const float dilate = vtx.at(2).get<float>();
         out.insert(out.end(), {static_cast<float>(p.penX + ex * size), static_cast<float>(p.penY - ey * size),
-                               static_cast<float>(ex), static_cast<float>(ey), slugGlyph[0], slugGlyph[1], slugGlyph[2],
+                               static_cast<float>(ex - ox), static_cast<float>(ey - oy), slugGlyph[0], slugGlyph[1], slugGlyph[2],
                                dilate, band[0], band[1], band[2], band[3], static_cast<float>(ax + (ex - fx) * res),
                                static_cast<float>(ay + (ey - fy) * res)});
     }

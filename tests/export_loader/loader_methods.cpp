@@ -148,14 +148,15 @@ void drawSlug(const Job& job) {
     for (const Placed& p : job.text) {
         const json& g = *p.glyph;
         if (g.at("empty").get<bool>()) continue;
-        const json &box = g.at("emBox"), &band = g.at("bandTransform");
+        const json &box = g.at("emBox"), &band = g.at("bandTransform"), &origin = g.at("origin");
+        const double ox = origin.at("x").get<double>(), oy = origin.at("y").get<double>();
         const float glyphAttr[3] = {g.at("bandStart").get<float>(), g.at("hBands").get<float>(), g.at("vBands").get<float>()};
         const float bandAttr[4] = {band.at("scaleX").get<float>(), band.at("scaleY").get<float>(),
                                    band.at("offsetX").get<float>(), band.at("offsetY").get<float>()};
         auto corner = [&](const char* xs, const char* ys, int c) {
             double ex = b(box, xs), ey = b(box, ys);
             v.insert(v.end(), {static_cast<float>(p.penX + ex * job.sizePx), static_cast<float>(p.penY - ey * job.sizePx),
-                               static_cast<float>(ex), static_cast<float>(ey), glyphAttr[0], glyphAttr[1], glyphAttr[2],
+                               static_cast<float>(ex - ox), static_cast<float>(ey - oy), glyphAttr[0], glyphAttr[1], glyphAttr[2],
                                static_cast<float>(1 + c), bandAttr[0], bandAttr[1], bandAttr[2], bandAttr[3]});
         };
         // Corners: 0 bottom-left, 1 bottom-right, 2 top-left, 3 top-right, dilated (1 + corner);

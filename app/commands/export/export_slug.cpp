@@ -27,8 +27,8 @@ ShaderNotes slugNotes() {
     n.vertexLayout =
         "12 floats a vertex, interleaved (48 bytes), GL_TRIANGLES, six vertices a glyph that is not empty: the corners "
         "of its emBox top-left, top-right, bottom-right, top-left, bottom-right, bottom-left. aPos = (pen.x + x · size, "
-        "pen.y − y · size) in layout px (y down; size = px per em the text is laid out at), aEm = (x, y), aGlyph = "
-        "(bandStart, hBands, vBands, 1 + corner) where corner is 0 bottom-left, 1 bottom-right, 2 top-left, 3 "
+        "pen.y − y · size) in layout px (y down; size = px per em the text is laid out at), aEm = (x − origin.x, y − origin.y) "
+        "(the glyph's curves and band transform are relative to its origin), aGlyph = (bandStart, hBands, vBands, 1 + corner) where corner is 0 bottom-left, 1 bottom-right, 2 top-left, 3 "
         "top-right (the vertex shader moves each corner out by half a pixel on screen), aBand = bandTransform "
         "(scaleX, scaleY, offsetX, offsetY).";
     n.uniforms["uViewport"] = "the target's size in px (the quad is dilated by half a pixel on screen).";
@@ -78,6 +78,7 @@ Json slugGlyphJson(const SlugGlyphInfo& g) {
             {"hBands", g.hbands},
             {"vBands", g.vbands},
             {"bandTransform", {{"scaleX", g.bandScaleX}, {"scaleY", g.bandScaleY}, {"offsetX", g.bandOffsetX}, {"offsetY", g.bandOffsetY}}},
+            {"origin", {{"x", g.originEm.x}, {"y", g.originEm.y}}},
             {"curves", g.curves}};
 }
 
