@@ -1,6 +1,7 @@
 // font.cubic_tolerance_em=auto (core/settings.h): every method draws a CFF font's cubics split
 // within 5·10⁻⁴ em, Slug's exact coverage a finer split of the same face (10⁻⁴ em with 16-bit
-// curves, 5·10⁻⁵ with 32-bit), through Font::withCubicTolerance; a number applies to every method.
+// curves, 5·10⁻⁵ with 32-bit), through Font::withCubicTolerance, and so does every part of a hybrid
+// whose Slug region draws it; a number applies to every method.
 // The GPU half on Mesa llvmpipe through EGL against the exact reference (the font's own cubics).
 #include <gtest/gtest.h>
 
@@ -87,5 +88,30 @@ TEST(CubicToleranceGpu, ExactCoverageDrawsTheFinerSplitAndReadsNoApproximation) 
     Settings wa;
     wa.slug.aa = SlugAa::Wa;
     QualityRun waRun = test::measureQuality("slug", wa, kCff, 48, "Q");
+    EXPECT_DOUBLE_EQ(waRun.stats.curveToleranceEm, 0);
+}
+
+TEST(CubicToleranceGpu, AHybridWithExactSlugDrawsEveryPartFromTheFinerSplit) {
+    // hybrid.slug_aa=exact: the field, the regions and hybrid-error's mask are of the same finer
+    // split as the Slug region (core/gl/hybrid_renderer.cpp, prepare), so auto at 16 bits draws
+    // what 10⁻⁴ em for every part draws, pixel for pixel; with wa the hybrid keeps the font's split.
+    GS_REQUIRE_GPU();
+    Settings exact;
+    exact.hybrid.slugAa = SlugAa::Exact;
+    Settings fine = exact, coarse = exact;
+    fine.font.cubicToleranceEm = 1e-4;
+    coarse.font.cubicToleranceEm = 5e-4;
+    const double size = 96;
+    QualityRun autoRun = test::measureQuality("hybrid-error", exact, kCff, size, "QSg");
+    QualityRun fineRun = test::measureQuality("hybrid-error", fine, kCff, size, "QSg");
+    QualityRun coarseRun = test::measureQuality("hybrid-error", coarse, kCff, size, "QSg");
+    ASSERT_EQ(autoRun.glyphs.size(), 3u);
+    std::printf("hybrid-error exact at %.0f px on QSg: auto %.3f, 1e-4 everywhere %.3f, 5e-4 everywhere %.3f\n", size,
+                autoRun.rmse.mean, fineRun.rmse.mean, coarseRun.rmse.mean);
+    EXPECT_DOUBLE_EQ(autoRun.stats.curveToleranceEm, exactCurveToleranceEm(exact.font, 16));
+    EXPECT_DOUBLE_EQ(autoRun.rmse.mean, fineRun.rmse.mean);
+    EXPECT_LT(autoRun.rmse.mean, coarseRun.rmse.mean);
+    Settings wa;
+    QualityRun waRun = test::measureQuality("hybrid-error", wa, kCff, size, "Q");
     EXPECT_DOUBLE_EQ(waRun.stats.curveToleranceEm, 0);
 }

@@ -264,15 +264,26 @@ HybridPrimitives HybridRenderer::primitivesOf(const GlyphData& d, bool slug, dou
 Result<std::shared_ptr<PreparedScene>> HybridRenderer::prepare(const Scene& scene, BuildProgress* progress) const {
     auto start = std::chrono::steady_clock::now();
     auto out = std::make_shared<Prepared>();
+    SlugSettings slug;  // the hybrids' Slug: default bands and precision, hybrid.slug_aa
+    slug.aa = settings_.hybrid.slugAa;
+    // The curves every part draws: with the exact coverage the Slug region needs a finer split
+    // of a CFF font's cubics (slugCurvesFont), and the field and the error mask take the same
+    // one, so that the mask weighs the field against the Slug pixels it hands over to (on
+    // Linux Libertine hybrid-error reads 0.20 instead of 0.30 at 96 px, RESULTS.md).
+    auto curves = slugCurvesFont(scene.font, settings_.font, slug);
+    if (!curves.ok()) return makeError(curves.error());
+    const std::shared_ptr<const Font>& drawn = curves.value();
+    out->font = drawn;
+    if (drawn != scene.font) out->curveToleranceEm = drawn->cubicToleranceEm();
     // glyphs_ is of one font (glyph indices are per font); upload() drops it for another font.
-    const bool cached = glyphs_.holds(scene.font);
+    const bool cached = glyphs_.holds(drawn);
     const std::set<uint32_t> wanted = distinctGlyphs(scene);
-    const std::vector<uint32_t> missing = glyphs_.missing(wanted, scene.font);
+    const std::vector<uint32_t> missing = glyphs_.missing(wanted, drawn);
     // Per glyph two stages (so not GlyphStore::makeMissing, which makes one), each looked up in
     // the BuildCache by its inputs: the hybrids' SDF (the method table's "sdf" stage: the same
     // for the four modes) and the regions over it (the "regions" stage, with the SDF's inputs
     // and the selector-tile choice).
-    const std::string font = fontKey(scene.font.get());
+    const std::string font = fontKey(drawn.get());
     const std::string sdfKey = "hybrid " + stageKey(id(), "sdf", settings_) + "|" + font;
     const std::string regionsKey = id() + " " + stageKey(id(), "sdf", settings_) + " " +
                                    stageKey(id(), "regions", settings_) + "|tiles=" +
@@ -286,7 +297,7 @@ Result<std::shared_ptr<PreparedScene>> HybridRenderer::prepare(const Scene& scen
         const std::string g = std::to_string(missing[i]);
         if (cache_)
             if ((made[i] = cache_->find<GlyphData>(regionsKey + g))) return;
-        auto glyph = scene.font->glyph(missing[i]);
+        auto glyph = drawn->glyph(missing[i]);
         if (!glyph.ok()) {
             errors[i] = glyph.error();
             return;
@@ -303,7 +314,7 @@ Result<std::shared_ptr<PreparedScene>> HybridRenderer::prepare(const Scene& scen
             sdf = std::make_shared<const HybridField>(generateHybridSdf(outline, settings_.hybrid.sdfRes, kHybridSpreadTexels));
             sdfMicros += static_cast<long>(1000 * msSince(t0));
             ++sdfBuilt;
-            if (cache_) cache_->store(sdfKey + g, sdf, sdf->texels.size() * sizeof(uint16_t) + 64, scene.font);
+            if (cache_) cache_->store(sdfKey + g, sdf, sdf->texels.size() * sizeof(uint16_t) + 64, drawn);
         }
         auto t1 = std::chrono::steady_clock::now();
         made[i] = std::make_shared<const GlyphData>(build(outline, *sdf));
@@ -312,7 +323,7 @@ Result<std::shared_ptr<PreparedScene>> HybridRenderer::prepare(const Scene& scen
         if (cache_)
             cache_->store(regionsKey + g, made[i],
                           made[i]->field.texels.size() * sizeof(uint16_t) + made[i]->corners.size() * sizeof(Corner) + 256,
-                          scene.font);
+                          drawn);
     });
     if (!finished) return makeError(id() + ": the build was cancelled.");
     for (const auto& e : errors)
@@ -335,13 +346,9 @@ Result<std::shared_ptr<PreparedScene>> HybridRenderer::prepare(const Scene& scen
     std::vector<uint32_t> slugGlyphs;
     for (uint32_t g : wanted)
         if (data[g]->anySlug) slugGlyphs.push_back(g);
-    SlugSettings slug;  // the hybrids' Slug: default bands and precision, hybrid.slug_aa
-    slug.aa = settings_.hybrid.slugAa;
     auto bandsStart = std::chrono::steady_clock::now();
     bool bandsReused = false;
-    auto curves = slugCurvesFont(scene.font, settings_.font, slug);
-    if (!curves.ok()) return makeError(curves.error());
-    auto built = cachedSlugData(cache_, curves.value(), slugGlyphs, slug, slugAutoBudget(), bandsReused);
+    auto built = cachedSlugData(cache_, drawn, slugGlyphs, slug, slugAutoBudget(), bandsReused);
     if (!built.ok()) return makeError(built.error());
     out->slug = std::move(built.value());
     noteStage(out->stages, "bands", bandsReused ? 0 : 1, bandsReused ? 1 : 0, msSince(bandsStart));
@@ -411,7 +418,7 @@ Result<std::shared_ptr<PreparedScene>> HybridRenderer::prepare(const Scene& scen
 Result<void> HybridRenderer::uploadPrepared(const Scene& scene, Prepared& p) {
     auto start = std::chrono::steady_clock::now();
     // The glyphs changed since prepare() counted on them: build the scene again, whole.
-    if (!glyphs_.merge(std::move(p.made), scene.font)) return setScene(scene);
+    if (!glyphs_.merge(std::move(p.made), p.font)) return setScene(scene);
     slugData_ = std::move(p.slug);
     auto up = slugTextures_.upload(*slugData_);
     if (!up.ok()) return up;
@@ -446,6 +453,7 @@ Result<void> HybridRenderer::uploadPrepared(const Scene& scene, Prepared& p) {
                       slugBatch_.gpuBytes() + quadBatch_.gpuBytes();
     // The build's CPU and GL stages, not the time the result waited between them.
     stats_.buildMs = p.cpuMs + msSince(start);
+    stats_.curveToleranceEm = p.curveToleranceEm;
     stats_.stages = createLog_;
     for (const auto& st : p.stages) noteStage(stats_.stages, st.name, st.built, st.reused, st.ms);
     noteStage(stats_.stages, "upload", 1, 0, msSince(start));

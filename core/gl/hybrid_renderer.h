@@ -108,6 +108,8 @@ private:
 
     friend class StagedRenderer<HybridRenderer>;
     struct Prepared : PreparedScene {
+        std::shared_ptr<const Font> font;  // whose curves it drew: the scene's, or slugCurvesFont's sibling
+        double curveToleranceEm = 0;       // that sibling's split, MethodStats::curveToleranceEm; 0: the scene's
         GlyphsMade<GlyphData> made;  // glyphs new to this renderer
         std::shared_ptr<const SlugData> slug;
         StageLog stages;
