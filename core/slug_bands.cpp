@@ -70,11 +70,13 @@ Vec2 slugCurveOrigin(const Outline& outline) {
     return Vec2(grid(0.5 * (b.lo.x + b.hi.x)), grid(0.5 * (b.lo.y + b.hi.y)));
 }
 
-std::vector<std::vector<QuadCurve>> quantiseOutline(const Outline& outline, int precision) {
+namespace {
+
+// The curves as the texture stores them: relative to `origin`, quantised.
+std::vector<std::vector<QuadCurve>> quantiseRelative(const Outline& outline, int precision, Vec2 origin) {
     std::vector<std::vector<QuadCurve>> out;
-    const Vec2 o = slugCurveOrigin(outline);
-    auto q = [precision, o](Vec2 p) {
-        return Vec2(quantiseSlug(p.x - o.x, precision) + o.x, quantiseSlug(p.y - o.y, precision) + o.y);
+    auto q = [precision, origin](Vec2 p) {
+        return Vec2(quantiseSlug(p.x - origin.x, precision), quantiseSlug(p.y - origin.y, precision));
     };
     for (const auto& contour : outline.contours) {
         const auto& cs = contour.curves;
@@ -87,6 +89,16 @@ std::vector<std::vector<QuadCurve>> quantiseOutline(const Outline& outline, int 
         }
         if (!qc.empty()) out.push_back(std::move(qc));
     }
+    return out;
+}
+
+}  // namespace
+
+std::vector<std::vector<QuadCurve>> quantiseOutline(const Outline& outline, int precision) {
+    const Vec2 origin = slugCurveOrigin(outline);
+    auto out = quantiseRelative(outline, precision, origin);
+    for (auto& contour : out)
+        for (auto& c : contour) c = {c.p0 + origin, c.p1 + origin, c.p2 + origin};  // exact in double
     return out;
 }
 
@@ -273,11 +285,9 @@ GlyphBuild buildGlyph(const Outline& outline, uint32_t id, const SlugSettings& o
     // Exact sums areas: a region covered twice would count twice, so it stores the boundary of
     // the filled region instead (the other modes keep the font's contours, as the thesis).
     const Outline drawn = o.aa == SlugAa::Exact ? removeOverlaps(outline, {.evenOdd = o.evenOdd}).outline : outline;
-    g.contours = quantiseOutline(drawn, o.precision);
-    // From here on, relative to the curve origin: the texture's values, bands and cells.
+    // Relative to the curve origin from here on: the texture's values, bands and cells.
     const Vec2 origin = slugCurveOrigin(drawn);
-    for (auto& contour : g.contours)
-        for (auto& c : contour) c = {c.p0 - origin, c.p1 - origin, c.p2 - origin};
+    g.contours = quantiseRelative(drawn, o.precision, origin);
     std::vector<QuadCurve> flat;
     for (const auto& c : g.contours) flat.insert(flat.end(), c.begin(), c.end());
     g.info.curves = static_cast<int>(flat.size());
