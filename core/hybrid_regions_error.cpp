@@ -252,7 +252,9 @@ ErrorMask measureSdfError(const Outline& outline, const HybridField& field, cons
     // Slug as the GPU sees it: control points rounded to the curve texture's precision; exact
     // draws the filled region's boundary (core/slug_bands.cpp, buildGlyph).
     Outline quantised;
-    const Outline drawn = options.slugAa == SlugAa::Exact ? removeOverlaps(outline, {}).outline : outline;
+    Outline removed;
+    if (options.slugAa == SlugAa::Exact) removed = removeOverlaps(outline, {}).outline;
+    const Outline& drawn = options.slugAa == SlugAa::Exact ? removed : outline;
     for (auto& k : quantiseOutline(drawn, options.slugPrecision)) quantised.contours.push_back({std::move(k)});
     SlugModel slug(quantised);
     const Vec2 extentEm = Vec2(g.width, g.height) / g.res;

@@ -284,7 +284,9 @@ GlyphBuild buildGlyph(const Outline& outline, uint32_t id, const SlugSettings& o
     g.info.glyph = id;
     // Exact sums areas: a region covered twice would count twice, so it stores the boundary of
     // the filled region instead (the other modes keep the font's contours, as the thesis).
-    const Outline drawn = o.aa == SlugAa::Exact ? removeOverlaps(outline, {.evenOdd = o.evenOdd}).outline : outline;
+    Outline removed;
+    if (o.aa == SlugAa::Exact) removed = removeOverlaps(outline, {.evenOdd = o.evenOdd}).outline;
+    const Outline& drawn = o.aa == SlugAa::Exact ? removed : outline;
     // Relative to the curve origin from here on: the texture's values, bands and cells.
     const Vec2 origin = slugCurveOrigin(drawn);
     g.contours = quantiseRelative(drawn, o.precision, origin);
